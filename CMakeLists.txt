@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.25)
+project(liondance VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(LIONDANCE_WERROR "Treat compiler warnings as errors" ON)
+option(LIONDANCE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(LIONDANCE_BUILD_TESTS "Build the tests" ON)
+option(LIONDANCE_BUILD_BENCHMARKS "Build the benchmarks" ON)
+
+# Warnings for the project's own code only: imported targets' headers are SYSTEM.
+add_library(liondance_warnings INTERFACE)
+target_compile_options(liondance_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                                                    -Wno-sign-conversion $<$<BOOL:${LIONDANCE_WERROR}>:-Werror>)
+if(LIONDANCE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(glm REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(planner)
+add_subdirectory(animator)
+add_subdirectory(offscreen)
+add_subdirectory(cli)
+
+if(LIONDANCE_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,1 @@
+# The animator stage (filled in with its issue).

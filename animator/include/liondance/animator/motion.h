@@ -1,0 +1,71 @@
+#pragma once
+// Timed poses of both dancers and the lion: the animator's output and the
+// renderer's input. File format "liondance-motion/1" (see the README).
+// World space, metres, z up, seconds.
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/gtc/quaternion.hpp>
+#include <glm/vec3.hpp>
+
+#include "liondance/planner/configuration.h"
+
+namespace liondance {
+
+/// Joints of one dancer, in the order of the file's "joints" list.
+enum Joint : int {
+  kPelvis, kSpine, kChest, kNeck, kHeadJoint,
+  kLeftShoulder, kLeftElbow, kLeftHand, kRightShoulder, kRightElbow, kRightHand,
+  kLeftHip, kLeftKnee, kLeftAnkle, kLeftToe, kRightHip, kRightKnee, kRightAnkle, kRightToe,
+  kJointCount
+};
+
+/// Names as written in the file: "pelvis", "spine", ... "r_toe".
+extern const std::array<const char*, kJointCount> kJointNames;
+
+/// Bones as (parent, child) joint pairs: the skeleton's tree, rooted at the pelvis.
+struct Bone {
+  Joint parent;
+  Joint child;
+};
+extern const std::array<Bone, kJointCount - 1> kBones;
+
+struct DancerPose {
+  std::array<glm::dvec3, kJointCount> joints{};
+  PoleIndex contact_left = kNoPole;   ///< pole under the left foot, kNoPole in the air
+  PoleIndex contact_right = kNoPole;  ///< pole under the right foot, kNoPole in the air
+};
+
+struct LionHeadPose {
+  glm::dvec3 position{0.0};
+  glm::dquat rotation{1.0, 0.0, 0.0, 0.0};  ///< written as [x, y, z, w]
+};
+
+struct MotionFrame {
+  double time = 0.0;  ///< seconds from the first frame
+  DancerPose head;
+  DancerPose tail;
+  LionHeadPose lion_head;
+  /// Control points of the cloth body, from the back of the lion's head over
+  /// the tail dancer's back to the tail.
+  std::vector<glm::dvec3> body;
+};
+
+struct MotionEvent {
+  int frame = 0;     ///< first frame of the event
+  int move = 0;      ///< index into the plan's moves (-1 for holds)
+  std::string type;  ///< "walk", "jump", "turn", "hold"
+  int phase = 0;     ///< walk phase 1 or 2; 0 otherwise
+};
+
+struct Motion {
+  std::string scene;
+  double fps = 30.0;
+  std::vector<MotionEvent> events;
+  std::vector<MotionFrame> frames;
+};
+
+}  // namespace liondance

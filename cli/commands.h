@@ -1,0 +1,27 @@
+#pragma once
+// Subcommands of the liondance program. Each add*Command registers its
+// options on `app` and returns the function to run when it was chosen; that
+// function returns the exit code. Exit codes: 0 success; 1 the job ran but its
+// answer is negative (no path, gave up, images differ); 2 bad input (usage,
+// unreadable or invalid files: an InputError); 3 a runtime failure (a back end
+// that cannot start, an I/O error while writing).
+
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace liondance::cli {
+
+using CommandRun = std::function<int()>;
+
+CommandRun addSceneCommand(CLI::App& app);
+CommandRun addPlanCommand(CLI::App& app);
+CommandRun addAnimateCommand(CLI::App& app);
+CommandRun addRenderCommand(CLI::App& app);
+
+constexpr int kExitOk = 0;
+constexpr int kExitNegative = 1;
+constexpr int kExitBadInput = 2;
+constexpr int kExitRuntime = 3;
+
+}  // namespace liondance::cli

@@ -1,0 +1,44 @@
+// liondance: plans, animates and renders a Chinese lion dance on
+// plum-blossom poles, headless, frame by frame.
+
+#include <cstdio>
+#include <exception>
+#include <utility>
+#include <vector>
+
+#include "commands.h"
+#include "liondance/planner/input_error.h"
+
+int main(int argc, char** argv) {
+  using namespace liondance::cli;
+  CLI::App app{"liondance: plans, animates and renders a lion dance on plum-blossom poles"};
+  app.require_subcommand(1, 1);
+  app.set_version_flag("--version", "liondance 0.1.0");
+
+  std::vector<std::pair<CLI::App*, CommandRun>> commands;
+  auto add = [&](CommandRun run) {
+    if (run) commands.emplace_back(app.get_subcommands().back(), std::move(run));
+  };
+  add(addSceneCommand(app));
+  add(addPlanCommand(app));
+  add(addAnimateCommand(app));
+  add(addRenderCommand(app));
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kExitOk : kExitBadInput;
+  }
+  try {
+    for (auto& [sub, run] : commands)
+      if (sub->parsed()) return run();
+  } catch (const liondance::InputError& e) {
+    std::fprintf(stderr, "liondance: error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "liondance: failed: %s\n", e.what());
+    return kExitRuntime;
+  }
+  return kExitBadInput;
+}

@@ -1,0 +1,1 @@
+# The offscreen stage (filled in with its issue).

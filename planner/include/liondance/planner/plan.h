@@ -1,0 +1,62 @@
+#pragma once
+// The planner's answer (SPEC §4–6) and its file format "liondance-plan/1".
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "liondance/planner/configuration.h"
+
+namespace liondance {
+
+struct Scene;
+
+enum class SearchStatus { kFound, kNoPath, kGaveUp, kInvalidStart, kInvalidGoal };
+/// "found", "no_path", "gave_up", "invalid_start", "invalid_goal".
+const char* toString(SearchStatus status);
+
+enum class MoveType { kWalk, kJump };
+/// Which pair of feet moves in a walk's first phase.
+enum class WalkOrder { kNone, kHeadLeftTailRightFirst, kHeadRightTailLeftFirst };
+/// "HL+TR", "HR+TL", "" for none.
+const char* toString(WalkOrder order);
+
+struct Move {
+  MoveType type = MoveType::kWalk;
+  WalkOrder order = WalkOrder::kNone;  ///< walks only
+  Configuration via{};                 ///< walks only: the configuration between the two phases
+  bool turn = false;                   ///< |facing_change_deg| > turn_threshold_deg
+  /// Signed change of the head dancer's facing, degrees, counter-clockwise
+  /// positive seen from above, in (-180, 180].
+  double facing_change_deg = 0.0;
+};
+
+struct SearchStats {
+  std::uint64_t expanded = 0;   ///< configurations removed from the open list
+  std::uint64_t generated = 0;  ///< legal successors inserted
+  double seconds = 0.0;         ///< wall time of the search
+};
+
+struct Plan {
+  std::string scene;
+  SearchStatus status = SearchStatus::kNoPath;
+  Configuration start{};
+  Configuration goal{};
+  /// From start to goal when found; empty otherwise.
+  std::vector<Configuration> configurations;
+  /// moves[k] takes configurations[k] to configurations[k + 1].
+  std::vector<Move> moves;
+  SearchStats stats;
+};
+
+/// The plan document. `stats.seconds` is null unless `with_timing`, so that
+/// the same scene always gives a byte-identical file.
+nlohmann::json planToJson(const Plan& plan, bool with_timing);
+/// Parses a plan document and checks it against `scene` (pole indices in
+/// range, moves and configurations consistent). Throws InputError.
+Plan planFromJson(const nlohmann::json& document, const std::string& file, const Scene& scene);
+Plan loadPlan(const std::string& path, const Scene& scene);
+
+}  // namespace liondance

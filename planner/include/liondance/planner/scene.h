@@ -1,0 +1,81 @@
+#pragma once
+// The scene: poles, the dancers' limits, the moves allowed, start and goal
+// (SPEC §1–4). Loaded once from a JSON file (see scenes/scene.schema.json and
+// the README), validated once, then read-only.
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "liondance/planner/configuration.h"
+
+namespace liondance {
+
+/// One plum-blossom pole. Metres, world space, z up.
+struct Pole {
+  double x = 0.0;         ///< base centre x
+  double y = 0.0;         ///< base centre y
+  double height = 1.2;    ///< top plate at z = height; > 0
+  double radius = 0.15;   ///< top plate radius; > 0
+};
+
+/// The two dancers' body limits (SPEC §2–3). Both dancers share them.
+struct DancerLimits {
+  double leg_length = 0.95;                  ///< R of eq. 4.10: pelvis to foot standing naturally
+  double foot_spacing_min = 0.3;             ///< d_l, rule 3
+  double foot_spacing_max = 1.0;             ///< d_u, rule 3; must be < 2R
+  double natural_foot_spacing = 0.5;         ///< s_nat of f1
+  double max_height_difference = 0.6;        ///< h, rule 4
+  double body_distance_min = 0.6;            ///< r_l, rule 5 (pelvis to pelvis)
+  double body_distance_max = 1.6;            ///< r_u, rule 5
+  double natural_body_distance = 1.0;        ///< b_nat of f1
+};
+
+/// Which moves exist and how far a foot reaches (SPEC §4).
+struct MoveLimits {
+  double step_reach = 0.9;           ///< horizontal distance of a step neighbour
+  double jump_reach = 2.0;           ///< horizontal distance of a jump neighbour; > step_reach
+  bool jumps = true;                 ///< whether jumps are planned (and jump links spread potentials)
+  double turn_threshold_deg = 45.0;  ///< head facing change above which a move is a turn
+};
+
+enum class PotentialMetric { kDistance, kHops };
+
+/// Search settings (SPEC §5–6).
+struct PlannerSettings {
+  std::array<double, 4> weights{1.0, 1.0, 1.0, 4.0};  ///< a_1..a_4 of eq. 4.9
+  /// scale_1..scale_4 of eq. 4.9; 0 means automatic (see CostModel).
+  std::array<double, 4> scales{0.0, 0.0, 0.0, 0.0};
+  std::uint64_t max_expansions = 2'000'000;  ///< gave up after this many expansions
+  PotentialMetric potential = PotentialMetric::kDistance;
+};
+
+struct Scene {
+  std::string name = "scene";
+  std::string file;  ///< path it was loaded from ("" when built in code)
+  std::vector<Pole> poles;
+  DancerLimits dancer;
+  MoveLimits moves;
+  PlannerSettings planner;
+  Configuration start{};
+  Configuration goal{};
+  /// Sections owned by later stages, kept raw (always JSON objects) and
+  /// parsed by those stages with the same error conventions.
+  nlohmann::json animation = nlohmann::json::object();
+  nlohmann::json render = nlohmann::json::object();
+};
+
+constexpr std::size_t kMaxPoles = 100'000;
+
+/// Parses and validates a scene document. Throws InputError naming `file`.
+Scene parseScene(const nlohmann::json& document, const std::string& file);
+/// Reads, parses and validates a scene file. Throws InputError.
+Scene loadScene(const std::string& path);
+/// The scene with generators expanded and every default filled in; parsing
+/// it again gives the same scene.
+nlohmann::json sceneToJson(const Scene& scene);
+
+}  // namespace liondance

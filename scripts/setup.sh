@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package liondance needs to build, test and render.
+# Idempotent: packages already present are left as they are.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config git ca-certificates
+  libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri
+  libglm-dev libtinygltf-dev nlohmann-json3-dev libcli11-dev
+  libopenimageio-dev openimageio-tools libopenexr-dev
+  python3 python3-glad
+  libgtest-dev libgmock-dev libbenchmark-dev
+  nodejs
+)
+# Debian ships npm apart from nodejs; NodeSource's nodejs bundles it and
+# conflicts with Debian's npm package, so ask for npm only where it is missing.
+command -v npm >/dev/null 2>&1 || packages+=(npm)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  export DEBIAN_FRONTEND=noninteractive
+  sudo_cmd=()
+  [ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
+  "${sudo_cmd[@]}" apt-get update
+  "${sudo_cmd[@]}" apt-get install -y --no-install-recommends "${missing[@]}"
+fi

@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Installs what is needed, builds liondance and runs every test: once as a
+# release build, once more under AddressSanitizer + UndefinedBehaviorSanitizer.
+# Warnings are errors in both. Run from anywhere; builds under build/.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+cd "$root"
+
+bash scripts/setup.sh
+bash scripts/setup-node.sh
+
+jobs=$(nproc)
+run_suite() {
+  local dir=$1
+  shift
+  cmake -S . -B "$dir" -DLIONDANCE_WERROR=ON "$@"
+  cmake --build "$dir" -j "$jobs"
+  ctest --test-dir "$dir" --output-on-failure -j "$jobs"
+}
+
+echo "== release build and tests"
+run_suite build/release -DCMAKE_BUILD_TYPE=Release
+echo "== sanitizer build and tests (ASan + UBSan)"
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  run_suite build/sanitize -DCMAKE_BUILD_TYPE=Debug -DLIONDANCE_SANITIZE=ON -DLIONDANCE_BUILD_BENCHMARKS=OFF

@@ -1,0 +1,1 @@
+# Tests of the animator stage (filled in with the stage).

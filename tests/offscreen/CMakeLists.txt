@@ -1,0 +1,1 @@
+# Tests of the offscreen stage (filled in with the stage).

@@ -1,4 +1,8 @@
 find_package(benchmark REQUIRED)
-# Benchmarks report what they measure; they are not tests and ctest does not run them.
-add_executable(bench_planner bench_planner.cpp)
-target_link_libraries(bench_planner PRIVATE liondance_planner benchmark::benchmark liondance_warnings)
+# Benchmarks report what they measure; they are not tests and ctest does not
+# run them. One folder per stage.
+foreach(stage planner animator offscreen)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
+    add_subdirectory(${stage})
+  endif()
+endforeach()

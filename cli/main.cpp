@@ -16,8 +16,10 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "liondance 0.1.0");
 
   std::vector<std::pair<CLI::App*, CommandRun>> commands;
+  // Each add*Command registers at most one subcommand; pair it with its run.
   auto add = [&](CommandRun run) {
-    if (run) commands.emplace_back(app.get_subcommands().back(), std::move(run));
+    const auto all = app.get_subcommands([](const CLI::App*) { return true; });
+    if (run && !all.empty()) commands.emplace_back(all.back(), std::move(run));
   };
   add(addSceneCommand(app));
   add(addPlanCommand(app));

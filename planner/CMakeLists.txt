@@ -9,6 +9,7 @@ add_library(liondance_planner
   src/rules.cpp
   src/potential_field.cpp
   src/cost_model.cpp
+  src/moves.cpp
   src/search.cpp
   src/plan.cpp
   src/svg.cpp)

@@ -32,7 +32,11 @@ struct DancerStance {
 };
 
 DancerStance stanceOf(const Scene& scene, PoleIndex left, PoleIndex right);
-inline DancerStance headStance(const Scene& s, const Configuration& q) { return stanceOf(s, q[kHeadLeft], q[kHeadRight]); }
-inline DancerStance tailStance(const Scene& s, const Configuration& q) { return stanceOf(s, q[kTailLeft], q[kTailRight]); }
+inline DancerStance headStance(const Scene& s, const Configuration& q) {
+  return stanceOf(s, q[kHeadLeft], q[kHeadRight]);
+}
+inline DancerStance tailStance(const Scene& s, const Configuration& q) {
+  return stanceOf(s, q[kTailLeft], q[kTailRight]);
+}
 
 }  // namespace liondance

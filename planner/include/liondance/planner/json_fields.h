@@ -82,10 +82,10 @@ template <std::size_t N>
 std::array<double, N> ObjectReader::numbers(const std::string& key, std::array<double, N> fallback) {
   const nlohmann::json* v = raw(key);
   if (!v) return fallback;
-  if (!v->is_array() || v->size() != N)
-    fail(key, "must be an array of " + std::to_string(N) + " numbers");
+  if (!v->is_array() || v->size() != N) fail(key, "must be an array of " + std::to_string(N) + " numbers");
   std::array<double, N> out{};
-  for (std::size_t i = 0; i < N; ++i) out[i] = finiteNumberAt((*v)[i], file_, childPointer(pointerTo(key), i));
+  for (std::size_t i = 0; i < N; ++i)
+    out[i] = finiteNumberAt((*v)[i], file_, childPointer(pointerTo(key), i));
   return out;
 }
 

@@ -16,22 +16,31 @@ namespace liondance {
 
 /// One plum-blossom pole. Metres, world space, z up.
 struct Pole {
-  double x = 0.0;         ///< base centre x
-  double y = 0.0;         ///< base centre y
-  double height = 1.2;    ///< top plate at z = height; > 0
-  double radius = 0.15;   ///< top plate radius; > 0
+  double x = 0.0;        ///< base centre x
+  double y = 0.0;        ///< base centre y
+  double height = 1.2;   ///< top plate at z = height; > 0
+  double radius = 0.15;  ///< top plate radius; > 0
 };
 
 /// The two dancers' body limits (SPEC §2–3). Both dancers share them.
 struct DancerLimits {
-  double leg_length = 0.95;                  ///< R of eq. 4.10: pelvis to foot standing naturally
-  double foot_spacing_min = 0.3;             ///< d_l, rule 3
-  double foot_spacing_max = 1.0;             ///< d_u, rule 3; must be < 2R
-  double natural_foot_spacing = 0.5;         ///< s_nat of f1
-  double max_height_difference = 0.6;        ///< h, rule 4
-  double body_distance_min = 0.6;            ///< r_l, rule 5 (pelvis to pelvis)
-  double body_distance_max = 1.6;            ///< r_u, rule 5
-  double natural_body_distance = 1.0;        ///< b_nat of f1
+  double leg_length = 0.95;            ///< R of eq. 4.10: pelvis to foot standing naturally
+  double foot_spacing_min = 0.3;       ///< d_l, rule 3
+  double foot_spacing_max = 1.0;       ///< d_u, rule 3; must be < 2R
+  double natural_foot_spacing = 0.5;   ///< s_nat of f1
+  double max_height_difference = 0.6;  ///< h, rule 4
+  double body_distance_min = 0.6;      ///< r_l, rule 5 (pelvis to pelvis)
+  double body_distance_max = 1.6;      ///< r_u, rule 5
+  double natural_body_distance = 1.0;  ///< b_nat of f1
+};
+
+enum class PotentialMetric { kDistance, kHops };
+
+/// When jumps are offered to the search (SPEC §4: "a jump is taken when no
+/// walk can cross a gap, or when it scores better than the walks").
+enum class JumpPolicy {
+  kScored,      ///< jumps compete with walks on cost (the chapter's search, default)
+  kWhenNeeded,  ///< jumps only from configurations that have no legal walk
 };
 
 /// Which moves exist and how far a foot reaches (SPEC §4).
@@ -40,9 +49,8 @@ struct MoveLimits {
   double jump_reach = 2.0;           ///< horizontal distance of a jump neighbour; > step_reach
   bool jumps = true;                 ///< whether jumps are planned (and jump links spread potentials)
   double turn_threshold_deg = 45.0;  ///< head facing change above which a move is a turn
+  JumpPolicy jump_policy = JumpPolicy::kScored;
 };
-
-enum class PotentialMetric { kDistance, kHops };
 
 /// Search settings (SPEC §5–6).
 struct PlannerSettings {

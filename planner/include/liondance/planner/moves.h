@@ -1,0 +1,47 @@
+#pragma once
+// Moves between configurations (SPEC §4): walks in both phase orders and
+// jumps, each checked against rules 1–5 at every configuration it passes
+// through and rule 6 over the whole move; labelled a turn when the head's
+// facing changes by more than the scene's threshold.
+
+#include <vector>
+
+#include "liondance/planner/plan.h"
+#include "liondance/planner/pole_graph.h"
+#include "liondance/planner/rules.h"
+
+namespace liondance {
+
+struct Successor {
+  Configuration to{};
+  Move move;
+};
+
+class MoveGenerator {
+ public:
+  /// Keeps references; all must outlive the generator.
+  MoveGenerator(const Scene& scene, const PoleGraph& graph, const ConfigurationChecker& checker);
+
+  /// Appends every legal move from the legal configuration `from`: walks with
+  /// phase order HL+TR first, then walks HR+TL first, then jumps (when the
+  /// scene allows them). The same destination may appear more than once; the
+  /// first occurrence is the preferred label. Deterministic order.
+  void successors(const Configuration& from, std::vector<Successor>& out) const;
+
+  /// Whether `move` legally takes `from` to `to` (used to check plans read
+  /// from files); fills the turn label and facing change into `move`'s copy.
+  bool isLegalMove(const Configuration& from, const Move& move, const Configuration& to) const;
+
+  /// Labels a move from `from` to `to` with its facing change and turn flag.
+  void labelTurn(const Configuration& from, const Configuration& to, Move& move) const;
+
+ private:
+  void walks(const Configuration& from, WalkOrder order, std::vector<Successor>& out) const;
+  void jumps(const Configuration& from, std::vector<Successor>& out) const;
+
+  const Scene& scene_;
+  const PoleGraph& graph_;
+  const ConfigurationChecker& checker_;
+};
+
+}  // namespace liondance

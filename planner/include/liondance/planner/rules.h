@@ -1,0 +1,53 @@
+#pragma once
+// Legality of one configuration, rules 1–5 (SPEC §3), and rule 6 (no walking
+// backwards, eq. 4.3) for a move between two configurations.
+
+#include <string>
+
+#include "liondance/planner/configuration.h"
+#include "liondance/planner/scene.h"
+
+namespace liondance {
+
+enum class Rule : int {
+  kNone = 0,                ///< legal
+  kDistinctPoles = 1,       ///< rule 1
+  kTailBehindHead = 2,      ///< rule 2 (a), (b) or (c)
+  kFootSpacing = 3,         ///< rule 3
+  kLevelFeet = 4,           ///< rule 4
+  kCoupling = 5,            ///< rule 5
+  kNoWalkingBackwards = 6,  ///< rule 6, moves only
+};
+
+/// "distinct poles", "tail behind head", ... "no walking backwards".
+const char* ruleName(Rule rule);
+
+class ConfigurationChecker {
+ public:
+  /// Keeps a reference to `scene`, which must outlive the checker.
+  explicit ConfigurationChecker(const Scene& scene) : scene_(scene) {}
+
+  /// The first rule (in the chapter's order) that `q` breaks; kNone when legal.
+  /// Pole indices must be in range.
+  Rule check(const Configuration& q) const;
+  bool isLegal(const Configuration& q) const { return check(q) == Rule::kNone; }
+
+  /// Rules 1, 3 and 4 for one dancer's two feet alone: a necessary condition
+  /// that move generation uses to prune before checking whole configurations.
+  bool dancerFeetLegal(PoleIndex left, PoleIndex right) const;
+
+  /// A sentence saying which rule `q` breaks, for which dancer, and by how
+  /// much; "legal" when it breaks none.
+  std::string explain(const Configuration& q) const;
+
+  const Scene& scene() const { return scene_; }
+
+ private:
+  const Scene& scene_;
+};
+
+/// Rule 6, eq. 4.3: D · E > 0 with D the head's midpoint displacement (xy)
+/// from `from` to `to`, E the head's facing in `from`.
+bool walksForward(const Scene& scene, const Configuration& from, const Configuration& to);
+
+}  // namespace liondance

@@ -1,0 +1,242 @@
+#include "liondance/planner/json_fields.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <vector>
+
+namespace liondance {
+namespace {
+
+std::string describe(const nlohmann::json& v) {
+  std::string s = v.dump();
+  if (s.size() > 40) s = s.substr(0, 37) + "...";
+  return s;
+}
+
+std::string formatNumber(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+// Line and column (1-based) of byte offset `position` in `text`.
+std::string lineColumn(const std::string& text, std::size_t position) {
+  std::size_t line = 1, column = 1;
+  for (std::size_t i = 0; i < position && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+}  // namespace
+
+nlohmann::json parseJsonText(const std::string& text, const std::string& file) {
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    // e.byte is 1-based and points just past the offending character.
+    const std::size_t at = e.byte > 0 ? e.byte - 1 : 0;
+    std::string reason = "malformed JSON at " + lineColumn(text, at);
+    const std::size_t begin = at >= 8 ? at - 8 : 0;
+    const std::string near = text.substr(begin, 16);
+    if (near.find("NaN") != std::string::npos || near.find("Infinity") != std::string::npos)
+      reason += ": NaN and Infinity are not JSON numbers";
+    else
+      reason += std::string(": ") + e.what();
+    throw InputError(file, "", reason);
+  }
+}
+
+nlohmann::json readJsonFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "", "cannot open the file for reading");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(path, "", "cannot read the file");
+  return parseJsonText(text.str(), path);
+}
+
+std::string childPointer(const std::string& parent, const std::string& key) {
+  std::string escaped;
+  for (char c : key) {
+    if (c == '~')
+      escaped += "~0";
+    else if (c == '/')
+      escaped += "~1";
+    else
+      escaped += c;
+  }
+  return parent + "/" + escaped;
+}
+
+std::string childPointer(const std::string& parent, std::size_t index) {
+  return parent + "/" + std::to_string(index);
+}
+
+std::string nearestKey(const std::string& key, const std::set<std::string>& known) {
+  std::string best;
+  std::size_t best_distance = std::numeric_limits<std::size_t>::max();
+  for (const std::string& k : known) {
+    const std::size_t d = editDistance(key, k);
+    if (d < best_distance) {
+      best_distance = d;
+      best = k;
+    }
+  }
+  // Close enough to be a typo: at most a third of the longer name differs.
+  const std::size_t longest = std::max(key.size(), best.size());
+  return best_distance * 3 <= longest + 1 ? best : std::string();
+}
+
+double finiteNumberAt(const nlohmann::json& v, const std::string& file, const std::string& pointer) {
+  if (!v.is_number()) throw InputError(file, pointer, "must be a number (got " + describe(v) + ")");
+  const double d = v.get<double>();
+  if (!std::isfinite(d)) throw InputError(file, pointer, "must be a finite number (got " + describe(v) + ")");
+  return d;
+}
+
+ObjectReader::ObjectReader(const nlohmann::json& value, std::string file, std::string pointer)
+    : value_(value), file_(std::move(file)), pointer_(std::move(pointer)) {
+  if (!value_.is_object())
+    throw InputError(file_, pointer_, "must be a JSON object (got " + describe(value_) + ")");
+}
+
+bool ObjectReader::has(const std::string& key) {
+  known_.insert(key);
+  return value_.contains(key);
+}
+
+const nlohmann::json* ObjectReader::raw(const std::string& key) {
+  known_.insert(key);
+  auto it = value_.find(key);
+  return it == value_.end() ? nullptr : &*it;
+}
+
+const nlohmann::json& ObjectReader::required(const std::string& key) {
+  const nlohmann::json* v = raw(key);
+  if (!v)
+    throw InputError(file_, pointer_.empty() ? std::string() : pointer_,
+                     "missing required key \"" + key + "\"");
+  return *v;
+}
+
+void ObjectReader::fail(const std::string& key, const std::string& reason) const {
+  throw InputError(file_, key.empty() ? pointer_ : pointerTo(key), reason);
+}
+
+double ObjectReader::finiteNumber(const std::string& /*key*/, const nlohmann::json& v,
+                                  const std::string& pointer) const {
+  return finiteNumberAt(v, file_, pointer);
+}
+
+double ObjectReader::number(const std::string& key, double fallback, double min, double max) {
+  const nlohmann::json* v = raw(key);
+  if (!v) return fallback;
+  const double d = finiteNumber(key, *v, pointerTo(key));
+  if (d < min || d > max) {
+    std::string reason = "must be ";
+    if (min > -1e300 && max < 1e300)
+      reason += "in [" + formatNumber(min) + ", " + formatNumber(max) + "]";
+    else if (min > -1e300)
+      reason += ">= " + formatNumber(min);
+    else
+      reason += "<= " + formatNumber(max);
+    fail(key, reason + " (got " + formatNumber(d) + ")");
+  }
+  return d;
+}
+
+double ObjectReader::positive(const std::string& key, double fallback) {
+  const nlohmann::json* v = raw(key);
+  if (!v) return fallback;
+  const double d = finiteNumber(key, *v, pointerTo(key));
+  if (!(d > 0.0)) fail(key, "must be > 0 (got " + formatNumber(d) + ")");
+  return d;
+}
+
+std::int64_t ObjectReader::integer(const std::string& key, std::int64_t fallback, std::int64_t min,
+                                   std::int64_t max) {
+  const nlohmann::json* v = raw(key);
+  if (!v) return fallback;
+  const double d = finiteNumber(key, *v, pointerTo(key));
+  if (std::floor(d) != d) fail(key, "must be an integer (got " + describe(*v) + ")");
+  if (d < static_cast<double>(min) || d > static_cast<double>(max))
+    fail(key,
+         "must be in [" + std::to_string(min) + ", " + std::to_string(max) + "] (got " + describe(*v) + ")");
+  return static_cast<std::int64_t>(d);
+}
+
+bool ObjectReader::boolean(const std::string& key, bool fallback) {
+  const nlohmann::json* v = raw(key);
+  if (!v) return fallback;
+  if (!v->is_boolean()) fail(key, "must be true or false (got " + describe(*v) + ")");
+  return v->get<bool>();
+}
+
+std::string ObjectReader::string(const std::string& key, const std::string& fallback,
+                                 std::initializer_list<const char*> choices) {
+  const nlohmann::json* v = raw(key);
+  if (!v) return fallback;
+  if (!v->is_string()) fail(key, "must be a string (got " + describe(*v) + ")");
+  std::string s = v->get<std::string>();
+  if (choices.size() == 0) return s;
+  std::string list;
+  for (const char* c : choices) {
+    if (s == c) return s;
+    list += list.empty() ? std::string("\"") + c + "\"" : std::string(", \"") + c + "\"";
+  }
+  fail(key, "must be one of " + list + " (got \"" + s + "\")");
+}
+
+std::array<double, 2> ObjectReader::range(const std::string& key, std::array<double, 2> fallback, double lo,
+                                          double hi) {
+  const nlohmann::json* v = raw(key);
+  if (!v) return fallback;
+  if (!v->is_array() || v->size() != 2) fail(key, "must be an array [min, max] of two numbers");
+  std::array<double, 2> out{};
+  for (std::size_t i = 0; i < 2; ++i) {
+    out[i] = finiteNumberAt((*v)[i], file_, childPointer(pointerTo(key), i));
+    if (out[i] < lo || out[i] > hi)
+      throw InputError(file_, childPointer(pointerTo(key), i),
+                       "must be in [" + formatNumber(lo) + ", " + formatNumber(hi) + "] (got " +
+                           formatNumber(out[i]) + ")");
+  }
+  if (out[0] > out[1])
+    fail(key, "min must not exceed max (got [" + formatNumber(out[0]) + ", " + formatNumber(out[1]) + "])");
+  return out;
+}
+
+void ObjectReader::finish() const {
+  for (auto it = value_.begin(); it != value_.end(); ++it) {
+    if (known_.count(it.key())) continue;
+    std::string reason = "unknown key \"" + it.key() + "\"";
+    const std::string near = nearestKey(it.key(), known_);
+    if (!near.empty()) reason += "; did you mean \"" + near + "\"?";
+    throw InputError(file_, pointerTo(it.key()), reason);
+  }
+}
+
+}  // namespace liondance

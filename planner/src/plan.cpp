@@ -1,0 +1,166 @@
+#include "liondance/planner/plan.h"
+
+#include "liondance/planner/json_fields.h"
+#include "liondance/planner/moves.h"
+#include "liondance/planner/scene.h"
+
+namespace liondance {
+
+const char* toString(SearchStatus status) {
+  switch (status) {
+    case SearchStatus::kFound:
+      return "found";
+    case SearchStatus::kNoPath:
+      return "no_path";
+    case SearchStatus::kGaveUp:
+      return "gave_up";
+    case SearchStatus::kInvalidStart:
+      return "invalid_start";
+    case SearchStatus::kInvalidGoal:
+      return "invalid_goal";
+  }
+  return "?";
+}
+
+const char* toString(WalkOrder order) {
+  switch (order) {
+    case WalkOrder::kHeadLeftTailRightFirst:
+      return "HL+TR";
+    case WalkOrder::kHeadRightTailLeftFirst:
+      return "HR+TL";
+    case WalkOrder::kNone:
+      return "";
+  }
+  return "";
+}
+
+namespace {
+
+nlohmann::json toJson(const Configuration& q) { return nlohmann::json::array({q[0], q[1], q[2], q[3]}); }
+
+Configuration configurationAt(const nlohmann::json& v, const std::string& file, const std::string& pointer,
+                              const Scene& scene) {
+  if (!v.is_array() || v.size() != 4)
+    throw InputError(file, pointer, "must be an array of 4 pole indices [HL, HR, TL, TR]");
+  Configuration q{};
+  for (std::size_t i = 0; i < 4; ++i) {
+    const std::string p = childPointer(pointer, i);
+    const double d = finiteNumberAt(v[i], file, p);
+    if (d != static_cast<double>(static_cast<std::int64_t>(d)))
+      throw InputError(file, p, "must be an integer pole index");
+    if (d < 0 || d >= static_cast<double>(scene.poles.size()))
+      throw InputError(file, p,
+                       "pole index " + v[i].dump() + " is out of range: the scene has " +
+                           std::to_string(scene.poles.size()) + " poles");
+    q[i] = static_cast<PoleIndex>(d);
+  }
+  return q;
+}
+
+}  // namespace
+
+nlohmann::json planToJson(const Plan& plan, bool with_timing) {
+  nlohmann::json j = nlohmann::json::object();
+  j["format"] = "liondance-plan/1";
+  j["scene"] = plan.scene;
+  j["status"] = toString(plan.status);
+  j["start"] = toJson(plan.start);
+  j["goal"] = toJson(plan.goal);
+  nlohmann::json configurations = nlohmann::json::array();
+  for (const Configuration& q : plan.configurations) configurations.push_back(toJson(q));
+  j["configurations"] = std::move(configurations);
+  nlohmann::json moves = nlohmann::json::array();
+  for (const Move& m : plan.moves) {
+    nlohmann::json move = nlohmann::json::object();
+    move["type"] = m.type == MoveType::kWalk ? "walk" : "jump";
+    if (m.type == MoveType::kWalk) {
+      move["order"] = toString(m.order);
+      move["via"] = toJson(m.via);
+    }
+    move["turn"] = m.turn;
+    move["facing_change_deg"] = m.facing_change_deg;
+    moves.push_back(std::move(move));
+  }
+  j["moves"] = std::move(moves);
+  j["stats"] = {{"expanded", plan.stats.expanded},
+                {"generated", plan.stats.generated},
+                {"seconds", with_timing ? nlohmann::json(plan.stats.seconds) : nlohmann::json(nullptr)}};
+  return j;
+}
+
+Plan planFromJson(const nlohmann::json& document, const std::string& file, const Scene& scene) {
+  ObjectReader root(document, file, "");
+  const std::string format = root.string("format", "");
+  if (format != "liondance-plan/1")
+    root.fail("format", "must be \"liondance-plan/1\" (got \"" + format + "\")");
+  Plan plan;
+  plan.scene = root.string("scene", scene.name);
+  const std::string status =
+      root.string("status", "", {"found", "no_path", "gave_up", "invalid_start", "invalid_goal"});
+  for (SearchStatus s : {SearchStatus::kFound, SearchStatus::kNoPath, SearchStatus::kGaveUp,
+                         SearchStatus::kInvalidStart, SearchStatus::kInvalidGoal})
+    if (status == toString(s)) plan.status = s;
+  if (status.empty()) root.required("status");
+  plan.start = configurationAt(root.required("start"), file, "/start", scene);
+  plan.goal = configurationAt(root.required("goal"), file, "/goal", scene);
+  if (plan.start != scene.start) root.fail("start", "does not match the scene's start");
+  if (plan.goal != scene.goal) root.fail("goal", "does not match the scene's goal");
+
+  const nlohmann::json& configurations = root.required("configurations");
+  if (!configurations.is_array()) root.fail("configurations", "must be an array of configurations");
+  for (std::size_t k = 0; k < configurations.size(); ++k)
+    plan.configurations.push_back(
+        configurationAt(configurations[k], file, childPointer("/configurations", k), scene));
+
+  const nlohmann::json& moves = root.required("moves");
+  if (!moves.is_array()) root.fail("moves", "must be an array of moves");
+  const std::size_t expected = plan.configurations.empty() ? 0 : plan.configurations.size() - 1;
+  if (moves.size() != expected)
+    root.fail("moves", "has " + std::to_string(moves.size()) + " moves for " +
+                           std::to_string(plan.configurations.size()) + " configurations (expected " +
+                           std::to_string(expected) + ")");
+  const PoleGraph graph(scene);
+  const ConfigurationChecker checker(scene);
+  const MoveGenerator generator(scene, graph, checker);
+  for (std::size_t k = 0; k < moves.size(); ++k) {
+    const std::string pointer = childPointer("/moves", k);
+    ObjectReader m(moves[k], file, pointer);
+    Move move;
+    move.type = m.string("type", "", {"walk", "jump"}) == "jump" ? MoveType::kJump : MoveType::kWalk;
+    if (move.type == MoveType::kWalk) {
+      move.order = m.string("order", "", {"HL+TR", "HR+TL"}) == "HR+TL" ? WalkOrder::kHeadRightTailLeftFirst
+                                                                        : WalkOrder::kHeadLeftTailRightFirst;
+      move.via = configurationAt(m.required("via"), file, childPointer(pointer, "via"), scene);
+    }
+    m.boolean("turn", false);
+    m.number("facing_change_deg", 0.0, -180.0, 180.0);
+    m.finish();
+    if (!generator.isLegalMove(plan.configurations[k], move, plan.configurations[k + 1]))
+      throw InputError(file, pointer,
+                       "is not a legal move between configurations " + std::to_string(k) + " and " +
+                           std::to_string(k + 1) + " of this scene");
+    generator.labelTurn(plan.configurations[k], plan.configurations[k + 1], move);
+    plan.moves.push_back(move);
+  }
+  if (plan.status == SearchStatus::kFound) {
+    if (plan.configurations.empty() || plan.configurations.front() != plan.start ||
+        plan.configurations.back() != plan.goal)
+      root.fail("configurations", "a found plan must run from the start to the goal");
+  }
+  if (const nlohmann::json* stats = root.raw("stats")) {
+    ObjectReader s(*stats, file, "/stats");
+    plan.stats.expanded = static_cast<std::uint64_t>(s.integer("expanded", 0, 0, INT64_MAX));
+    plan.stats.generated = static_cast<std::uint64_t>(s.integer("generated", 0, 0, INT64_MAX));
+    if (const nlohmann::json* seconds = s.raw("seconds"); seconds && !seconds->is_null())
+      plan.stats.seconds = finiteNumberAt(*seconds, file, "/stats/seconds");
+    s.finish();
+  }
+  root.finish();
+  return plan;
+}
+
+Plan loadPlan(const std::string& path, const Scene& scene) {
+  return planFromJson(readJsonFile(path), path, scene);
+}
+
+}  // namespace liondance

@@ -1,0 +1,160 @@
+#include "liondance/planner/rules.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include <glm/geometric.hpp>
+
+#include "liondance/planner/geometry.h"
+
+namespace liondance {
+namespace {
+
+double cross(const glm::dvec2& o, const glm::dvec2& a, const glm::dvec2& b) {
+  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+}
+
+bool onSegment(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& p) {
+  return std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= p.y &&
+         p.y <= std::max(a.y, b.y);
+}
+
+// Whether segments ab and cd share a point in the plane (touching counts).
+bool segmentsIntersect(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c, const glm::dvec2& d) {
+  const double d1 = cross(c, d, a), d2 = cross(c, d, b), d3 = cross(a, b, c), d4 = cross(a, b, d);
+  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return true;
+  return (d1 == 0 && onSegment(c, d, a)) || (d2 == 0 && onSegment(c, d, b)) ||
+         (d3 == 0 && onSegment(a, b, c)) || (d4 == 0 && onSegment(a, b, d));
+}
+
+glm::dvec2 xy(const glm::dvec3& v) { return {v.x, v.y}; }
+
+// Rule 2's three parts; 0 when all hold, else 'a', 'b' or 'c'.
+char tailBehindHead(const DancerStance& head, const DancerStance& tail) {
+  if (segmentsIntersect(xy(head.left), xy(head.right), xy(tail.left), xy(tail.right))) return 'a';
+  const glm::dvec2 a = xy(head.left - head.right);
+  const glm::dvec2 a_turned(a.y, -a.x);
+  const glm::dvec2 c = xy(head.mid - tail.mid);
+  if (!(a_turned.x * c.x + a_turned.y * c.y > 0.0)) return 'b';
+  const glm::dvec2 b = xy(tail.left - tail.right);
+  if (!(a.x * b.x + a.y * b.y > 0.0)) return 'c';
+  return 0;
+}
+
+std::string format(const char* pattern, double a, double b = 0, double c = 0) {
+  char buffer[256];
+  std::snprintf(buffer, sizeof buffer, pattern, a, b, c);
+  return buffer;
+}
+
+}  // namespace
+
+const char* ruleName(Rule rule) {
+  switch (rule) {
+    case Rule::kNone:
+      return "legal";
+    case Rule::kDistinctPoles:
+      return "distinct poles";
+    case Rule::kTailBehindHead:
+      return "tail behind head";
+    case Rule::kFootSpacing:
+      return "foot spacing";
+    case Rule::kLevelFeet:
+      return "level feet";
+    case Rule::kCoupling:
+      return "coupling";
+    case Rule::kNoWalkingBackwards:
+      return "no walking backwards";
+  }
+  return "?";
+}
+
+bool ConfigurationChecker::dancerFeetLegal(PoleIndex left, PoleIndex right) const {
+  if (left == right) return false;
+  const Pole& l = scene_.poles[static_cast<std::size_t>(left)];
+  const Pole& r = scene_.poles[static_cast<std::size_t>(right)];
+  const DancerLimits& d = scene_.dancer;
+  const double dx = l.x - r.x, dy = l.y - r.y, dz = l.height - r.height;
+  const double spacing2 = dx * dx + dy * dy + dz * dz;
+  if (spacing2 < d.foot_spacing_min * d.foot_spacing_min ||
+      spacing2 > d.foot_spacing_max * d.foot_spacing_max)
+    return false;
+  return std::abs(dz) <= d.max_height_difference;
+}
+
+Rule ConfigurationChecker::check(const Configuration& q) const {
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j)
+      if (q[static_cast<std::size_t>(i)] == q[static_cast<std::size_t>(j)]) return Rule::kDistinctPoles;
+  const DancerStance head = headStance(scene_, q), tail = tailStance(scene_, q);
+  if (tailBehindHead(head, tail)) return Rule::kTailBehindHead;
+  const DancerLimits& d = scene_.dancer;
+  for (const DancerStance* s : {&head, &tail})
+    if (s->spacing < d.foot_spacing_min || s->spacing > d.foot_spacing_max) return Rule::kFootSpacing;
+  for (const DancerStance* s : {&head, &tail})
+    if (std::abs(s->left.z - s->right.z) > d.max_height_difference) return Rule::kLevelFeet;
+  const double body = glm::length(head.pelvis - tail.pelvis);
+  if (body < d.body_distance_min || body > d.body_distance_max) return Rule::kCoupling;
+  return Rule::kNone;
+}
+
+std::string ConfigurationChecker::explain(const Configuration& q) const {
+  const Rule rule = check(q);
+  const std::string prefix = "rule " + std::to_string(static_cast<int>(rule)) + " (" + ruleName(rule) + "): ";
+  const DancerLimits& d = scene_.dancer;
+  switch (rule) {
+    case Rule::kNone:
+      return "legal";
+    case Rule::kDistinctPoles: {
+      static const char* names[] = {"HL", "HR", "TL", "TR"};
+      for (std::size_t i = 0; i < 4; ++i)
+        for (std::size_t j = i + 1; j < 4; ++j)
+          if (q[i] == q[j])
+            return prefix + names[i] + " and " + names[j] + " both stand on pole " + std::to_string(q[i]);
+      break;
+    }
+    case Rule::kTailBehindHead: {
+      const char part = tailBehindHead(headStance(scene_, q), tailStance(scene_, q));
+      if (part == 'a') return prefix + "(a) the head dancer's and the tail dancer's feet lines cross";
+      if (part == 'b') return prefix + "(b) the tail dancer is not behind the head dancer (eq. 4.1)";
+      return prefix + "(c) the tail dancer does not face the head dancer's way (eq. 4.2)";
+    }
+    case Rule::kFootSpacing:
+      for (int k = 0; k < 2; ++k) {
+        const DancerStance s = k == 0 ? headStance(scene_, q) : tailStance(scene_, q);
+        if (s.spacing < d.foot_spacing_min || s.spacing > d.foot_spacing_max)
+          return prefix + (k == 0 ? "the head dancer's" : "the tail dancer's") +
+                 format(" feet are %.3f m apart, outside foot_spacing [%.3f, %.3f]", s.spacing,
+                        d.foot_spacing_min, d.foot_spacing_max);
+      }
+      break;
+    case Rule::kLevelFeet:
+      for (int k = 0; k < 2; ++k) {
+        const DancerStance s = k == 0 ? headStance(scene_, q) : tailStance(scene_, q);
+        const double dz = std::abs(s.left.z - s.right.z);
+        if (dz > d.max_height_difference)
+          return prefix + (k == 0 ? "the head dancer's" : "the tail dancer's") +
+                 format(" feet differ in height by %.3f m, more than max_height_difference %.3f", dz,
+                        d.max_height_difference);
+      }
+      break;
+    case Rule::kCoupling: {
+      const double body = glm::length(headStance(scene_, q).pelvis - tailStance(scene_, q).pelvis);
+      return prefix + format("the dancers' pelves are %.3f m apart, outside body_distance [%.3f, %.3f]", body,
+                             d.body_distance_min, d.body_distance_max);
+    }
+    case Rule::kNoWalkingBackwards:
+      break;
+  }
+  return prefix;
+}
+
+bool walksForward(const Scene& scene, const Configuration& from, const Configuration& to) {
+  const DancerStance before = headStance(scene, from);
+  const glm::dvec3 after_mid = 0.5 * (poleTop(scene.poles[static_cast<std::size_t>(to[kHeadLeft])]) +
+                                      poleTop(scene.poles[static_cast<std::size_t>(to[kHeadRight])]));
+  const double dx = after_mid.x - before.mid.x, dy = after_mid.y - before.mid.y;
+  return dx * before.facing.x + dy * before.facing.y > 0.0;
+}
+
+}  // namespace liondance

@@ -1,0 +1,181 @@
+#include "liondance/planner/scene.h"
+
+#include <cmath>
+
+#include "liondance/planner/json_fields.h"
+#include "liondance/planner/layout.h"
+#include "liondance/planner/rules.h"
+
+namespace liondance {
+namespace {
+
+std::string stem(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
+  const std::size_t dot = base.find_last_of('.');
+  return dot == std::string::npos || dot == 0 ? base : base.substr(0, dot);
+}
+
+std::string fixed(double v) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.3f", v);
+  return buffer;
+}
+
+void readDancer(ObjectReader& r, DancerLimits& d) {
+  d.leg_length = r.positive("leg_length", d.leg_length);
+  const auto spacing = r.range("foot_spacing", {d.foot_spacing_min, d.foot_spacing_max}, 0.0);
+  d.foot_spacing_min = spacing[0];
+  d.foot_spacing_max = spacing[1];
+  if (!(d.foot_spacing_max < 2.0 * d.leg_length))
+    throw InputError(r.file(), childPointer(r.pointerTo("foot_spacing"), 1),
+                     "foot_spacing max (" + fixed(d.foot_spacing_max) +
+                         ") must be less than 2 × leg_length (" + fixed(2.0 * d.leg_length) +
+                         "): eq. 4.10 has no pelvis height there");
+  d.natural_foot_spacing = r.positive("natural_foot_spacing", d.natural_foot_spacing);
+  d.max_height_difference = r.number("max_height_difference", d.max_height_difference, 0.0);
+  const auto body = r.range("body_distance", {d.body_distance_min, d.body_distance_max}, 0.0);
+  d.body_distance_min = body[0];
+  d.body_distance_max = body[1];
+  d.natural_body_distance = r.positive("natural_body_distance", d.natural_body_distance);
+  r.finish();
+}
+
+void readMoves(ObjectReader& r, MoveLimits& m) {
+  m.step_reach = r.positive("step_reach", m.step_reach);
+  m.jumps = r.boolean("jumps", m.jumps);
+  m.jump_reach = r.positive("jump_reach", m.jump_reach);
+  if (m.jumps && !(m.jump_reach > m.step_reach))
+    r.fail("jump_reach",
+           "must be greater than step_reach (" + fixed(m.step_reach) + ") (got " + fixed(m.jump_reach) + ")");
+  m.turn_threshold_deg = r.number("turn_threshold_deg", m.turn_threshold_deg, 0.0, 180.0);
+  m.jump_policy = r.string("jump_policy", "scored", {"scored", "when_needed"}) == "when_needed"
+                      ? JumpPolicy::kWhenNeeded
+                      : JumpPolicy::kScored;
+  r.finish();
+}
+
+void readPlanner(ObjectReader& r, PlannerSettings& p) {
+  p.weights = r.numbers<4>("weights", p.weights);
+  for (std::size_t i = 0; i < 4; ++i)
+    if (p.weights[i] < 0.0)
+      throw InputError(r.file(), childPointer(r.pointerTo("weights"), i), "must be >= 0");
+  p.scales = r.numbers<4>("scales", p.scales);
+  for (std::size_t i = 0; i < 4; ++i)
+    if (p.scales[i] < 0.0)
+      throw InputError(r.file(), childPointer(r.pointerTo("scales"), i), "must be >= 0 (0: automatic)");
+  p.max_expansions = static_cast<std::uint64_t>(
+      r.integer("max_expansions", static_cast<std::int64_t>(p.max_expansions), 1, INT64_MAX));
+  p.potential = r.string("potential", "distance", {"distance", "hops"}) == "hops"
+                    ? PotentialMetric::kHops
+                    : PotentialMetric::kDistance;
+  r.finish();
+}
+
+Configuration readConfiguration(ObjectReader& root, const std::string& key, std::size_t pole_count) {
+  const nlohmann::json& v = root.required(key);
+  const std::string pointer = root.pointerTo(key);
+  if (!v.is_array() || v.size() != 4)
+    throw InputError(root.file(), pointer, "must be an array of 4 pole indices [HL, HR, TL, TR]");
+  Configuration q{};
+  for (std::size_t i = 0; i < 4; ++i) {
+    const std::string p = childPointer(pointer, i);
+    const double d = finiteNumberAt(v[i], root.file(), p);
+    if (std::floor(d) != d)
+      throw InputError(root.file(), p, "must be an integer pole index (got " + v[i].dump() + ")");
+    if (d < 0 || d >= static_cast<double>(pole_count))
+      throw InputError(root.file(), p,
+                       "pole index " + v[i].dump() + " is out of range: the scene has " +
+                           std::to_string(pole_count) + " poles (0.." + std::to_string(pole_count - 1) + ")");
+    q[i] = static_cast<PoleIndex>(d);
+  }
+  return q;
+}
+
+const nlohmann::json& sectionObject(ObjectReader& root, const std::string& key) {
+  static const nlohmann::json empty = nlohmann::json::object();
+  const nlohmann::json* v = root.raw(key);
+  if (!v) return empty;
+  if (!v->is_object()) root.fail(key, "must be a JSON object");
+  return *v;
+}
+
+}  // namespace
+
+Scene parseScene(const nlohmann::json& document, const std::string& file) {
+  ObjectReader root(document, file, "");
+  Scene scene;
+  scene.file = file;
+  root.string("$schema", "");
+  root.string("description", "");
+  scene.name = root.string("name", file.empty() ? std::string("scene") : stem(file));
+
+  const nlohmann::json& poles = root.required("poles");
+  if (!poles.is_array()) root.fail("poles", "must be an array of poles or pole generators");
+  if (poles.size() > kMaxPoles) root.fail("poles", "has more than " + std::to_string(kMaxPoles) + " entries");
+  for (std::size_t i = 0; i < poles.size(); ++i)
+    expandPoleEntry(poles[i], file, childPointer("/poles", i), scene.poles);
+  if (scene.poles.size() < 4)
+    root.fail("poles", "must give at least 4 poles (got " + std::to_string(scene.poles.size()) + ")");
+
+  if (const nlohmann::json* v = root.raw("dancer")) {
+    ObjectReader r(*v, file, "/dancer");
+    readDancer(r, scene.dancer);
+  }
+  if (const nlohmann::json* v = root.raw("moves")) {
+    ObjectReader r(*v, file, "/moves");
+    readMoves(r, scene.moves);
+  }
+  if (const nlohmann::json* v = root.raw("planner")) {
+    ObjectReader r(*v, file, "/planner");
+    readPlanner(r, scene.planner);
+  }
+  scene.animation = sectionObject(root, "animation");
+  scene.render = sectionObject(root, "render");
+  scene.start = readConfiguration(root, "start", scene.poles.size());
+  scene.goal = readConfiguration(root, "goal", scene.poles.size());
+  root.finish();
+
+  const ConfigurationChecker checker(scene);
+  if (!checker.isLegal(scene.start))
+    root.fail("start", "the start configuration is illegal: " + checker.explain(scene.start));
+  if (!checker.isLegal(scene.goal))
+    root.fail("goal", "the goal configuration is illegal: " + checker.explain(scene.goal));
+  return scene;
+}
+
+Scene loadScene(const std::string& path) { return parseScene(readJsonFile(path), path); }
+
+nlohmann::json sceneToJson(const Scene& scene) {
+  nlohmann::json j = nlohmann::json::object();
+  j["name"] = scene.name;
+  nlohmann::json poles = nlohmann::json::array();
+  for (const Pole& p : scene.poles)
+    poles.push_back({{"x", p.x}, {"y", p.y}, {"height", p.height}, {"radius", p.radius}});
+  j["poles"] = std::move(poles);
+  const DancerLimits& d = scene.dancer;
+  j["dancer"] = {{"leg_length", d.leg_length},
+                 {"foot_spacing", {d.foot_spacing_min, d.foot_spacing_max}},
+                 {"natural_foot_spacing", d.natural_foot_spacing},
+                 {"max_height_difference", d.max_height_difference},
+                 {"body_distance", {d.body_distance_min, d.body_distance_max}},
+                 {"natural_body_distance", d.natural_body_distance}};
+  const MoveLimits& m = scene.moves;
+  j["moves"] = {{"step_reach", m.step_reach},
+                {"jump_reach", m.jump_reach},
+                {"jumps", m.jumps},
+                {"turn_threshold_deg", m.turn_threshold_deg},
+                {"jump_policy", m.jump_policy == JumpPolicy::kWhenNeeded ? "when_needed" : "scored"}};
+  const PlannerSettings& p = scene.planner;
+  j["planner"] = {{"weights", p.weights},
+                  {"scales", p.scales},
+                  {"max_expansions", p.max_expansions},
+                  {"potential", p.potential == PotentialMetric::kHops ? "hops" : "distance"}};
+  j["start"] = scene.start;
+  j["goal"] = scene.goal;
+  j["animation"] = scene.animation;
+  j["render"] = scene.render;
+  return j;
+}
+
+}  // namespace liondance

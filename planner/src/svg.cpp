@@ -1,0 +1,86 @@
+#include "liondance/planner/svg.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "liondance/planner/pole_graph.h"
+#include "liondance/planner/potential_field.h"
+
+namespace liondance {
+namespace {
+
+std::string num(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3f", v);
+  return buffer;
+}
+
+}  // namespace
+
+std::string drawTopView(const Scene& scene, const Plan& plan) {
+  const PoleGraph graph(scene);
+  // The head's two goal poles' fields, averaged: the potential the head feels.
+  const PotentialField left =
+      PotentialField::spread(scene, graph, scene.goal[kHeadLeft], scene.planner.potential);
+  const PotentialField right =
+      PotentialField::spread(scene, graph, scene.goal[kHeadRight], scene.planner.potential);
+  const double top = std::max(left.maximum() + right.maximum(), 1e-9);
+
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  for (const Pole& p : scene.poles) {
+    x0 = std::min(x0, p.x - p.radius);
+    y0 = std::min(y0, p.y - p.radius);
+    x1 = std::max(x1, p.x + p.radius);
+    y1 = std::max(y1, p.y + p.radius);
+  }
+  const double margin = 0.5;
+  x0 -= margin, y0 -= margin, x1 += margin, y1 += margin;
+  const double scale = 100.0;  // pixels per metre
+  // SVG's y grows downward; world y grows upward.
+  auto sx = [&](double x) { return num((x - x0) * scale); };
+  auto sy = [&](double y) { return num((y1 - y) * scale); };
+
+  std::string svg;
+  svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num((x1 - x0) * scale) + "\" height=\"" +
+         num((y1 - y0) * scale) + "\" font-family=\"sans-serif\">\n";
+  svg += "<title>" + scene.name + ": " + toString(plan.status) + ", " + std::to_string(plan.moves.size()) +
+         " moves</title>\n<rect width=\"100%\" height=\"100%\" fill=\"#f4f1ea\"/>\n";
+  for (std::size_t i = 0; i < scene.poles.size(); ++i) {
+    const Pole& p = scene.poles[i];
+    const auto k = static_cast<PoleIndex>(i);
+    std::string fill = "#b0b0b0";
+    if (left.reachable(k) && right.reachable(k)) {
+      const double t = std::clamp((left.at(k) + right.at(k)) / top, 0.0, 1.0);
+      const int r = static_cast<int>(std::lround(255 - t * (255 - 20)));
+      const int g = static_cast<int>(std::lround(255 - t * (255 - 110)));
+      const int b = static_cast<int>(std::lround(255 - t * (255 - 40)));
+      char color[16];
+      std::snprintf(color, sizeof color, "#%02x%02x%02x", r, g, b);
+      fill = color;
+    }
+    svg += "<circle cx=\"" + sx(p.x) + "\" cy=\"" + sy(p.y) + "\" r=\"" + num(p.radius * scale) +
+           "\" fill=\"" + fill + "\" stroke=\"#333\" stroke-width=\"1\"><title>pole " + std::to_string(i) +
+           ", height " + num(p.height) + " m</title></circle>\n";
+  }
+  // Footholds: head feet red, tail feet blue; one label per configuration at each foot.
+  static const char* colors[4] = {"#c0392b", "#e67e22", "#2471a3", "#17a589"};
+  for (std::size_t c = 0; c < plan.configurations.size(); ++c) {
+    const Configuration& q = plan.configurations[c];
+    svg += "<g><title>configuration " + std::to_string(c) + "</title>";
+    for (std::size_t f = 0; f < 4; ++f) {
+      const Pole& p = scene.poles[static_cast<std::size_t>(q[f])];
+      const double angle = static_cast<double>(f) * M_PI / 2.0 + M_PI / 4.0;
+      const double ox = p.x + 0.6 * p.radius * std::cos(angle), oy = p.y + 0.6 * p.radius * std::sin(angle);
+      svg += "<text x=\"" + sx(ox) + "\" y=\"" + sy(oy) +
+             "\" font-size=\"11\" text-anchor=\"middle\" fill=\"" + colors[f] + "\">" + std::to_string(c) +
+             "</text>";
+    }
+    svg += "</g>\n";
+  }
+  svg += "</svg>\n";
+  return svg;
+}
+
+}  // namespace liondance

@@ -1,0 +1,48 @@
+#pragma once
+// Frames to files, through OpenImageIO (which no other file includes):
+// PNG 8-bit sRGB RGB, EXR half RGBA (linear) + float Z (camera distance,
+// metres; +infinity where nothing was drawn). Every file is written to a
+// temporary name and renamed when complete (atomic_file.h). No timestamps or
+// software versions go into the files, so the same pixels give the same bytes.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "liondance/offscreen/frame_renderer.h"
+
+namespace liondance::offscreen {
+
+/// Linear value -> 8-bit sRGB (IEC 61966-2-1), clamped to [0, 1], rounded.
+std::uint8_t linearToSrgb8(float linear);
+/// IEEE half -> float.
+float halfToFloat(std::uint16_t half);
+
+/// Camera distance per pixel (rows bottom-up, like `frame.depth`), metres;
+/// +infinity where the depth is 1 (background). Needs `frame.depth`.
+std::vector<float> cameraDistance(const FramePixels& frame);
+
+/// PNG zlib level 0..9 (1: fast, the default; 6: libpng's default).
+void writePng(const FramePixels& frame, const std::string& path, int compression_level);
+/// Needs `frame.depth`.
+void writeExr(const FramePixels& frame, const std::string& path);
+
+/// An image read back for tests and comparisons: float pixels, top row first.
+struct ImageData {
+  int width = 0;
+  int height = 0;
+  std::vector<std::string> channels;
+  std::vector<float> pixels;  ///< width * height * channels.size()
+  /// Channel `c` of pixel (x, y), y = 0 at the top.
+  float at(int x, int y, int c) const {
+    return pixels[(static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+                   static_cast<std::size_t>(x)) *
+                      channels.size() +
+                  static_cast<std::size_t>(c)];
+  }
+  int channel(const std::string& name) const;  ///< index, or -1
+};
+/// Throws std::runtime_error when the file cannot be read.
+ImageData readImage(const std::string& path);
+
+}  // namespace liondance::offscreen

@@ -1,0 +1,100 @@
+#pragma once
+// One GL 3.3 core code path for every back end: draws a list of placed meshes
+// into a multisampled framebuffer (linear RGBA16F + 32-bit float depth),
+// resolves colour and depth, and reads both back.
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "liondance/offscreen/context.h"
+#include "liondance/offscreen/model.h"
+
+namespace liondance::offscreen {
+
+/// A pinhole camera, world space, metres, z up.
+struct Camera {
+  glm::dvec3 eye{0.0, -8.0, 4.0};
+  glm::dvec3 target{0.0};
+  double fov_deg = 45.0;  ///< vertical
+  double near = 0.05;
+  double far = 200.0;
+};
+
+/// One directional light plus ambient; linear RGB.
+struct Lighting {
+  glm::vec3 direction{0.0f, 0.0f, 1.0f};  ///< unit vector towards the light
+  glm::vec3 color{1.0f};
+  glm::vec3 ambient{0.3f};
+  glm::vec3 background{0.5f, 0.6f, 0.8f};
+};
+
+/// A model placed in the world.
+struct DrawItem {
+  int model = 0;           ///< index returned by FrameRenderer::addModel
+  glm::mat4 transform{1};  ///< model to world
+  glm::vec4 tint{1.0f};    ///< multiplies every part's base colour
+};
+
+struct FrameScene {
+  Camera camera;
+  Lighting lighting;
+  std::vector<DrawItem> items;
+};
+
+/// What one frame leaves in memory: rows bottom-up as GL reads them.
+struct FramePixels {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint16_t> rgba;     ///< half floats, linear, 4 per pixel
+  std::vector<float> depth;            ///< window depth in [0, 1], 1 per pixel; empty unless asked for
+  glm::dmat4 inverse_projection{1.0};  ///< clip -> eye space of the frame's camera
+};
+
+/// Seconds spent in each step of the last frame (glFinish between steps).
+struct FrameTimings {
+  double draw = 0.0;
+  double resolve = 0.0;
+  double read_back = 0.0;
+};
+
+class FrameRenderer {
+ public:
+  /// `context` must stay current on this thread while the renderer lives.
+  /// Throws InputError when the size or sample count exceeds the context's
+  /// limits, std::runtime_error on GL failures.
+  FrameRenderer(GlContext& context, int width, int height, int samples);
+  ~FrameRenderer();
+  FrameRenderer(const FrameRenderer&) = delete;
+  FrameRenderer& operator=(const FrameRenderer&) = delete;
+
+  /// Uploads a model's parts; returns its index for DrawItem::model.
+  int addModel(const Model& model);
+  /// Triangles of one model, for statistics.
+  std::size_t triangleCount(int model) const;
+
+  /// Draws `scene`, resolves and reads back into `out` (depth only when
+  /// `with_depth`). Reuses `out`'s storage.
+  void render(const FrameScene& scene, bool with_depth, FramePixels& out, FrameTimings* timings = nullptr);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  int samples() const { return samples_; }
+
+ private:
+  struct Gpu;
+  std::unique_ptr<Gpu> gpu_;
+  int width_;
+  int height_;
+  int samples_;
+};
+
+/// The projection the renderer uses for `camera` at `aspect` (width / height).
+glm::dmat4 projectionMatrix(const Camera& camera, double aspect);
+glm::dmat4 viewMatrix(const Camera& camera);
+
+}  // namespace liondance::offscreen

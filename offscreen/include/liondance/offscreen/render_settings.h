@@ -1,0 +1,68 @@
+#pragma once
+// The scene file's "render" section (see offscreen/README.md): image size,
+// samples, camera, light and which meshes to draw. Parsed once with the
+// scene's error conventions (file + JSON pointer, unknown keys rejected).
+
+#include <string>
+
+#include <glm/vec3.hpp>
+
+#include "liondance/planner/scene.h"
+
+namespace liondance::offscreen {
+
+enum class CameraMode { kFixed, kFollow, kOrbit };
+/// "fixed", "follow", "orbit".
+const char* toString(CameraMode mode);
+
+struct CameraSettings {
+  CameraMode mode = CameraMode::kFixed;
+  double fov_deg = 45.0;  ///< vertical field of view, degrees, in (1, 170)
+  double near = 0.05;     ///< near clip distance, metres, > 0
+  double far = 200.0;     ///< far clip distance, metres, > near
+  /// fixed: camera position and the point it looks at, world space, metres.
+  /// Defaults from the pole layout: target at the layout's centre at mean
+  /// pole height, eye in front of it (-y) and above.
+  glm::dvec3 eye{0.0};
+  glm::dvec3 target{0.0};
+  /// follow: the eye sits at lion centre + offset and looks at the lion's
+  /// centre (the midpoint of the two pelvises). Metres, world axes.
+  glm::dvec3 offset{0.0, -6.0, 3.0};
+  /// orbit: circles `target` at `radius` (metres) and `height` (metres above
+  /// the target), one turn per `period` seconds counter-clockwise seen from
+  /// above, starting at `start_angle_deg` (0 = +x, 90 = +y... default -90: in front).
+  double radius = 8.0;
+  double height = 3.0;
+  double period = 12.0;
+  double start_angle_deg = -90.0;
+};
+
+struct LightSettings {
+  glm::dvec3 direction{-0.4, -0.6, 0.7};    ///< towards the sun, world space (normalised when parsed)
+  glm::dvec3 color{2.6, 2.45, 2.2};         ///< sun irradiance, linear RGB
+  glm::dvec3 ambient{0.35, 0.40, 0.50};     ///< ambient light from the sky, linear RGB
+  glm::dvec3 background{0.45, 0.62, 0.85};  ///< sky colour where nothing is drawn, linear RGB
+};
+
+/// Mesh files (.glb/.gltf); relative paths are relative to the scene file.
+struct AssetSettings {
+  std::string ground, pole, bone, lion_head, lion_body;
+};
+
+struct RenderSettings {
+  int width = 1280;  ///< pixels, 16..8192
+  int height = 720;  ///< pixels, 16..8192
+  int samples = 4;   ///< MSAA samples: 1, 2, 4, 8 or 16 (and at most GL_MAX_SAMPLES)
+  CameraSettings camera;
+  LightSettings light;
+  AssetSettings assets;        ///< absolute or scene-relative paths; defaults are the shipped .glb files
+  double ground_margin = 3.0;  ///< metres the ground extends past the outermost poles
+
+  /// Throws InputError naming `file` and the field when a value is out of range.
+  void validate(const std::string& file) const;
+};
+
+/// Parses `scene.render`, filling defaults (some from the pole layout).
+RenderSettings parseRenderSettings(const Scene& scene);
+
+}  // namespace liondance::offscreen

@@ -1,0 +1,303 @@
+#include "liondance/offscreen/frame_renderer.h"
+
+#include <glad/gl.h>
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <glm/gtc/matrix_inverse.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "liondance/planner/input_error.h"
+
+namespace liondance::offscreen {
+
+namespace {
+
+const char* const kVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+uniform mat4 u_model;
+uniform mat3 u_normal_matrix;
+uniform mat4 u_view_projection;
+out vec3 v_normal;
+void main() {
+  v_normal = u_normal_matrix * a_normal;
+  gl_Position = u_view_projection * (u_model * vec4(a_position, 1.0));
+}
+)";
+
+// Lambert with one directional light and a sky/ground ambient, in linear
+// space; the framebuffer is linear half float, encoded to sRGB when written.
+const char* const kFragmentShader = R"(#version 330 core
+in vec3 v_normal;
+uniform vec4 u_color;
+uniform vec3 u_light_direction;
+uniform vec3 u_light_color;
+uniform vec3 u_ambient;
+layout(location = 0) out vec4 o_color;
+void main() {
+  vec3 n = normalize(v_normal);
+  if (!gl_FrontFacing) n = -n;
+  float sun = max(dot(n, u_light_direction), 0.0);
+  float sky = 0.6 + 0.4 * n.z;
+  vec3 light = u_ambient * sky + u_light_color * sun;
+  o_color = vec4(u_color.rgb * light, 1.0);
+}
+)";
+
+double seconds(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+void checkGl(const char* what) {
+  const GLenum error = glGetError();
+  if (error != GL_NO_ERROR) {
+    char code[16];
+    std::snprintf(code, sizeof code, "0x%04X", error);
+    throw std::runtime_error(std::string("OpenGL error ") + code + " in " + what);
+  }
+}
+
+GLuint compile(GLenum type, const char* source) {
+  const GLuint shader = glCreateShader(type);
+  glShaderSource(shader, 1, &source, nullptr);
+  glCompileShader(shader);
+  GLint ok = 0;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[2048];
+    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
+    glDeleteShader(shader);
+    throw std::runtime_error(std::string("shader does not compile: ") + log);
+  }
+  return shader;
+}
+
+struct GpuPart {
+  GLuint vao = 0;
+  GLuint buffers[2] = {0, 0};
+  GLsizei index_count = 0;
+  glm::vec4 base_color{1.0f};
+};
+
+}  // namespace
+
+struct FrameRenderer::Gpu {
+  GLuint program = 0;
+  GLint u_model = -1, u_normal_matrix = -1, u_view_projection = -1, u_color = -1, u_light_direction = -1,
+        u_light_color = -1, u_ambient = -1;
+  GLuint msaa_fbo = 0, msaa_color = 0, msaa_depth = 0;
+  GLuint resolve_fbo = 0, resolve_color = 0, resolve_depth = 0;
+  std::vector<std::vector<GpuPart>> models;
+  std::vector<std::size_t> triangles;
+
+  ~Gpu() {
+    for (auto& model : models)
+      for (GpuPart& part : model) {
+        glDeleteVertexArrays(1, &part.vao);
+        glDeleteBuffers(2, part.buffers);
+      }
+    const GLuint fbos[] = {msaa_fbo, resolve_fbo};
+    glDeleteFramebuffers(2, fbos);
+    const GLuint rbos[] = {msaa_color, msaa_depth, resolve_color, resolve_depth};
+    glDeleteRenderbuffers(4, rbos);
+    glDeleteProgram(program);
+  }
+};
+
+glm::dmat4 projectionMatrix(const Camera& camera, double aspect) {
+  return glm::perspective(glm::radians(camera.fov_deg), aspect, camera.near, camera.far);
+}
+
+glm::dmat4 viewMatrix(const Camera& camera) {
+  const glm::dvec3 forward = glm::normalize(camera.target - camera.eye);
+  // Looking straight down or up: z cannot be "up", use +y.
+  const glm::dvec3 up = std::abs(forward.z) > 0.999 ? glm::dvec3(0.0, 1.0, 0.0) : glm::dvec3(0.0, 0.0, 1.0);
+  return glm::lookAt(camera.eye, camera.target, up);
+}
+
+FrameRenderer::FrameRenderer(GlContext& context, int width, int height, int samples)
+    : gpu_(std::make_unique<Gpu>()), width_(width), height_(height), samples_(samples) {
+  context.makeCurrent();
+  GLint max_samples = 0, max_size = 0;
+  glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+  glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
+  if (samples < 1 || samples > max_samples)
+    throw InputError("", "samples",
+                     std::to_string(samples) + " samples: " + context.renderer() + " allows 1.." +
+                         std::to_string(max_samples));
+  if (width < 1 || height < 1 || width > max_size || height > max_size)
+    throw InputError("", "size",
+                     std::to_string(width) + "x" + std::to_string(height) + ": " + context.renderer() +
+                         " allows at most " + std::to_string(max_size) + " per side");
+  Gpu& g = *gpu_;
+
+  const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader);
+  const GLuint fs = compile(GL_FRAGMENT_SHADER, kFragmentShader);
+  g.program = glCreateProgram();
+  glAttachShader(g.program, vs);
+  glAttachShader(g.program, fs);
+  glLinkProgram(g.program);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint linked = 0;
+  glGetProgramiv(g.program, GL_LINK_STATUS, &linked);
+  if (!linked) throw std::runtime_error("shader program does not link");
+  g.u_model = glGetUniformLocation(g.program, "u_model");
+  g.u_normal_matrix = glGetUniformLocation(g.program, "u_normal_matrix");
+  g.u_view_projection = glGetUniformLocation(g.program, "u_view_projection");
+  g.u_color = glGetUniformLocation(g.program, "u_color");
+  g.u_light_direction = glGetUniformLocation(g.program, "u_light_direction");
+  g.u_light_color = glGetUniformLocation(g.program, "u_light_color");
+  g.u_ambient = glGetUniformLocation(g.program, "u_ambient");
+
+  auto makeTarget = [&](GLuint& fbo, GLuint& color, GLuint& depth, int n) {
+    glGenFramebuffers(1, &fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glGenRenderbuffers(1, &color);
+    glBindRenderbuffer(GL_RENDERBUFFER, color);
+    if (n > 1)
+      glRenderbufferStorageMultisample(GL_RENDERBUFFER, n, GL_RGBA16F, width, height);
+    else
+      glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA16F, width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
+    glGenRenderbuffers(1, &depth);
+    glBindRenderbuffer(GL_RENDERBUFFER, depth);
+    if (n > 1)
+      glRenderbufferStorageMultisample(GL_RENDERBUFFER, n, GL_DEPTH_COMPONENT32F, width, height);
+    else
+      glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
+    const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    if (status != GL_FRAMEBUFFER_COMPLETE) {
+      char code[16];
+      std::snprintf(code, sizeof code, "0x%04X", status);
+      throw std::runtime_error(std::string("framebuffer incomplete: ") + code);
+    }
+  };
+  // With one sample the "multisampled" target is the resolved one.
+  makeTarget(g.resolve_fbo, g.resolve_color, g.resolve_depth, 1);
+  if (samples > 1) makeTarget(g.msaa_fbo, g.msaa_color, g.msaa_depth, samples);
+  checkGl("framebuffer setup");
+}
+
+FrameRenderer::~FrameRenderer() = default;
+
+int FrameRenderer::addModel(const Model& model) {
+  std::vector<GpuPart> parts;
+  std::size_t triangles = 0;
+  for (const MeshPart& part : model.parts) {
+    GpuPart g;
+    g.base_color = part.base_color;
+    g.index_count = static_cast<GLsizei>(part.indices.size());
+    std::vector<float> vertices;
+    vertices.reserve(part.positions.size() * 6);
+    for (std::size_t i = 0; i < part.positions.size(); ++i) {
+      const glm::vec3 n = i < part.normals.size() ? part.normals[i] : glm::vec3(0.0f, 0.0f, 1.0f);
+      vertices.insert(vertices.end(),
+                      {part.positions[i].x, part.positions[i].y, part.positions[i].z, n.x, n.y, n.z});
+    }
+    glGenVertexArrays(1, &g.vao);
+    glBindVertexArray(g.vao);
+    glGenBuffers(2, g.buffers);
+    glBindBuffer(GL_ARRAY_BUFFER, g.buffers[0]);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)), vertices.data(),
+                 GL_STATIC_DRAW);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.buffers[1]);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+                 static_cast<GLsizeiptr>(part.indices.size() * sizeof(std::uint32_t)), part.indices.data(),
+                 GL_STATIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                          reinterpret_cast<const void*>(3 * sizeof(float)));
+    glBindVertexArray(0);
+    triangles += part.triangleCount();
+    parts.push_back(g);
+  }
+  checkGl("mesh upload");
+  gpu_->models.push_back(std::move(parts));
+  gpu_->triangles.push_back(triangles);
+  return static_cast<int>(gpu_->models.size() - 1);
+}
+
+std::size_t FrameRenderer::triangleCount(int model) const {
+  return gpu_->triangles.at(static_cast<std::size_t>(model));
+}
+
+void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels& out,
+                           FrameTimings* timings) {
+  Gpu& g = *gpu_;
+  auto start = std::chrono::steady_clock::now();
+  const glm::dmat4 projection = projectionMatrix(scene.camera, static_cast<double>(width_) / height_);
+  const glm::mat4 view_projection(projection * viewMatrix(scene.camera));
+
+  glBindFramebuffer(GL_FRAMEBUFFER, samples_ > 1 ? g.msaa_fbo : g.resolve_fbo);
+  glViewport(0, 0, width_, height_);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDisable(GL_CULL_FACE);  // bones and discs are seen from both sides
+  glClearColor(scene.lighting.background.r, scene.lighting.background.g, scene.lighting.background.b, 1.0f);
+  glClearDepth(1.0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glUseProgram(g.program);
+  glUniformMatrix4fv(g.u_view_projection, 1, GL_FALSE, glm::value_ptr(view_projection));
+  glUniform3fv(g.u_light_direction, 1, glm::value_ptr(scene.lighting.direction));
+  glUniform3fv(g.u_light_color, 1, glm::value_ptr(scene.lighting.color));
+  glUniform3fv(g.u_ambient, 1, glm::value_ptr(scene.lighting.ambient));
+  for (const DrawItem& item : scene.items) {
+    const std::vector<GpuPart>& parts = g.models.at(static_cast<std::size_t>(item.model));
+    const glm::mat3 normal_matrix = glm::inverseTranspose(glm::mat3(item.transform));
+    glUniformMatrix4fv(g.u_model, 1, GL_FALSE, glm::value_ptr(item.transform));
+    glUniformMatrix3fv(g.u_normal_matrix, 1, GL_FALSE, glm::value_ptr(normal_matrix));
+    for (const GpuPart& part : parts) {
+      const glm::vec4 c = part.base_color * item.tint;
+      glUniform4fv(g.u_color, 1, glm::value_ptr(c));
+      glBindVertexArray(part.vao);
+      glDrawElements(GL_TRIANGLES, part.index_count, GL_UNSIGNED_INT, nullptr);
+    }
+  }
+  glBindVertexArray(0);
+  if (timings) {
+    glFinish();
+    timings->draw = seconds(start);
+    start = std::chrono::steady_clock::now();
+  }
+
+  if (samples_ > 1) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, g.msaa_fbo);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, g.resolve_fbo);
+    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_,
+                      GL_COLOR_BUFFER_BIT | (with_depth ? GL_DEPTH_BUFFER_BIT : 0u), GL_NEAREST);
+  }
+  if (timings) {
+    glFinish();
+    timings->resolve = seconds(start);
+    start = std::chrono::steady_clock::now();
+  }
+
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, g.resolve_fbo);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  out.width = width_;
+  out.height = height_;
+  out.inverse_projection = glm::inverse(projection);
+  const std::size_t pixels = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
+  out.rgba.resize(4 * pixels);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_HALF_FLOAT, out.rgba.data());
+  if (with_depth) {
+    out.depth.resize(pixels);
+    glReadPixels(0, 0, width_, height_, GL_DEPTH_COMPONENT, GL_FLOAT, out.depth.data());
+  } else {
+    out.depth.clear();
+  }
+  checkGl("frame");
+  if (timings) timings->read_back = seconds(start);
+}
+
+}  // namespace liondance::offscreen

@@ -1,0 +1,56 @@
+#include "liondance/offscreen/output_paths.h"
+
+#include <cstdio>
+#include <filesystem>
+
+#include "liondance/planner/input_error.h"
+
+namespace liondance::offscreen {
+
+std::vector<ImageFormat> parseFormats(const std::string& text, const std::string& option) {
+  if (text == "png") return {ImageFormat::kPng};
+  if (text == "exr") return {ImageFormat::kExr};
+  if (text == "both") return {ImageFormat::kPng, ImageFormat::kExr};
+  throw InputError("", option, "must be png, exr or both, not \"" + text + "\"");
+}
+
+const char* extension(ImageFormat format) { return format == ImageFormat::kPng ? ".png" : ".exr"; }
+
+OutputNaming::OutputNaming(const std::string& output) {
+  if (output.empty()) throw InputError("", "--output", "must not be empty");
+  const std::size_t last_hash = output.rfind('#');
+  if (last_hash == std::string::npos) {
+    const std::filesystem::path p(output);
+    const std::string ext = p.extension().string();
+    if (ext == ".png" || ext == ".exr")
+      throw InputError(
+          "", "--output",
+          "\"" + output + "\" names one file; use a directory or a pattern with #### for the frame number");
+    directory_ = output;
+    prefix_ = (p / "frame_").string();
+    return;
+  }
+  std::size_t first_hash = last_hash;
+  while (first_hash > 0 && output[first_hash - 1] == '#') --first_hash;
+  digits_ = static_cast<int>(last_hash - first_hash + 1);
+  prefix_ = output.substr(0, first_hash);
+  suffix_ = output.substr(last_hash + 1);
+  const std::size_t dot = suffix_.rfind('.');
+  if (dot != std::string::npos && suffix_.find('/') == std::string::npos) {
+    const std::string ext = suffix_.substr(dot);
+    if (ext != ".png" && ext != ".exr")
+      throw InputError("", "--output", "pattern extension must be .png or .exr, not \"" + ext + "\"");
+    suffix_ = suffix_.substr(0, dot);
+  }
+  if (prefix_.find('#') != std::string::npos || suffix_.find('/') != std::string::npos)
+    throw InputError("", "--output", "use one run of # for the frame number, in the file name");
+  directory_ = std::filesystem::path(prefix_).parent_path().string();
+}
+
+std::string OutputNaming::path(int frame, ImageFormat format) const {
+  char number[32];
+  std::snprintf(number, sizeof number, "%0*d", digits_, frame);
+  return prefix_ + number + suffix_ + extension(format);
+}
+
+}  // namespace liondance::offscreen

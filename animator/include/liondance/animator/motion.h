@@ -17,9 +17,25 @@ namespace liondance {
 
 /// Joints of one dancer, in the order of the file's "joints" list.
 enum Joint : int {
-  kPelvis, kSpine, kChest, kNeck, kHeadJoint,
-  kLeftShoulder, kLeftElbow, kLeftHand, kRightShoulder, kRightElbow, kRightHand,
-  kLeftHip, kLeftKnee, kLeftAnkle, kLeftToe, kRightHip, kRightKnee, kRightAnkle, kRightToe,
+  kPelvis,
+  kSpine,
+  kChest,
+  kNeck,
+  kHeadJoint,
+  kLeftShoulder,
+  kLeftElbow,
+  kLeftHand,
+  kRightShoulder,
+  kRightElbow,
+  kRightHand,
+  kLeftHip,
+  kLeftKnee,
+  kLeftAnkle,
+  kLeftToe,
+  kRightHip,
+  kRightKnee,
+  kRightAnkle,
+  kRightToe,
   kJointCount
 };
 

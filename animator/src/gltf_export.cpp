@@ -1,0 +1,293 @@
+#include "liondance/animator/gltf_export.h"
+
+#include <cmath>
+#include <cstring>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <tiny_gltf.h>
+#include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include "liondance/planner/atomic_file.h"
+
+namespace liondance {
+
+namespace {
+
+/// Builds one buffer, its views and accessors, and the model around them.
+class GlbBuilder {
+ public:
+  GlbBuilder() {
+    model_.asset.version = "2.0";
+    model_.asset.generator = "liondance animator";
+    model_.buffers.emplace_back();
+  }
+
+  tinygltf::Model& model() { return model_; }
+
+  int floats(const std::vector<float>& values, int type, int count, int target, bool with_bounds) {
+    const int view = addView(values.data(), values.size() * sizeof(float), target);
+    tinygltf::Accessor a;
+    a.bufferView = view;
+    a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+    a.type = type;
+    a.count = static_cast<std::size_t>(count);
+    if (with_bounds) {
+      const std::size_t n = values.size() / static_cast<std::size_t>(count);
+      a.minValues.assign(n, 1e300);
+      a.maxValues.assign(n, -1e300);
+      for (std::size_t i = 0; i < values.size(); ++i) {
+        a.minValues[i % n] = std::min(a.minValues[i % n], static_cast<double>(values[i]));
+        a.maxValues[i % n] = std::max(a.maxValues[i % n], static_cast<double>(values[i]));
+      }
+    }
+    model_.accessors.push_back(a);
+    return static_cast<int>(model_.accessors.size() - 1);
+  }
+
+  int indices(const std::vector<std::uint16_t>& values) {
+    const int view =
+        addView(values.data(), values.size() * sizeof(std::uint16_t), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+    tinygltf::Accessor a;
+    a.bufferView = view;
+    a.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+    a.type = TINYGLTF_TYPE_SCALAR;
+    a.count = values.size();
+    model_.accessors.push_back(a);
+    return static_cast<int>(model_.accessors.size() - 1);
+  }
+
+  int material(const std::string& name, float r, float g, float b) {
+    tinygltf::Material m;
+    m.name = name;
+    m.pbrMetallicRoughness.baseColorFactor = {r, g, b, 1.0};
+    m.pbrMetallicRoughness.metallicFactor = 0.0;
+    m.pbrMetallicRoughness.roughnessFactor = 0.8;
+    model_.materials.push_back(m);
+    return static_cast<int>(model_.materials.size() - 1);
+  }
+
+  /// A box from (−½, y0, −½) to (½, y0 + 1, ½), with flat normals.
+  int box(const std::string& name, int material_index, float y0) {
+    std::vector<float> positions, normals;
+    std::vector<std::uint16_t> index;
+    const float n[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    for (const auto& axis : n) {
+      // Tangents with tu × tv = n, so that every face winds counter-clockwise seen from outside.
+      const float tu[3] = {axis[0] != 0 ? 0.0f : 1.0f, axis[0] != 0 ? 1.0f : 0.0f, 0.0f};
+      const float tv[3] = {axis[1] * tu[2] - axis[2] * tu[1], axis[2] * tu[0] - axis[0] * tu[2],
+                           axis[0] * tu[1] - axis[1] * tu[0]};
+      const auto base = static_cast<std::uint16_t>(positions.size() / 3);
+      const float corners[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+      for (const auto& c : corners) {
+        for (int k = 0; k < 3; ++k) {
+          float p = 0.5f * (axis[k] + c[0] * tu[k] + c[1] * tv[k]);
+          if (k == 1) p += y0;
+          positions.push_back(p);
+          normals.push_back(axis[k]);
+        }
+      }
+      for (int k : {0, 1, 2, 0, 2, 3}) index.push_back(static_cast<std::uint16_t>(base + k));
+    }
+    tinygltf::Primitive prim;
+    prim.attributes["POSITION"] =
+        floats(positions, TINYGLTF_TYPE_VEC3, 24, TINYGLTF_TARGET_ARRAY_BUFFER, true);
+    prim.attributes["NORMAL"] = floats(normals, TINYGLTF_TYPE_VEC3, 24, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+    prim.indices = indices(index);
+    prim.material = material_index;
+    prim.mode = TINYGLTF_MODE_TRIANGLES;
+    tinygltf::Mesh mesh;
+    mesh.name = name;
+    mesh.primitives.push_back(prim);
+    model_.meshes.push_back(mesh);
+    return static_cast<int>(model_.meshes.size() - 1);
+  }
+
+  int node(const std::string& name, int mesh, const glm::dvec3& scale) {
+    tinygltf::Node n;
+    n.name = name;
+    n.mesh = mesh;
+    if (scale != glm::dvec3(1.0)) n.scale = {scale.x, scale.y, scale.z};
+    model_.nodes.push_back(n);
+    return static_cast<int>(model_.nodes.size() - 1);
+  }
+
+ private:
+  int addView(const void* data, std::size_t bytes, int target) {
+    auto& buffer = model_.buffers.front().data;
+    while (buffer.size() % 4) buffer.push_back(0);
+    tinygltf::BufferView v;
+    v.buffer = 0;
+    v.byteOffset = buffer.size();
+    v.byteLength = bytes;
+    v.target = target;
+    const auto* p = static_cast<const unsigned char*>(data);
+    buffer.insert(buffer.end(), p, p + bytes);
+    model_.bufferViews.push_back(v);
+    return static_cast<int>(model_.bufferViews.size() - 1);
+  }
+
+  tinygltf::Model model_;
+};
+
+/// Rotation taking +y to unit `dir`, the shorter way round; `previous` keeps
+/// the sequence on one hemisphere so that linear blending does not flip.
+glm::dquat rotationFromY(const glm::dvec3& dir, const glm::dquat& previous) {
+  const glm::dvec3 y(0, 1, 0);
+  const double c = glm::dot(y, dir);
+  glm::dquat q;
+  if (c < -1.0 + 1e-9) {
+    q = glm::angleAxis(3.14159265358979323846, glm::dvec3(0, 0, 1));
+  } else {
+    const glm::dvec3 axis = glm::cross(y, dir);
+    q = glm::normalize(glm::dquat(1.0 + c, axis.x, axis.y, axis.z));
+  }
+  if (glm::dot(q, previous) < 0) q = -q;
+  return q;
+}
+
+void push(std::vector<float>& out, const glm::dvec3& v) {
+  out.push_back(static_cast<float>(v.x));
+  out.push_back(static_cast<float>(v.y));
+  out.push_back(static_cast<float>(v.z));
+}
+void push(std::vector<float>& out, const glm::dquat& q) {
+  for (double c : {q.x, q.y, q.z, q.w}) out.push_back(static_cast<float>(c));
+}
+
+}  // namespace
+
+void exportGlb(const std::string& path, const Scene& scene, const Motion& motion) {
+  if (motion.frames.empty()) throw std::runtime_error("cannot export a motion without frames to " + path);
+  GlbBuilder b;
+  const double k = scene.dancer.leg_length / 0.95;
+  const int m_head = b.material("head_dancer", 0.8f, 0.12f, 0.1f);
+  const int m_tail = b.material("tail_dancer", 0.9f, 0.7f, 0.1f);
+  const int m_lion = b.material("lion_head", 0.95f, 0.25f, 0.05f);
+  const int m_body = b.material("lion_body", 0.95f, 0.55f, 0.1f);
+  const int m_pole = b.material("pole", 0.45f, 0.3f, 0.18f);
+  const int joint_mesh[2] = {b.box("head_dancer_joint", m_head, -0.5f),
+                             b.box("tail_dancer_joint", m_tail, -0.5f)};
+  const int bone_mesh[2] = {b.box("head_dancer_bone", m_head, 0.0f), b.box("tail_dancer_bone", m_tail, 0.0f)};
+  const int lion_mesh = b.box("lion_head", m_lion, -0.5f);
+  const int body_mesh = b.box("lion_body_point", m_body, -0.5f);
+  const int pole_mesh = b.box("pole", m_pole, -0.5f);
+
+  // The motion is z up; glTF is y up: one root turns the whole scene.
+  tinygltf::Node root;
+  root.name = "liondance";
+  root.rotation = {-std::sqrt(0.5), 0.0, 0.0, std::sqrt(0.5)};
+  b.model().nodes.push_back(root);
+  std::vector<int> children;
+
+  for (std::size_t i = 0; i < scene.poles.size(); ++i) {
+    const Pole& p = scene.poles[i];
+    const int n = b.node("pole." + std::to_string(i), pole_mesh, {2 * p.radius, p.height, 2 * p.radius});
+    // The box mesh's long axis is y; the pole stands along z.
+    b.model().nodes[static_cast<std::size_t>(n)].rotation = {std::sqrt(0.5), 0.0, 0.0, std::sqrt(0.5)};
+    b.model().nodes[static_cast<std::size_t>(n)].translation = {p.x, p.y, 0.5 * p.height};
+    children.push_back(n);
+  }
+
+  const std::size_t frames = motion.frames.size();
+  std::vector<float> times;
+  for (const MotionFrame& f : motion.frames) times.push_back(static_cast<float>(f.time));
+  const int time_accessor = b.floats(times, TINYGLTF_TYPE_SCALAR, static_cast<int>(frames), 0, true);
+
+  tinygltf::Animation animation;
+  animation.name = "lion_dance";
+  const auto channel = [&](int node, const char* path_name, const std::vector<float>& values, int type) {
+    tinygltf::AnimationSampler sampler;
+    sampler.input = time_accessor;
+    sampler.output = b.floats(values, type, static_cast<int>(frames), 0, false);
+    sampler.interpolation = "LINEAR";
+    animation.samplers.push_back(sampler);
+    tinygltf::AnimationChannel c;
+    c.sampler = static_cast<int>(animation.samplers.size() - 1);
+    c.target_node = node;
+    c.target_path = path_name;
+    animation.channels.push_back(c);
+    auto& n = b.model().nodes[static_cast<std::size_t>(node)];
+    if (type == TINYGLTF_TYPE_VEC3)
+      n.translation = {values[0], values[1], values[2]};
+    else
+      n.rotation = {values[0], values[1], values[2], values[3]};
+  };
+
+  const char* dancer_names[2] = {"head", "tail"};
+  for (int d = 0; d < 2; ++d) {
+    const auto pose = [&](const MotionFrame& f) -> const DancerPose& { return d == 0 ? f.head : f.tail; };
+    for (int j = 0; j < kJointCount; ++j) {
+      std::vector<float> t;
+      for (const MotionFrame& f : motion.frames) push(t, pose(f).joints[static_cast<std::size_t>(j)]);
+      const int n = b.node(std::string(dancer_names[d]) + "." + kJointNames[static_cast<std::size_t>(j)],
+                           joint_mesh[d], glm::dvec3(0.07 * k));
+      channel(n, "translation", t, TINYGLTF_TYPE_VEC3);
+      children.push_back(n);
+    }
+    for (const Bone& bone : kBones) {
+      std::vector<float> t, r;
+      glm::dquat previous(1, 0, 0, 0);
+      const auto& j0 = pose(motion.frames.front()).joints;
+      const double length = glm::length(j0[bone.child] - j0[bone.parent]);
+      for (const MotionFrame& f : motion.frames) {
+        const auto& j = pose(f).joints;
+        const glm::dvec3 v = j[bone.child] - j[bone.parent];
+        const double l = glm::length(v);
+        previous = rotationFromY(l > 1e-12 ? v / l : glm::dvec3(0, 1, 0), previous);
+        push(t, j[bone.parent]);
+        push(r, previous);
+      }
+      const int n = b.node(
+          std::string(dancer_names[d]) + "." + kJointNames[bone.parent] + "-" + kJointNames[bone.child],
+          bone_mesh[d], {0.045 * k, length, 0.045 * k});
+      channel(n, "translation", t, TINYGLTF_TYPE_VEC3);
+      channel(n, "rotation", r, TINYGLTF_TYPE_VEC4);
+      children.push_back(n);
+    }
+  }
+
+  {
+    std::vector<float> t, r;
+    glm::dquat previous(1, 0, 0, 0);
+    for (const MotionFrame& f : motion.frames) {
+      push(t, f.lion_head.position);
+      previous = glm::dot(f.lion_head.rotation, previous) < 0 ? -f.lion_head.rotation : f.lion_head.rotation;
+      push(r, glm::normalize(previous));
+    }
+    const int n = b.node("lion_head", lion_mesh, glm::dvec3(0.6, 0.7, 0.5) * k);
+    channel(n, "translation", t, TINYGLTF_TYPE_VEC3);
+    channel(n, "rotation", r, TINYGLTF_TYPE_VEC4);
+    children.push_back(n);
+  }
+  const std::size_t body_points = motion.frames.front().body.size();
+  for (std::size_t i = 0; i < body_points; ++i) {
+    std::vector<float> t;
+    for (const MotionFrame& f : motion.frames) push(t, i < f.body.size() ? f.body[i] : f.body.back());
+    const int n =
+        b.node("lion_body." + std::to_string(i), body_mesh, glm::dvec3(0.35 * k, 0.35 * k, 0.3 * k));
+    channel(n, "translation", t, TINYGLTF_TYPE_VEC3);
+    children.push_back(n);
+  }
+
+  tinygltf::Model& model = b.model();
+  model.nodes.front().children = children;
+  model.animations.push_back(animation);
+  tinygltf::Scene s;
+  s.name = motion.scene;
+  s.nodes = {0};
+  model.scenes.push_back(s);
+  model.defaultScene = 0;
+  model.buffers.front().data.resize((model.buffers.front().data.size() + 3) / 4 * 4, 0);
+
+  std::ostringstream out;
+  tinygltf::TinyGLTF writer;
+  if (!writer.WriteGltfSceneToStream(&model, out, false, true))
+    throw std::runtime_error("could not encode the glTF binary for " + path);
+  writeFileAtomically(path, out.str());
+}
+
+}  // namespace liondance

@@ -1,0 +1,25 @@
+#include "liondance/animator/skeleton.h"
+
+namespace liondance {
+
+SkeletonDimensions skeletonFor(double leg_length, double thigh_length, double shin_length) {
+  // The upper body keeps a person's proportions to the leg: the defaults are
+  // for R = 0.95 m.
+  const double k = leg_length / 0.95;
+  SkeletonDimensions d;
+  for (double* v : {&d.hip_half_width, &d.spine_length, &d.chest_length, &d.neck_length, &d.head_length,
+                    &d.shoulder_half_width, &d.shoulder_rise, &d.upper_arm_length, &d.forearm_length,
+                    &d.toe_forward, &d.toe_drop})
+    *v *= k;
+  d.thigh_length = thigh_length;
+  d.shin_length = shin_length;
+  return d;
+}
+
+std::array<glm::dvec3, 2> waistGrips(const DancerPose& head_dancer) {
+  const auto& j = head_dancer.joints;
+  const glm::dvec3 up = 0.5 * (j[kSpine] - j[kPelvis]);
+  return {j[kLeftHip] + up, j[kRightHip] + up};
+}
+
+}  // namespace liondance

@@ -1,0 +1,151 @@
+#pragma once
+// Believability of a motion, as numbers (the test list). Each check
+// returns the worst value it found, so a failing test prints how far off it is.
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include <glm/geometric.hpp>
+
+#include "liondance/animator/animator.h"
+#include "liondance/animator/skeleton.h"
+#include "liondance/planner/geometry.h"
+
+namespace liondance::testing {
+
+inline const DancerPose& dancerOf(const MotionFrame& f, int d) { return d == 0 ? f.head : f.tail; }
+inline PoleIndex contactOf(const DancerPose& p, int side) {
+  return side == 0 ? p.contact_left : p.contact_right;
+}
+inline Joint ankleOf(int side) { return side == 0 ? kLeftAnkle : kRightAnkle; }
+inline Joint toeOf(int side) { return side == 0 ? kLeftToe : kRightToe; }
+
+/// m: the most a foot (ankle or toe) moves between two frames while it stays planted on one pole.
+inline double plantedFootDrift(const Motion& m) {
+  double worst = 0.0;
+  for (std::size_t i = 1; i < m.frames.size(); ++i)
+    for (int d = 0; d < 2; ++d)
+      for (int side = 0; side < 2; ++side) {
+        const DancerPose& a = dancerOf(m.frames[i - 1], d);
+        const DancerPose& b = dancerOf(m.frames[i], d);
+        if (contactOf(a, side) == kNoPole || contactOf(a, side) != contactOf(b, side)) continue;
+        for (Joint j : {ankleOf(side), toeOf(side)})
+          worst = std::max(worst, glm::length(b.joints[j] - a.joints[j]));
+      }
+  return worst;
+}
+
+/// m: the farthest a foot lands (and every first frame on a pole) from its pole-top
+/// centre, raised by the ankle height.
+inline double landingError(const Scene& scene, const Motion& m, double ankle_height) {
+  double worst = 0.0;
+  for (std::size_t i = 0; i < m.frames.size(); ++i)
+    for (int d = 0; d < 2; ++d)
+      for (int side = 0; side < 2; ++side) {
+        const PoleIndex pole = contactOf(dancerOf(m.frames[i], d), side);
+        if (pole == kNoPole) continue;
+        if (i > 0 && contactOf(dancerOf(m.frames[i - 1], d), side) == pole) continue;
+        const glm::dvec3 top =
+            poleTop(scene.poles[static_cast<std::size_t>(pole)]) + glm::dvec3(0, 0, ankle_height);
+        worst = std::max(worst, glm::length(dancerOf(m.frames[i], d).joints[ankleOf(side)] - top));
+      }
+  return worst;
+}
+
+/// m: the largest change of any bone's length over all frames.
+inline double boneLengthChange(const Motion& m) {
+  double worst = 0.0;
+  for (int d = 0; d < 2; ++d)
+    for (const Bone& b : kBones) {
+      double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
+      for (const MotionFrame& f : m.frames) {
+        const double l = glm::length(dancerOf(f, d).joints[b.child] - dancerOf(f, d).joints[b.parent]);
+        lo = std::min(lo, l);
+        hi = std::max(hi, l);
+      }
+      worst = std::max(worst, hi - lo);
+    }
+  return worst;
+}
+
+/// m/s: the fastest any joint of either dancer moves between two frames.
+inline double fastestJoint(const Motion& m) {
+  double worst = 0.0;
+  for (std::size_t i = 1; i < m.frames.size(); ++i) {
+    const double dt = m.frames[i].time - m.frames[i - 1].time;
+    for (int d = 0; d < 2; ++d)
+      for (int j = 0; j < kJointCount; ++j)
+        worst = std::max(
+            worst,
+            glm::length(dancerOf(m.frames[i], d).joints[j] - dancerOf(m.frames[i - 1], d).joints[j]) / dt);
+  }
+  return worst;
+}
+
+/// m: the farthest a tail dancer's hand is from its grip on the head dancer's waist.
+inline double handsFromWaist(const Motion& m) {
+  double worst = 0.0;
+  for (const MotionFrame& f : m.frames) {
+    const auto grips = waistGrips(f.head);
+    worst = std::max(worst, glm::length(f.tail.joints[kLeftHand] - grips[0]));
+    worst = std::max(worst, glm::length(f.tail.joints[kRightHand] - grips[1]));
+  }
+  return worst;
+}
+
+/// m: the deepest any foot point (ankle, toe) is below the top of a pole it is over
+/// (which is also how deep it is inside that pole), or below the ground.
+inline double footBelowPoleTop(const Scene& scene, const Motion& m) {
+  double worst = 0.0;
+  for (const MotionFrame& f : m.frames)
+    for (int d = 0; d < 2; ++d)
+      for (int side = 0; side < 2; ++side)
+        for (Joint j : {ankleOf(side), toeOf(side)}) {
+          const glm::dvec3& p = dancerOf(f, d).joints[j];
+          worst = std::max(worst, -p.z);
+          for (const Pole& pole : scene.poles)
+            if (std::hypot(p.x - pole.x, p.y - pole.y) < pole.radius)
+              worst = std::max(worst, pole.height - p.z);
+        }
+  return worst;
+}
+
+/// m: at every frame where an event starts (and the last), the farthest a dancer
+/// with both feet planted has its pelvis from eq. 4.10 over its feet.
+inline double restPelvisError(const Scene& scene, const Motion& m) {
+  double worst = 0.0;
+  auto check = [&](const MotionFrame& f) {
+    for (int d = 0; d < 2; ++d) {
+      const DancerPose& p = dancerOf(f, d);
+      if (p.contact_left == kNoPole || p.contact_right == kNoPole) continue;
+      const DancerStance s = stanceOf(scene, p.contact_left, p.contact_right);
+      worst = std::max(worst, glm::length(p.joints[kPelvis] - s.pelvis));
+    }
+  };
+  for (const MotionEvent& e : m.events) check(m.frames.at(static_cast<std::size_t>(e.frame)));
+  check(m.frames.back());
+  return worst;
+}
+
+inline bool allFinite(const Motion& m) {
+  auto ok = [](const glm::dvec3& v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+  };
+  for (const MotionFrame& f : m.frames) {
+    if (!std::isfinite(f.time)) return false;
+    for (int d = 0; d < 2; ++d)
+      for (const glm::dvec3& j : dancerOf(f, d).joints)
+        if (!ok(j)) return false;
+    if (!ok(f.lion_head.position)) return false;
+    const glm::dquat& q = f.lion_head.rotation;
+    if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z) || !std::isfinite(q.w))
+      return false;
+    for (const glm::dvec3& b : f.body)
+      if (!ok(b)) return false;
+  }
+  return true;
+}
+
+}  // namespace liondance::testing

@@ -67,6 +67,9 @@ nlohmann::json parseJsonText(const std::string& text, const std::string& file) {
     else
       reason += std::string(": ") + e.what();
     throw InputError(file, "", reason);
+  } catch (const nlohmann::json::out_of_range& e) {
+    // nlohmann rejects numbers that overflow a double, such as 1e999.
+    throw InputError(file, "", std::string("a number is not finite: ") + e.what());
   }
 }
 

@@ -179,8 +179,8 @@ void competition(ObjectReader& r, std::vector<Pole>& out) {
 std::vector<Pole> competition21Layout() {
   std::vector<Pole> poles;
   auto pair = [&](double y, double height) {
-    poles.push_back({-0.25, y, height, 0.15});
-    poles.push_back({0.25, y, height, 0.15});
+    poles.push_back({-0.3, y, height, 0.15});
+    poles.push_back({0.3, y, height, 0.15});
   };
   // The straight: rows 0.5 m apart, so the tail dancer walks two rows behind
   // the head on poles of its own; rising, then a 1.0 m gap that no step
@@ -192,16 +192,16 @@ std::vector<Pole> competition21Layout() {
   pair(2.0, 1.6);
   pair(3.0, 2.0);
   pair(3.5, 2.2);
-  // The curve: pairs on circles of radius 1.25 (outer, left foot) and 0.75
-  // (inner, right foot) about (1.0, 3.5), 30° apart, ending facing +x.
+  // The curve: pairs on circles of radius 1.35 (outer, left foot) and 0.75
+  // (inner, right foot) about (1.05, 3.5), 30° apart, ending facing +x.
   const double heights[3] = {2.5, 2.3, 2.0};
   for (int k = 1; k <= 3; ++k) {
     const double a = (180.0 - 30.0 * k) * M_PI / 180.0;
-    poles.push_back({1.0 + 1.25 * std::cos(a), 3.5 + 1.25 * std::sin(a), heights[k - 1], 0.15});
-    poles.push_back({1.0 + 0.75 * std::cos(a), 3.5 + 0.75 * std::sin(a), heights[k - 1], 0.15});
+    poles.push_back({1.05 + 1.35 * std::cos(a), 3.5 + 1.35 * std::sin(a), heights[k - 1], 0.15});
+    poles.push_back({1.05 + 0.75 * std::cos(a), 3.5 + 0.75 * std::sin(a), heights[k - 1], 0.15});
   }
   // A finale pole one long jump (1.8 m) past the curve's end.
-  poles.push_back({2.8, 4.5, 1.5, 0.15});
+  poles.push_back({2.83, 4.5, 1.5, 0.15});
   return poles;
 }
 

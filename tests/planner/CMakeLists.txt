@@ -1,0 +1,14 @@
+# Planner tests: each file mirrors a planner source; scenes come from scenes/.
+add_executable(planner_tests
+  json_fields_test.cpp
+  scene_test.cpp
+  pole_graph_test.cpp
+  rules_test.cpp
+  potential_field_test.cpp
+  cost_model_test.cpp
+  moves_test.cpp
+  search_test.cpp
+  plan_test.cpp)
+target_link_libraries(planner_tests PRIVATE liondance_planner GTest::gtest_main liondance_warnings)
+target_compile_definitions(planner_tests PRIVATE LIONDANCE_SCENES_DIR="${LIONDANCE_SCENES_DIR}")
+gtest_discover_tests(planner_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,154 @@
+#pragma once
+// A second, independent reading of SPEC §2–4, used only by the tests to
+// re-check every plan the planner finds. It shares no code with the planner:
+// it reads the resolved scene and the plan as JSON documents and does its own
+// arithmetic on plain arrays, so a slip in the planner's rules cannot hide
+// behind the same slip here.
+
+#include <array>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace independent {
+
+struct P3 {
+  double x, y, z;
+};
+
+class Checker {
+ public:
+  /// `scene`: the resolved scene (liondance scene --resolved).
+  explicit Checker(const nlohmann::json& scene) {
+    for (const auto& p : scene["poles"])
+      poles_.push_back({p["x"].get<double>(), p["y"].get<double>(), p["height"].get<double>()});
+    const auto& d = scene["dancer"];
+    R_ = d["leg_length"];
+    dl_ = d["foot_spacing"][0];
+    du_ = d["foot_spacing"][1];
+    h_ = d["max_height_difference"];
+    rl_ = d["body_distance"][0];
+    ru_ = d["body_distance"][1];
+    const auto& m = scene["moves"];
+    step_ = m["step_reach"];
+    jump_ = m["jump_reach"];
+    jumps_ = m["jumps"];
+    turn_ = m["turn_threshold_deg"];
+  }
+
+  /// Empty when legal; otherwise which rule failed.
+  std::string configuration(const std::array<int, 4>& q) const {
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j)
+        if (q[i] == q[j]) return "rule 1";
+    const P3 hl = at(q[0]), hr = at(q[1]), tl = at(q[2]), tr = at(q[3]);
+    if (cross(hl, hr, tl, tr)) return "rule 2a";
+    const double ax = hl.x - hr.x, ay = hl.y - hr.y;
+    const double cx = (hl.x + hr.x) / 2 - (tl.x + tr.x) / 2, cy = (hl.y + hr.y) / 2 - (tl.y + tr.y) / 2;
+    if (!(ay * cx - ax * cy > 0)) return "rule 2b";
+    const double bx = tl.x - tr.x, by = tl.y - tr.y;
+    if (!(ax * bx + ay * by > 0)) return "rule 2c";
+    const double sh = dist(hl, hr), st = dist(tl, tr);
+    if (sh < dl_ || sh > du_ || st < dl_ || st > du_) return "rule 3";
+    if (std::fabs(hl.z - hr.z) > h_ || std::fabs(tl.z - tr.z) > h_) return "rule 4";
+    const P3 ph = pelvis(hl, hr, sh), pt = pelvis(tl, tr, st);
+    const double body = dist(ph, pt);
+    if (body < rl_ || body > ru_) return "rule 5";
+    return "";
+  }
+
+  /// Empty when `move` legally takes `a` to `b`; otherwise why not.
+  std::string move(const std::array<int, 4>& a, const nlohmann::json& move,
+                   const std::array<int, 4>& b) const {
+    if (a == b) return "the move changes no foot";
+    if (auto e = configuration(b); !e.empty()) return "destination breaks " + e;
+    const std::string type = move["type"];
+    if (type == "walk") {
+      const std::array<int, 4> via = move["via"].get<std::array<int, 4>>();
+      if (auto e = configuration(via); !e.empty()) return "between the phases: " + e;
+      const std::string order = move["order"];
+      const bool hl_first = order == "HL+TR";
+      if (!hl_first && order != "HR+TL") return "unknown order " + order;
+      for (int f = 0; f < 4; ++f) {
+        const bool first = hl_first ? (f == 0 || f == 3) : (f == 1 || f == 2);
+        if (first) {
+          if (via[f] != b[f] || !near(a[f], via[f], step_)) return "phase 1 foot " + std::to_string(f);
+        } else {
+          if (via[f] != a[f] || !near(a[f], b[f], step_)) return "phase 2 foot " + std::to_string(f);
+        }
+      }
+    } else if (type == "jump") {
+      if (!jumps_) return "jumps are off in this scene";
+      for (int f = 0; f < 4; ++f)
+        if (!near(a[f], b[f], jump_)) return "jump foot " + std::to_string(f) + " out of reach";
+    } else {
+      return "unknown move type " + type;
+    }
+    // Rule 6: the head's midpoint advances along the head's facing.
+    const P3 hl = at(a[0]), hr = at(a[1]);
+    const double ex = hl.y - hr.y, ey = -(hl.x - hr.x);
+    const P3 nl = at(b[0]), nr = at(b[1]);
+    const double dx = (nl.x + nr.x - hl.x - hr.x) / 2, dy = (nl.y + nr.y - hl.y - hr.y) / 2;
+    if (!(dx * ex + dy * ey > 0)) return "rule 6";
+    // The turn label.
+    const double before = std::atan2(ey, ex), after = std::atan2(-(nl.x - nr.x), nl.y - nr.y);
+    double change = (after - before) * 180.0 / M_PI;
+    while (change > 180.0) change -= 360.0;
+    while (change <= -180.0) change += 360.0;
+    if (std::fabs(change - move["facing_change_deg"].get<double>()) > 1e-6) return "facing_change_deg";
+    if ((std::fabs(change) > turn_) != move["turn"].get<bool>()) return "turn label";
+    return "";
+  }
+
+  /// Empty when the plan is a legal connected path from start to goal.
+  std::string plan(const nlohmann::json& plan) const {
+    const auto& cs = plan["configurations"];
+    const auto& ms = plan["moves"];
+    if (cs.empty()) return "no configurations";
+    if (cs.front() != plan["start"] || cs.back() != plan["goal"]) return "does not run from start to goal";
+    if (ms.size() + 1 != cs.size()) return "moves and configurations disagree";
+    for (std::size_t k = 0; k < cs.size(); ++k)
+      if (auto e = configuration(cs[k].get<std::array<int, 4>>()); !e.empty())
+        return "configuration " + std::to_string(k) + " breaks " + e;
+    for (std::size_t k = 0; k < ms.size(); ++k)
+      if (auto e = move(cs[k].get<std::array<int, 4>>(), ms[k], cs[k + 1].get<std::array<int, 4>>());
+          !e.empty())
+        return "move " + std::to_string(k) + ": " + e;
+    return "";
+  }
+
+ private:
+  P3 at(int i) const { return poles_.at(static_cast<std::size_t>(i)); }
+  static double dist(const P3& a, const P3& b) {
+    return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) + (a.z - b.z) * (a.z - b.z));
+  }
+  P3 pelvis(const P3& l, const P3& r, double s) const {
+    return {(l.x + r.x) / 2, (l.y + r.y) / 2, (l.z + r.z) / 2 + std::sqrt(R_ * R_ - s * s / 4)};
+  }
+  bool near(int a, int b, double reach) const {
+    const P3 p = at(a), q = at(b);
+    return a == b || (p.x - q.x) * (p.x - q.x) + (p.y - q.y) * (p.y - q.y) <= reach * reach;
+  }
+  static double side(const P3& o, const P3& a, const P3& b) {
+    return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+  }
+  // Closed segments ab and cd meet (collinear overlap included).
+  static bool cross(const P3& a, const P3& b, const P3& c, const P3& d) {
+    const double s1 = side(c, d, a), s2 = side(c, d, b), s3 = side(a, b, c), s4 = side(a, b, d);
+    if (s1 * s2 < 0 && s3 * s4 < 0) return true;
+    auto within = [](const P3& p, const P3& q, const P3& r) {
+      return std::fmin(p.x, q.x) <= r.x && r.x <= std::fmax(p.x, q.x) && std::fmin(p.y, q.y) <= r.y &&
+             r.y <= std::fmax(p.y, q.y);
+    };
+    return (s1 == 0 && within(c, d, a)) || (s2 == 0 && within(c, d, b)) || (s3 == 0 && within(a, b, c)) ||
+           (s4 == 0 && within(a, b, d));
+  }
+
+  std::vector<P3> poles_;
+  double R_, dl_, du_, h_, rl_, ru_, step_, jump_, turn_;
+  bool jumps_;
+};
+
+}  // namespace independent

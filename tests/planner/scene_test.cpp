@@ -1,0 +1,292 @@
+#include "liondance/planner/scene.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "liondance/planner/json_fields.h"
+#include "liondance/planner/layout.h"
+#include "test_scenes.h"
+
+namespace liondance {
+namespace {
+
+// A valid minimal scene; each bad-input case edits one thing in it.
+const char* kMinimal = R"({
+  "name": "t",
+  "poles": [{"x": -0.25, "y": 1.0, "height": 1.5}, {"x": 0.25, "y": 1.0, "height": 1.5},
+            {"x": -0.25, "y": 0.0, "height": 1.5}, {"x": 0.25, "y": 0.0, "height": 1.5}],
+  "start": [0, 1, 2, 3],
+  "goal": [0, 1, 2, 3]
+})";
+
+std::string errorOf(const std::string& text) {
+  try {
+    parseScene(parseJsonText(text, "bad.json"), "bad.json");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+nlohmann::json minimal() { return nlohmann::json::parse(kMinimal); }
+
+struct BadInput {
+  const char* what;
+  std::string text;
+  std::string expected;  // the whole message
+};
+
+class SceneBadInput : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(SceneBadInput, NamesFileFieldAndReason) { EXPECT_EQ(errorOf(GetParam().text), GetParam().expected); }
+
+std::vector<BadInput> badInputs() {
+  std::vector<BadInput> cases;
+  auto edit = [](auto change) {
+    nlohmann::json j = minimal();
+    change(j);
+    return j.dump();
+  };
+  cases.push_back({"malformed", "{\"poles\": [",
+                   "bad.json: malformed JSON at line 1, column 12: "
+                   "[json.exception.parse_error.101] parse error at line 1, column 12: "
+                   "syntax error while parsing value - unexpected end of input; "
+                   "expected '[', '{', or a literal"});
+  cases.push_back({"unknown key", edit([](auto& j) { j["dancr"] = nlohmann::json::object(); }),
+                   "bad.json: /dancr: unknown key \"dancr\"; did you mean \"dancer\"?"});
+  cases.push_back({"unknown nested key", edit([](auto& j) {
+                     j["dancer"] = {{"leg_lenght", 1.0}};
+                   }),
+                   "bad.json: /dancer/leg_lenght: unknown key \"leg_lenght\"; did you mean \"leg_length\"?"});
+  cases.push_back({"wrong type", edit([](auto& j) {
+                     j["dancer"] = {{"leg_length", "tall"}};
+                   }),
+                   "bad.json: /dancer/leg_length: must be a number (got \"tall\")"});
+  cases.push_back({"infinite",
+                   R"({"poles": [{"x": 1e999, "y": 0, "height": 1}], "start": [0,0,0,0], "goal": [0,0,0,0]})",
+                   "bad.json: a number is not finite: [json.exception.out_of_range.406] number overflow "
+                   "parsing '1e999'"});
+  cases.push_back({"zero height", edit([](auto& j) { j["poles"][2]["height"] = 0; }),
+                   "bad.json: /poles/2/height: must be > 0 (got 0)"});
+  cases.push_back({"negative height", edit([](auto& j) { j["poles"][1]["height"] = -1.5; }),
+                   "bad.json: /poles/1/height: must be > 0 (got -1.5)"});
+  cases.push_back({"missing height", edit([](auto& j) { j["poles"][0].erase("height"); }),
+                   "bad.json: /poles/0: missing required key \"height\""});
+  cases.push_back({"index out of range", edit([](auto& j) { j["goal"][3] = 4; }),
+                   "bad.json: /goal/3: pole index 4 is out of range: the scene has 4 poles (0..3)"});
+  cases.push_back({"fractional index", edit([](auto& j) { j["start"][0] = 0.5; }),
+                   "bad.json: /start/0: must be an integer pole index (got 0.5)"});
+  cases.push_back({"min above max", edit([](auto& j) {
+                     j["dancer"] = {{"body_distance", {1.6, 0.6}}};
+                   }),
+                   "bad.json: /dancer/body_distance: min must not exceed max (got [1.6, 0.6])"});
+  cases.push_back(
+      {"spacing beyond 2R", edit([](auto& j) {
+         j["dancer"] = {{"leg_length", 0.5}};
+       }),
+       "bad.json: /dancer/foot_spacing/1: foot_spacing max (1.000) must be less than 2 × leg_length "
+       "(1.000): eq. 4.10 has no pelvis height there"});
+  cases.push_back({"jump reach below step", edit([](auto& j) {
+                     j["moves"] = {{"jump_reach", 0.5}};
+                   }),
+                   "bad.json: /moves/jump_reach: must be greater than step_reach (0.900) (got 0.500)"});
+  cases.push_back(
+      {"bad enum", edit([](auto& j) {
+         j["planner"] = {{"potential", "manhattan"}};
+       }),
+       "bad.json: /planner/potential: must be one of \"distance\", \"hops\" (got \"manhattan\")"});
+  cases.push_back({"negative weight", edit([](auto& j) {
+                     j["planner"] = {{"weights", {1, -1, 1, 4}}};
+                   }),
+                   "bad.json: /planner/weights/1: must be >= 0"});
+  cases.push_back(
+      {"start illegal: rule 1", edit([](auto& j) {
+         j["start"] = {0, 0, 2, 3};
+       }),
+       "bad.json: /start: the start configuration is illegal: rule 1 (distinct poles): HL and HR both "
+       "stand on pole 0"});
+  cases.push_back(
+      {"start illegal: rule 2", edit([](auto& j) {
+         j["start"] = {2, 3, 0, 1};
+       }),
+       "bad.json: /start: the start configuration is illegal: rule 2 (tail behind head): (b) the tail "
+       "dancer is not behind the head dancer (eq. 4.1)"});
+  cases.push_back({"start illegal: rule 3 tail", edit([](auto& j) { j["poles"][3]["x"] = 1.0; }),
+                   "bad.json: /start: the start configuration is illegal: rule 3 (foot spacing): the tail "
+                   "dancer's feet are 1.250 m apart, outside foot_spacing [0.300, 1.000]"});
+  cases.push_back(
+      {"start illegal: rule 4 head", edit([](auto& j) { j["poles"][1]["height"] = 2.2; }),
+       "bad.json: /start: the start configuration is illegal: rule 4 (level feet): the head dancer's "
+       "feet differ in height by 0.700 m, more than max_height_difference 0.600"});
+  cases.push_back(
+      {"start illegal: rule 5", edit([](auto& j) {
+         j["dancer"] = {{"body_distance", {0.6, 0.9}}};
+       }),
+       "bad.json: /start: the start configuration is illegal: rule 5 (coupling): the dancers' pelves "
+       "are 1.000 m apart, outside body_distance [0.600, 0.900]"});
+  cases.push_back(
+      {"too many poles",
+       R"({"poles": [{"generator": "grid", "rows": 400, "columns": 400}], "start": [0,1,2,3], "goal": [0,1,2,3]})",
+       "bad.json: /poles/0: would make more than 100000 poles"});
+  cases.push_back({"too few poles",
+                   R"({"poles": [{"x": 0, "y": 0, "height": 1}], "start": [0,0,0,0], "goal": [0,0,0,0]})",
+                   "bad.json: /poles: must give at least 4 poles (got 1)"});
+  cases.push_back(
+      {"empty poles", R"({"poles": []})", "bad.json: /poles: must give at least 4 poles (got 0)"});
+  cases.push_back({"unknown generator",
+                   R"({"poles": [{"generator": "spiral"}], "start": [0,1,2,3], "goal": [0,1,2,3]})",
+                   "bad.json: /poles/0/generator: must be one of \"grid\", \"line\", \"arc\", \"random\", "
+                   "\"competition21\" (got \"spiral\")"});
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(All, SceneBadInput, ::testing::ValuesIn(badInputs()), [](const auto& param_info) {
+  std::string name;
+  for (char c : std::string(param_info.param.what)) name += std::isalnum(c) ? c : '_';
+  return name;
+});
+
+TEST(Scene, IllegalGoalIsReported) {
+  nlohmann::json j = minimal();
+  j["goal"] = {1, 0, 2, 3};
+  EXPECT_EQ(
+      errorOf(j.dump()),
+      "bad.json: /goal: the goal configuration is illegal: rule 2 (tail behind head): (b) the tail dancer is "
+      "not behind the head dancer (eq. 4.1)");
+}
+
+TEST(Scene, MissingStartIsReported) {
+  nlohmann::json j = minimal();
+  j.erase("start");
+  EXPECT_EQ(errorOf(j.dump()), "bad.json: missing required key \"start\"");
+}
+
+TEST(Scene, UnreadableFile) {
+  try {
+    loadScene("/nonexistent/scene.json");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "/nonexistent/scene.json: cannot open the file for reading");
+  }
+}
+
+TEST(Scene, DefaultsAreDocumentedValues) {
+  const Scene s = parseScene(minimal(), "m.json");
+  EXPECT_EQ(s.dancer.leg_length, 0.95);
+  EXPECT_EQ(s.dancer.foot_spacing_min, 0.3);
+  EXPECT_EQ(s.dancer.foot_spacing_max, 1.0);
+  EXPECT_EQ(s.moves.step_reach, 0.9);
+  EXPECT_EQ(s.moves.jump_reach, 2.0);
+  EXPECT_TRUE(s.moves.jumps);
+  EXPECT_EQ(s.moves.turn_threshold_deg, 45.0);
+  EXPECT_EQ(s.planner.weights, (std::array<double, 4>{1, 1, 1, 4}));
+  EXPECT_EQ(s.planner.max_expansions, 2000000u);
+  EXPECT_EQ(s.poles[0].radius, 0.15);
+}
+
+TEST(Scene, NameDefaultsToFileStem) {
+  nlohmann::json j = minimal();
+  j.erase("name");
+  EXPECT_EQ(parseScene(j, "dir/my_scene.json").name, "my_scene");
+}
+
+TEST(Scene, ResolvedSceneParsesToTheSameScene) {
+  for (const char* name : {"default.json", "grid.json", "curve.json", "lane.json"}) {
+    const Scene a = loadScene(testing::scenePath(name));
+    const nlohmann::json resolved = sceneToJson(a);
+    const Scene b = parseScene(resolved, "resolved.json");
+    EXPECT_EQ(sceneToJson(b), resolved) << name;
+    ASSERT_EQ(a.poles.size(), b.poles.size());
+  }
+}
+
+TEST(Layout, GridIsRowMajor) {
+  std::vector<Pole> poles;
+  expandPoleEntry(
+      nlohmann::json::parse(R"({"generator": "grid", "rows": 2, "columns": 3, "spacing": [0.5, 0.7],
+                                            "origin": [1, 2], "height": 1.3})"),
+      "g.json", "/poles/0", poles);
+  ASSERT_EQ(poles.size(), 6u);
+  EXPECT_DOUBLE_EQ(poles[4].x, 1.5);
+  EXPECT_DOUBLE_EQ(poles[4].y, 2.7);
+  EXPECT_DOUBLE_EQ(poles[4].height, 1.3);
+}
+
+TEST(Layout, LineRampsHeight) {
+  std::vector<Pole> poles;
+  expandPoleEntry(nlohmann::json::parse(R"({"generator": "line", "from": [0, 0], "to": [0, 3], "count": 4,
+                                            "height": [1.0, 2.5]})"),
+                  "l.json", "/poles/0", poles);
+  ASSERT_EQ(poles.size(), 4u);
+  EXPECT_DOUBLE_EQ(poles[1].y, 1.0);
+  EXPECT_DOUBLE_EQ(poles[1].height, 1.5);
+  EXPECT_DOUBLE_EQ(poles[3].height, 2.5);
+}
+
+TEST(Layout, ArcPlacesPolesOnTheCircle) {
+  std::vector<Pole> poles;
+  expandPoleEntry(nlohmann::json::parse(R"({"generator": "arc", "center": [1, 1], "arc_radius": 2,
+                                            "start_deg": 0, "end_deg": 180, "count": 3})"),
+                  "a.json", "/poles/0", poles);
+  ASSERT_EQ(poles.size(), 3u);
+  EXPECT_NEAR(poles[1].x, 1.0, 1e-12);
+  EXPECT_NEAR(poles[1].y, 3.0, 1e-12);
+  EXPECT_NEAR(poles[2].x, -1.0, 1e-12);
+}
+
+TEST(Layout, RandomFieldIsSeededAndKeepsItsGap) {
+  const auto entry = nlohmann::json::parse(R"({"generator": "random", "seed": 42, "count": 60,
+                                               "area": [0, 0, 6, 6], "min_gap": 0.5, "height": [1.2, 2.0]})");
+  std::vector<Pole> a, b, c;
+  expandPoleEntry(entry, "r.json", "/poles/0", a);
+  expandPoleEntry(entry, "r.json", "/poles/0", b);
+  auto other = entry;
+  other["seed"] = 43;
+  expandPoleEntry(other, "r.json", "/poles/0", c);
+  ASSERT_EQ(a.size(), 60u);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].x, b[i].x);
+    EXPECT_GE(a[i].height, 1.2);
+    EXPECT_LE(a[i].height, 2.0);
+    for (std::size_t j = 0; j < i; ++j) EXPECT_GE(std::hypot(a[i].x - a[j].x, a[i].y - a[j].y), 0.5);
+  }
+  EXPECT_NE(a[0].x, c[0].x);
+}
+
+TEST(Layout, RandomFieldThatCannotFitSaysSo) {
+  std::vector<Pole> poles;
+  try {
+    expandPoleEntry(nlohmann::json::parse(R"({"generator": "random", "count": 100, "area": [0, 0, 1, 1],
+                                              "min_gap": 0.5})"),
+                    "r.json", "/poles/0", poles);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.pointer(), "/poles/0/count");
+  }
+}
+
+TEST(Layout, Competition21MatchesTheStandard) {
+  const std::vector<Pole> poles = competition21Layout();
+  ASSERT_EQ(poles.size(), 21u);
+  double lowest = 1e9, highest = 0, min_gap = 1e9, max_gap = 0;
+  for (std::size_t i = 0; i < poles.size(); ++i) {
+    lowest = std::min(lowest, poles[i].height);
+    highest = std::max(highest, poles[i].height);
+    EXPECT_EQ(poles[i].radius, 0.15);  // 0.30 m plates
+    double nearest = 1e9;
+    for (std::size_t j = 0; j < poles.size(); ++j)
+      if (i != j) nearest = std::min(nearest, std::hypot(poles[i].x - poles[j].x, poles[i].y - poles[j].y));
+    min_gap = std::min(min_gap, nearest);
+    max_gap = std::max(max_gap, nearest);
+  }
+  EXPECT_DOUBLE_EQ(lowest, 1.2);
+  EXPECT_DOUBLE_EQ(highest, 2.5);
+  EXPECT_GE(min_gap, 0.38);
+  EXPECT_LE(max_gap, 1.8 + 1e-9);
+  EXPECT_GE(max_gap, 1.7);
+}
+
+}  // namespace
+}  // namespace liondance

@@ -1,0 +1,116 @@
+#include "liondance/planner/search.h"
+
+#include <gtest/gtest.h>
+
+#include "independent_checker.h"
+#include "liondance/planner/scene.h"
+#include "test_scenes.h"
+
+namespace liondance {
+namespace {
+
+struct SceneExpectation {
+  const char* file;
+  SearchStatus status;
+  int min_walks, min_jumps, min_turns;
+};
+
+class ScenePlans : public ::testing::TestWithParam<SceneExpectation> {};
+
+TEST_P(ScenePlans, StatusAndIndependentRecheck) {
+  const SceneExpectation& e = GetParam();
+  const Scene scene = loadScene(testing::scenePath(e.file));
+  const Plan plan = planScene(scene);
+  ASSERT_EQ(plan.status, e.status) << e.file;
+  if (plan.status != SearchStatus::kFound) {
+    EXPECT_TRUE(plan.configurations.empty());
+    return;
+  }
+  const independent::Checker checker(sceneToJson(scene));
+  EXPECT_EQ(checker.plan(planToJson(plan, false)), "") << e.file;
+  int walks = 0, jumps = 0, turns = 0;
+  for (const Move& m : plan.moves) {
+    (m.type == MoveType::kWalk ? walks : jumps)++;
+    turns += m.turn;
+  }
+  EXPECT_GE(walks, e.min_walks);
+  EXPECT_GE(jumps, e.min_jumps);
+  EXPECT_GE(turns, e.min_turns);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Scenes, ScenePlans,
+    ::testing::Values(SceneExpectation{"default.json", SearchStatus::kFound, 1, 1, 1},
+                      SceneExpectation{"competition21.json", SearchStatus::kFound, 0, 1, 0},
+                      SceneExpectation{"lane.json", SearchStatus::kFound, 5, 0, 0},
+                      SceneExpectation{"grid.json", SearchStatus::kFound, 0, 0, 0},
+                      SceneExpectation{"gap.json", SearchStatus::kFound, 1, 1, 0},
+                      SceneExpectation{"curve.json", SearchStatus::kFound, 5, 0, 2},
+                      SceneExpectation{"unreachable.json", SearchStatus::kNoPath, 0, 0, 0}),
+    [](const auto& param_info) {
+      std::string name = param_info.param.file;
+      return name.substr(0, name.find('.'));
+    });
+
+TEST(Search, GapNeedsTheJump) {
+  Scene scene = loadScene(testing::scenePath("gap.json"));
+  scene.moves.jumps = false;
+  EXPECT_EQ(planScene(scene).status, SearchStatus::kNoPath);
+}
+
+TEST(Search, GaveUpIsNotNoPath) {
+  Scene scene = loadScene(testing::scenePath("lane.json"));
+  scene.planner.max_expansions = 2;
+  const Plan plan = planScene(scene);
+  EXPECT_EQ(plan.status, SearchStatus::kGaveUp);
+  EXPECT_EQ(plan.stats.expanded, 2u);
+  EXPECT_TRUE(plan.configurations.empty());
+}
+
+TEST(Search, NoPathExhaustsTheOpenList) {
+  // The goal's poles are reachable, but only by walking backwards (rule 6).
+  Scene scene = testing::sceneWith(testing::lanePairs(6), {8, 9, 4, 5}, {4, 5, 0, 1});
+  const Plan plan = planScene(scene);
+  EXPECT_EQ(plan.status, SearchStatus::kNoPath);
+  EXPECT_GT(plan.stats.expanded, 0u);
+}
+
+TEST(Search, InvalidStartAndGoal) {
+  const Scene scene = testing::sceneWith(testing::lanePairs(6), {4, 5, 0, 1}, {10, 11, 6, 7});
+  const PoleGraph graph(scene);
+  const ConfigurationChecker checker(scene);
+  const MoveGenerator moves(scene, graph, checker);
+  std::array<PotentialField, 4> fields;
+  for (std::size_t f = 0; f < 4; ++f)
+    fields[f] = PotentialField::spread(scene, graph, scene.goal[f], PotentialMetric::kDistance);
+  const CostModel cost(scene, fields, scene.start, scene.goal);
+  EXPECT_EQ(bestFirstSearch(checker, moves, cost, {0, 0, 1, 2}, scene.goal, {}).status,
+            SearchStatus::kInvalidStart);
+  EXPECT_EQ(bestFirstSearch(checker, moves, cost, scene.start, {1, 0, 2, 3}, {}).status,
+            SearchStatus::kInvalidGoal);
+  const Plan same = bestFirstSearch(checker, moves, cost, scene.start, scene.start, {});
+  EXPECT_EQ(same.status, SearchStatus::kFound);
+  EXPECT_EQ(same.configurations.size(), 1u);
+  EXPECT_TRUE(same.moves.empty());
+}
+
+TEST(Search, FollowsTheCheapestConfigurationFirst) {
+  // On a lane without jumps every expansion advances the lion, so the search
+  // never expands more configurations than the path has plus dead ends it
+  // must leave; the plan's length equals the expansions that led to it.
+  Scene scene = loadScene(testing::scenePath("lane.json"));
+  const Plan plan = planScene(scene);
+  ASSERT_EQ(plan.status, SearchStatus::kFound);
+  EXPECT_LE(plan.moves.size(), plan.stats.expanded);
+  EXPECT_LE(plan.stats.expanded, 3 * plan.moves.size());
+}
+
+TEST(Search, IsDeterministic) {
+  for (const char* file : {"default.json", "grid.json", "curve.json"}) {
+    const Scene scene = loadScene(testing::scenePath(file));
+    EXPECT_EQ(planToJson(planScene(scene), false).dump(), planToJson(planScene(scene), false).dump()) << file;
+  }
+}
+
+}  // namespace
+}  // namespace liondance

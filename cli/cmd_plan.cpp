@@ -6,6 +6,7 @@
 
 #include "commands.h"
 #include "liondance/planner/atomic_file.h"
+#include "liondance/planner/json_fields.h"
 #include "liondance/planner/scene.h"
 #include "liondance/planner/search.h"
 #include "liondance/planner/svg.h"
@@ -58,7 +59,7 @@ CommandRun addPlanCommand(CLI::App& app) {
   return [o]() {
     const Scene scene = loadScene(o->scene);
     const Plan plan = planScene(scene);
-    if (!o->output.empty()) writeFileAtomically(o->output, planToJson(plan, o->timings).dump(2) + "\n");
+    if (!o->output.empty()) writeFileAtomically(o->output, formatJson(planToJson(plan, o->timings)));
     if (!o->svg.empty()) writeFileAtomically(o->svg, drawTopView(scene, plan));
     if (o->output.empty()) printSummary(scene, plan);
     if (plan.status != SearchStatus::kFound)

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "commands.h"
+#include "liondance/planner/json_fields.h"
 #include "liondance/planner/scene.h"
 
 namespace liondance::cli {
@@ -22,7 +23,7 @@ CommandRun addSceneCommand(CLI::App& app) {
   return [o]() {
     const Scene scene = loadScene(o->scene);
     if (o->resolved)
-      std::printf("%s\n", sceneToJson(scene).dump(2).c_str());
+      std::fputs(formatJson(sceneToJson(scene)).c_str(), stdout);
     else
       std::printf("%s: valid scene \"%s\" with %zu poles\n", o->scene.c_str(), scene.name.c_str(),
                   scene.poles.size());

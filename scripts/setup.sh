@@ -8,7 +8,7 @@ packages=(
   libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri
   libglm-dev libtinygltf-dev nlohmann-json3-dev libcli11-dev
   libopenimageio-dev openimageio-tools libopenexr-dev
-  python3 python3-glad
+  python3 python3-glad python3-jsonschema
   libgtest-dev libgmock-dev libbenchmark-dev
   nodejs
 )

@@ -82,6 +82,55 @@ nlohmann::json readJsonFile(const std::string& path) {
   return parseJsonText(text.str(), path);
 }
 
+namespace {
+
+void formatInto(const nlohmann::json& v, int indent, std::string& out) {
+  const std::string pad(static_cast<std::size_t>(indent + 2), ' ');
+  if (v.is_object()) {
+    if (v.empty()) {
+      out += "{}";
+      return;
+    }
+    std::vector<std::string> keys;
+    if (v.contains("format")) keys.push_back("format");
+    for (auto it = v.begin(); it != v.end(); ++it)
+      if (it.key() != "format") keys.push_back(it.key());
+    out += "{\n";
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      out += pad + nlohmann::json(keys[i]).dump() + ": ";
+      formatInto(v.at(keys[i]), indent + 2, out);
+      out += i + 1 < keys.size() ? ",\n" : "\n";
+    }
+    out += std::string(static_cast<std::size_t>(indent), ' ') + "}";
+  } else if (v.is_array()) {
+    const bool flat =
+        std::all_of(v.begin(), v.end(), [](const nlohmann::json& e) { return e.is_primitive(); });
+    if (flat) {
+      out += "[";
+      for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + v[i].dump();
+      out += "]";
+      return;
+    }
+    out += "[\n";
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      out += pad;
+      formatInto(v[i], indent + 2, out);
+      out += i + 1 < v.size() ? ",\n" : "\n";
+    }
+    out += std::string(static_cast<std::size_t>(indent), ' ') + "]";
+  } else {
+    out += v.dump();
+  }
+}
+
+}  // namespace
+
+std::string formatJson(const nlohmann::json& value) {
+  std::string out;
+  formatInto(value, 0, out);
+  return out + "\n";
+}
+
 std::string childPointer(const std::string& parent, const std::string& key) {
   std::string escaped;
   for (char c : key) {

@@ -21,6 +21,11 @@ nlohmann::json parseJsonText(const std::string& text, const std::string& file);
 /// Reads and parses a JSON file; an unreadable file is an InputError too.
 nlohmann::json readJsonFile(const std::string& path);
 
+/// Serialises `value` for people and diffs: objects one key a line (a
+/// "format" key first, the rest sorted), arrays of numbers or strings on one
+/// line, two-space indent, a final newline. Deterministic.
+std::string formatJson(const nlohmann::json& value);
+
 /// RFC 6901 pointer of `key` under `parent` ("/a" + "b" -> "/a/b").
 std::string childPointer(const std::string& parent, const std::string& key);
 std::string childPointer(const std::string& parent, std::size_t index);

@@ -1,0 +1,45 @@
+# The command-line program tested as a user runs it: exit codes, messages,
+# files written whole or not at all.
+set(expect ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh)
+set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(scenes ${LIONDANCE_SCENES_DIR})
+set(out ${CMAKE_CURRENT_BINARY_DIR}/out)
+file(MAKE_DIRECTORY ${out})
+set(bin $<TARGET_FILE:liondance>)
+
+function(cli_test name code regex)
+  add_test(NAME cli.${name} COMMAND ${expect} ${code} ${regex} ${ARGN})
+endfunction()
+
+cli_test(help 0 "plan" -- ${bin} --help)
+cli_test(no_command 2 "A subcommand is required" -- ${bin})
+cli_test(unknown_command 2 "A subcommand is required" -- ${bin} dance)
+cli_test(plan_summary 0 "status: found" -- ${bin} plan ${scenes}/default.json)
+cli_test(plan_summary_counts 0 "moves: [0-9]+ \\([1-9][0-9]* walks, [1-9][0-9]* jumps, [1-9][0-9]* turns\\)"
+         -- ${bin} plan ${scenes}/default.json)
+cli_test(plan_file 0 ".*" --present ${out}/default.plan.json --present ${out}/default.svg
+         -- ${bin} plan ${scenes}/default.json -o ${out}/default.plan.json --svg ${out}/default.svg)
+cli_test(plan_no_path 1 "no_path" --present ${out}/unreachable.plan.json
+         -- ${bin} plan ${scenes}/unreachable.json -o ${out}/unreachable.plan.json)
+cli_test(plan_gave_up 1 "gave_up after 2 expansions" -- ${bin} plan ${data}/gave_up.json)
+cli_test(plan_missing_file 2 "nope.json: cannot open the file for reading" --absent ${out}/missing.plan.json
+         -- ${bin} plan ${data}/nope.json -o ${out}/missing.plan.json)
+cli_test(plan_malformed 2 "malformed.json: malformed JSON at line 3" --absent ${out}/malformed.plan.json
+         -- ${bin} plan ${data}/malformed.json -o ${out}/malformed.plan.json)
+cli_test(plan_unknown_key 2 "unknown_key.json: /dancer/leg_lenght: unknown key \"leg_lenght\". did you mean \"leg_length\"\\?"
+         --absent ${out}/unknown.plan.json -- ${bin} plan ${data}/unknown_key.json -o ${out}/unknown.plan.json)
+cli_test(plan_illegal_start 2 "illegal_start.json: /start: the start configuration is illegal: rule 2 \\(tail behind head\\)"
+         --absent ${out}/illegal.plan.json -- ${bin} plan ${data}/illegal_start.json -o ${out}/illegal.plan.json)
+cli_test(scene_valid 0 "valid scene \"default\" with 21 poles" -- ${bin} scene ${scenes}/default.json)
+cli_test(scene_resolved 0 "\"jump_policy\": \"when_needed\"" -- ${bin} scene --resolved ${scenes}/default.json)
+cli_test(scene_bad 2 "unknown_key.json: /dancer/leg_lenght" -- ${bin} scene ${data}/unknown_key.json)
+
+# The same scene twice gives byte-identical plans.
+add_test(NAME cli.plan_deterministic
+         COMMAND bash -c "set -e; ${bin} plan ${scenes}/grid.json -o ${out}/a.json; ${bin} plan ${scenes}/grid.json -o ${out}/b.json; cmp ${out}/a.json ${out}/b.json")
+# The resolved scene is itself a valid scene that plans the same.
+add_test(NAME cli.resolved_roundtrip
+         COMMAND bash -c "set -e; ${bin} scene --resolved ${scenes}/default.json > ${out}/resolved.json; ${bin} plan ${out}/resolved.json -o ${out}/r.json; ${bin} plan ${scenes}/default.json -o ${out}/d.json; sed 's/\"scene\": \"[^\"]*\"//' ${out}/r.json > ${out}/r2; sed 's/\"scene\": \"[^\"]*\"//' ${out}/d.json > ${out}/d2; cmp ${out}/r2 ${out}/d2")
+# Every scene file validates against scenes/scene.schema.json (python3-jsonschema).
+find_program(LIONDANCE_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+add_test(NAME cli.schema COMMAND ${LIONDANCE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_schema.py ${scenes})

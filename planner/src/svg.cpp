@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <string>
+#include <utility>
 
 #include "liondance/planner/pole_graph.h"
 #include "liondance/planner/potential_field.h"
@@ -21,12 +23,13 @@ std::string num(double v) {
 
 std::string drawTopView(const Scene& scene, const Plan& plan) {
   const PoleGraph graph(scene);
-  // The head's two goal poles' fields, averaged: the potential the head feels.
+  // The head feet's fields; a pole shows the nearer of its two potentials,
+  // so both of the head's goal poles are white.
   const PotentialField left =
       PotentialField::spread(scene, graph, scene.goal[kHeadLeft], scene.planner.potential);
   const PotentialField right =
       PotentialField::spread(scene, graph, scene.goal[kHeadRight], scene.planner.potential);
-  const double top = std::max(left.maximum() + right.maximum(), 1e-9);
+  const double top = std::max(std::max(left.maximum(), right.maximum()), 1e-9);
 
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
   for (const Pole& p : scene.poles) {
@@ -51,8 +54,8 @@ std::string drawTopView(const Scene& scene, const Plan& plan) {
     const Pole& p = scene.poles[i];
     const auto k = static_cast<PoleIndex>(i);
     std::string fill = "#b0b0b0";
-    if (left.reachable(k) && right.reachable(k)) {
-      const double t = std::clamp((left.at(k) + right.at(k)) / top, 0.0, 1.0);
+    if (left.reachable(k) || right.reachable(k)) {
+      const double t = std::clamp(std::min(left.at(k), right.at(k)) / top, 0.0, 1.0);
       const int r = static_cast<int>(std::lround(255 - t * (255 - 20)));
       const int g = static_cast<int>(std::lround(255 - t * (255 - 110)));
       const int b = static_cast<int>(std::lround(255 - t * (255 - 40)));
@@ -64,20 +67,24 @@ std::string drawTopView(const Scene& scene, const Plan& plan) {
            "\" fill=\"" + fill + "\" stroke=\"#333\" stroke-width=\"1\"><title>pole " + std::to_string(i) +
            ", height " + num(p.height) + " m</title></circle>\n";
   }
-  // Footholds: head feet red, tail feet blue; one label per configuration at each foot.
+  // Footholds: head feet red and orange, tail feet blue and green. Each
+  // (pole, foot) gets one label listing the configurations that used it,
+  // so a foot that stays put is not drawn over itself.
   static const char* colors[4] = {"#c0392b", "#e67e22", "#2471a3", "#17a589"};
-  for (std::size_t c = 0; c < plan.configurations.size(); ++c) {
-    const Configuration& q = plan.configurations[c];
-    svg += "<g><title>configuration " + std::to_string(c) + "</title>";
+  std::map<std::pair<PoleIndex, std::size_t>, std::string> labels;
+  for (std::size_t c = 0; c < plan.configurations.size(); ++c)
     for (std::size_t f = 0; f < 4; ++f) {
-      const Pole& p = scene.poles[static_cast<std::size_t>(q[f])];
-      const double angle = static_cast<double>(f) * M_PI / 2.0 + M_PI / 4.0;
-      const double ox = p.x + 0.6 * p.radius * std::cos(angle), oy = p.y + 0.6 * p.radius * std::sin(angle);
-      svg += "<text x=\"" + sx(ox) + "\" y=\"" + sy(oy) +
-             "\" font-size=\"11\" text-anchor=\"middle\" fill=\"" + colors[f] + "\">" + std::to_string(c) +
-             "</text>";
+      std::string& text = labels[{plan.configurations[c][f], f}];
+      text += (text.empty() ? "" : ",") + std::to_string(c);
     }
-    svg += "</g>\n";
+  for (const auto& [where, text] : labels) {
+    const Pole& p = scene.poles[static_cast<std::size_t>(where.first)];
+    const double angle = static_cast<double>(where.second) * M_PI / 2.0 + M_PI / 4.0;
+    const double ox = p.x + 0.6 * p.radius * std::cos(angle), oy = p.y + 0.6 * p.radius * std::sin(angle);
+    static const char* feet[4] = {"HL", "HR", "TL", "TR"};
+    svg += "<text x=\"" + sx(ox) + "\" y=\"" + sy(oy) + "\" font-size=\"11\" text-anchor=\"middle\" fill=\"" +
+           colors[where.second] + "\">" + text + "<title>" + feet[where.second] + " in configurations " +
+           text + "</title></text>\n";
   }
   svg += "</svg>\n";
   return svg;

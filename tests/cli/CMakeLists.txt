@@ -43,3 +43,6 @@ add_test(NAME cli.resolved_roundtrip
 # Every scene file validates against scenes/scene.schema.json (python3-jsonschema).
 find_program(LIONDANCE_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 add_test(NAME cli.schema COMMAND ${LIONDANCE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_schema.py ${scenes})
+# The top view: one circle per pole, goal poles white, every configuration labelled.
+add_test(NAME cli.plan_svg
+         COMMAND bash -c "set -e; ${bin} plan ${scenes}/default.json -o ${out}/svg.plan.json --svg ${out}/top.svg; ${LIONDANCE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_svg.py ${out}/top.svg ${out}/svg.plan.json 21")

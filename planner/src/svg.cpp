@@ -82,7 +82,9 @@ std::string drawTopView(const Scene& scene, const Plan& plan) {
     const double angle = static_cast<double>(where.second) * M_PI / 2.0 + M_PI / 4.0;
     const double ox = p.x + 0.6 * p.radius * std::cos(angle), oy = p.y + 0.6 * p.radius * std::sin(angle);
     static const char* feet[4] = {"HL", "HR", "TL", "TR"};
-    svg += "<text x=\"" + sx(ox) + "\" y=\"" + sy(oy) + "\" font-size=\"11\" text-anchor=\"middle\" fill=\"" +
+    svg += "<text x=\"" + sx(ox) + "\" y=\"" + sy(oy) +
+           "\" font-size=\"11\" text-anchor=\"middle\" stroke=\"#fff\" stroke-width=\"3\" "
+           "paint-order=\"stroke\" fill=\"" +
            colors[where.second] + "\">" + text + "<title>" + feet[where.second] + " in configurations " +
            text + "</title></text>\n";
   }

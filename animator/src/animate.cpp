@@ -555,7 +555,31 @@ class Poser {
       : settings_(settings),
         timeline_(timeline),
         dims_(skeletonFor(scene.dancer.leg_length, settings.thigh_length, settings.shin_length)),
+        tail_dims_(dims_),
         k_(scene.dancer.leg_length / 0.95) {}
+
+  /// Makes the tail dancer's arms (never shorter than the skeleton's) long
+  /// enough to hold the head dancer's waist at every frame: planned
+  /// configurations may put the pelvises up to r_u apart.
+  void fitTailArms(int frame_count) {
+    double needed = 0.0;
+    for (int i = 0; i < frame_count; ++i) {
+      const double t = i / settings_.fps;
+      const Segment& seg = timeline_.segmentAtFrame(i);
+      const DancerDrive head = timeline_.drive(seg, 0, t);
+      const DancerDrive tail = timeline_.drive(seg, 1, t);
+      const HeadWork work = headWork(seg, t, head);
+      DancerPose pose;
+      posePelvisAndTorso(pose, head, work.torso_yaw, work.lean, 0.5, dims_);
+      const auto grips = waistGrips(pose);
+      const double yaw = tailTorsoYaw(tail, grips);
+      needed = std::max(needed, shoulderToGrips(tail, yaw, grips, closestPitch(tail, yaw, grips)));
+    }
+    const double arm = tail_dims_.upper_arm_length + tail_dims_.forearm_length;
+    const double scale = std::max(1.0, (needed + 1e-3) / (kComfortableReach * arm));
+    tail_dims_.upper_arm_length *= scale;
+    tail_dims_.forearm_length *= scale;
+  }
 
   MotionFrame frame(int index) const {
     const double t = index / settings_.fps;
@@ -565,6 +589,55 @@ class Poser {
     const DancerDrive head = timeline_.drive(seg, 0, t);
     const DancerDrive tail = timeline_.drive(seg, 1, t);
 
+    const HeadWork work = headWork(seg, t, head);
+    posePelvisAndTorso(f.head, head, work.torso_yaw, work.lean, 0.5, dims_);
+    f.lion_head.rotation = work.rotation;
+    f.lion_head.position =
+        f.head.joints[kChest] + forwardOf(work.torso_yaw) * (0.30 * k_) + kUp * (0.44 * k_ + bob(seg, t));
+    for (int side = 0; side < 2; ++side) {
+      const double sign = side == 0 ? -1.0 : 1.0;
+      const glm::dvec3 grip =
+          f.lion_head.position + work.rotation * (glm::dvec3(sign * 0.17, -0.1, -0.12) * k_);
+      const Joint shoulder = side == 0 ? kLeftShoulder : kRightShoulder;
+      const glm::dvec3 bend = rightOf(work.torso_yaw) * sign - kUp;
+      poseArm(
+          f.head, side,
+          solveTwoBoneIk(f.head.joints[shoulder], grip, dims_.upper_arm_length, dims_.forearm_length, bend));
+    }
+    poseLegs(f.head, head, dims_);
+
+    // Tail dancer: bent forward towards the head dancer's waist, as far as
+    // the hands need to hold it.
+    const auto grips = waistGrips(f.head);
+    const double tail_torso_yaw = tailTorsoYaw(tail, grips);
+    const double tail_lean = tailLean(tail, tail_torso_yaw, grips);
+    posePelvisAndTorso(f.tail, tail, tail_torso_yaw, tail_lean, 0.85, tail_dims_);
+    for (int side = 0; side < 2; ++side) {
+      const double sign = side == 0 ? -1.0 : 1.0;
+      const Joint shoulder = side == 0 ? kLeftShoulder : kRightShoulder;
+      const glm::dvec3 bend = rightOf(tail_torso_yaw) * (0.6 * sign) - kUp;
+      poseArm(f.tail, side,
+              solveTwoBoneIk(f.tail.joints[shoulder], grips[side], tail_dims_.upper_arm_length,
+                             tail_dims_.forearm_length, bend));
+    }
+    poseLegs(f.tail, tail, tail_dims_);
+
+    f.body = body(f, tail_torso_yaw);
+    return f;
+  }
+
+ private:
+  /// Of an arm's full length, what a hand reaches without locking the elbow.
+  static constexpr double kComfortableReach = 0.97;
+
+  /// How the head dancer works the lion's head at one time.
+  struct HeadWork {
+    glm::dquat rotation;  ///< the lion's head
+    double torso_yaw;     ///< the head dancer's upper body
+    double lean;          ///< rad forward
+  };
+
+  HeadWork headWork(const Segment& seg, double t, const DancerDrive& head) const {
     // The lion's head looks where the lion is going: the head dancer's hips'
     // facing a little ahead in time, so it leads into every turn.
     const double look_yaw = timeline_.driveAt(0, t + settings_.head_lead).yaw;
@@ -573,47 +646,19 @@ class Poser {
     const double lion_yaw = look_yaw + 0.5 * sway * std::sin(0.5 * sway_phase);
     const double pitch = -nod(seg, t) * settings_.lion_head_nod_deg * kDegree;
     const double roll = sway * std::sin(sway_phase);
-    const glm::dquat rotation = glm::angleAxis(lion_yaw, kUp) * glm::angleAxis(pitch, glm::dvec3(1, 0, 0)) *
-                                glm::angleAxis(roll, glm::dvec3(0, 1, 0));
+    HeadWork w;
+    w.rotation = glm::angleAxis(lion_yaw, kUp) * glm::angleAxis(pitch, glm::dvec3(1, 0, 0)) *
+                 glm::angleAxis(roll, glm::dvec3(0, 1, 0));
+    // The upper body turns half-way to where the lion looks.
+    w.torso_yaw = head.yaw + 0.5 * wrapAngle(lion_yaw - head.yaw);
+    w.lean = (8.0 + 14.0 * head.crouch) * kDegree;
+    return w;
+  }
 
-    // Head dancer: upper body turned half-way to where the lion looks.
-    const double head_torso_yaw = head.yaw + 0.5 * wrapAngle(lion_yaw - head.yaw);
-    const double head_lean = (8.0 + 14.0 * head.crouch) * kDegree;
-    posePelvisAndTorso(f.head, head, head_torso_yaw, head_lean, 0.5);
-    f.lion_head.rotation = rotation;
-    f.lion_head.position =
-        f.head.joints[kChest] + forwardOf(head_torso_yaw) * (0.30 * k_) + kUp * (0.44 * k_ + bob(seg, t));
-    for (int side = 0; side < 2; ++side) {
-      const double sign = side == 0 ? -1.0 : 1.0;
-      const glm::dvec3 grip = f.lion_head.position + rotation * (glm::dvec3(sign * 0.17, -0.1, -0.12) * k_);
-      const Joint shoulder = side == 0 ? kLeftShoulder : kRightShoulder;
-      const glm::dvec3 bend = rightOf(head_torso_yaw) * sign - kUp;
-      poseArm(
-          f.head, side,
-          solveTwoBoneIk(f.head.joints[shoulder], grip, dims_.upper_arm_length, dims_.forearm_length, bend));
-    }
-    poseLegs(f.head, head);
-
-    // Tail dancer: bent forward towards the head dancer's waist, as far as
-    // the hands need to hold it.
-    const auto grips = waistGrips(f.head);
+  static double tailTorsoYaw(const DancerDrive& tail, const std::array<glm::dvec3, 2>& grips) {
     glm::dvec3 toward = 0.5 * (grips[0] + grips[1]) - tail.pelvis;
     toward.z = 0;
-    const double tail_torso_yaw = glm::length(toward) > 1e-6 ? std::atan2(-toward.x, toward.y) : tail.yaw;
-    const double tail_lean = tailLean(tail, tail_torso_yaw, grips);
-    posePelvisAndTorso(f.tail, tail, tail_torso_yaw, tail_lean, 0.85);
-    for (int side = 0; side < 2; ++side) {
-      const double sign = side == 0 ? -1.0 : 1.0;
-      const Joint shoulder = side == 0 ? kLeftShoulder : kRightShoulder;
-      const glm::dvec3 bend = rightOf(tail_torso_yaw) * (0.6 * sign) - kUp;
-      poseArm(f.tail, side,
-              solveTwoBoneIk(f.tail.joints[shoulder], grips[side], dims_.upper_arm_length,
-                             dims_.forearm_length, bend));
-    }
-    poseLegs(f.tail, tail);
-
-    f.body = body(f, tail_torso_yaw);
-    return f;
+    return glm::length(toward) > 1e-6 ? std::atan2(-toward.x, toward.y) : tail.yaw;
   }
 
  private:
@@ -622,26 +667,60 @@ class Poser {
     return kUp * std::cos(pitch) + forwardOf(yaw) * std::sin(pitch);
   }
 
-  /// Shoulder position for a torso leaning `pitch` (the spine takes half of it).
-  glm::dvec3 shoulderAt(const glm::dvec3& pelvis, double yaw, double pitch, double sign) const {
-    return pelvis + lean(yaw, 0.5 * pitch) * dims_.spine_length + lean(yaw, pitch) * dims_.chest_length +
-           lean(yaw, pitch) * dims_.shoulder_rise + rightOf(yaw) * (sign * dims_.shoulder_half_width);
+  /// m: the farther of the tail dancer's shoulders from its grip, leaning
+  /// `pitch` (the spine takes half of it), as posePelvisAndTorso places them.
+  double shoulderToGrips(const DancerDrive& d, double yaw, const std::array<glm::dvec3, 2>& grips,
+                         double pitch) const {
+    const SkeletonDimensions& t = tail_dims_;
+    const glm::dvec3 forward = forwardOf(yaw), right = rightOf(yaw) * t.shoulder_half_width;
+    const glm::dvec3 spine = kUp * std::cos(0.5 * pitch) + forward * std::sin(0.5 * pitch);
+    const glm::dvec3 chest = kUp * std::cos(pitch) + forward * std::sin(pitch);
+    const glm::dvec3 mid = d.pelvis + spine * t.spine_length + chest * (t.chest_length + t.shoulder_rise);
+    return std::max(glm::length(mid - right - grips[0]), glm::length(mid + right - grips[1]));
   }
 
-  void posePelvisAndTorso(DancerPose& pose, const DancerDrive& d, double torso_yaw, double pitch,
-                          double head_pitch) const {
+  static double naturalTailLean(const DancerDrive& d) { return (35.0 + 10.0 * d.crouch) * kDegree; }
+
+  /// The lean, between the natural one and 110°, that brings the shoulders
+  /// closest to the grips (golden-section search).
+  double closestPitch(const DancerDrive& d, double yaw, const std::array<glm::dvec3, 2>& grips) const {
+    // 30 rounds narrow 75° down to 4e-7 rad; each round evaluates once.
+    const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+    double a = naturalTailLean(d), b = 110.0 * kDegree;
+    double c = b - g * (b - a), e = a + g * (b - a);
+    double fc = shoulderToGrips(d, yaw, grips, c), fe = shoulderToGrips(d, yaw, grips, e);
+    for (int i = 0; i < 30; ++i) {
+      if (fc < fe) {
+        b = e;
+        e = c;
+        fe = fc;
+        c = b - g * (b - a);
+        fc = shoulderToGrips(d, yaw, grips, c);
+      } else {
+        a = c;
+        c = e;
+        fc = fe;
+        e = a + g * (b - a);
+        fe = shoulderToGrips(d, yaw, grips, e);
+      }
+    }
+    return 0.5 * (a + b);
+  }
+
+  static void posePelvisAndTorso(DancerPose& pose, const DancerDrive& d, double torso_yaw, double pitch,
+                                 double head_pitch, const SkeletonDimensions& dims) {
     auto& j = pose.joints;
     j[kPelvis] = d.pelvis;
-    j[kSpine] = j[kPelvis] + lean(torso_yaw, 0.5 * pitch) * dims_.spine_length;
-    j[kChest] = j[kSpine] + lean(torso_yaw, pitch) * dims_.chest_length;
-    j[kNeck] = j[kChest] + lean(torso_yaw, head_pitch * pitch) * dims_.neck_length;
-    j[kHeadJoint] = j[kNeck] + lean(torso_yaw, head_pitch * pitch) * dims_.head_length;
+    j[kSpine] = j[kPelvis] + lean(torso_yaw, 0.5 * pitch) * dims.spine_length;
+    j[kChest] = j[kSpine] + lean(torso_yaw, pitch) * dims.chest_length;
+    j[kNeck] = j[kChest] + lean(torso_yaw, head_pitch * pitch) * dims.neck_length;
+    j[kHeadJoint] = j[kNeck] + lean(torso_yaw, head_pitch * pitch) * dims.head_length;
     for (int side = 0; side < 2; ++side) {
       const double sign = side == 0 ? -1.0 : 1.0;
       j[side == 0 ? kLeftShoulder : kRightShoulder] = j[kChest] +
-                                                      lean(torso_yaw, pitch) * dims_.shoulder_rise +
-                                                      rightOf(torso_yaw) * (sign * dims_.shoulder_half_width);
-      j[side == 0 ? kLeftHip : kRightHip] = j[kPelvis] + rightOf(d.yaw) * (sign * dims_.hip_half_width);
+                                                      lean(torso_yaw, pitch) * dims.shoulder_rise +
+                                                      rightOf(torso_yaw) * (sign * dims.shoulder_half_width);
+      j[side == 0 ? kLeftHip : kRightHip] = j[kPelvis] + rightOf(d.yaw) * (sign * dims.hip_half_width);
     }
   }
 
@@ -650,7 +729,7 @@ class Poser {
     pose.joints[side == 0 ? kLeftHand : kRightHand] = ik.end;
   }
 
-  void poseLegs(DancerPose& pose, const DancerDrive& d) const {
+  static void poseLegs(DancerPose& pose, const DancerDrive& d, const SkeletonDimensions& dims) {
     for (int side = 0; side < 2; ++side) {
       const double sign = side == 0 ? -1.0 : 1.0;
       const Joint hip = side == 0 ? kLeftHip : kRightHip;
@@ -658,11 +737,11 @@ class Poser {
       const glm::dvec3 bend = forwardOf(d.yaw) + rightOf(d.yaw) * (0.15 * sign);
       const FootDrive& foot = d.feet[side];
       const TwoBoneIkResult ik =
-          solveTwoBoneIk(pose.joints[hip], foot.ankle, dims_.thigh_length, dims_.shin_length, bend);
+          solveTwoBoneIk(pose.joints[hip], foot.ankle, dims.thigh_length, dims.shin_length, bend);
       pose.joints[side == 0 ? kLeftKnee : kRightKnee] = ik.middle;
       pose.joints[side == 0 ? kLeftAnkle : kRightAnkle] = ik.end;
       pose.joints[side == 0 ? kLeftToe : kRightToe] =
-          ik.end + forwardOf(foot.yaw) * dims_.toe_forward - kUp * dims_.toe_drop;
+          ik.end + forwardOf(foot.yaw) * dims.toe_forward - kUp * dims.toe_drop;
     }
     pose.contact_left = d.feet[0].pole;
     pose.contact_right = d.feet[1].pole;
@@ -671,34 +750,15 @@ class Poser {
   /// The tail dancer's forward lean: the least, from a natural 35°, that puts
   /// both hands within comfortable reach of the head dancer's waist.
   double tailLean(const DancerDrive& d, double yaw, const std::array<glm::dvec3, 2>& grips) const {
-    const double reach = 0.97 * (dims_.upper_arm_length + dims_.forearm_length);
-    const auto excess = [&](double pitch) {
-      double worst = -1e9;
-      for (int side = 0; side < 2; ++side)
-        worst = std::max(
-            worst,
-            glm::length(shoulderAt(d.pelvis, yaw, pitch, side == 0 ? -1.0 : 1.0) - grips[side]) - reach);
-      return worst;
-    };
-    double lo = 35.0 * kDegree + 10.0 * kDegree * d.crouch;
-    if (excess(lo) <= 0) return lo;
-    // Golden-section search for the pitch that brings the shoulders closest...
-    double a = lo, b = 110.0 * kDegree;
-    const double g = 0.5 * (std::sqrt(5.0) - 1.0);
-    for (int i = 0; i < 40; ++i) {
-      const double c = b - g * (b - a), e = a + g * (b - a);
-      if (excess(c) < excess(e))
-        b = e;
-      else
-        a = c;
-    }
-    const double best = 0.5 * (a + b);
-    if (excess(best) > 0) return best;
-    // ...then the least pitch between the natural one and that which reaches.
-    double hi = best;
-    for (int i = 0; i < 40; ++i) {
+    const double reach = kComfortableReach * (tail_dims_.upper_arm_length + tail_dims_.forearm_length);
+    double lo = naturalTailLean(d);
+    if (shoulderToGrips(d, yaw, grips, lo) <= reach) return lo;
+    double hi = closestPitch(d, yaw, grips);
+    if (shoulderToGrips(d, yaw, grips, hi) > reach) return hi;
+    // Bisection: the least lean between the natural one and the closest that reaches.
+    for (int i = 0; i < 30; ++i) {
       const double mid = 0.5 * (lo + hi);
-      (excess(mid) > 0 ? lo : hi) = mid;
+      (shoulderToGrips(d, yaw, grips, mid) > reach ? lo : hi) = mid;
     }
     return hi;
   }
@@ -755,8 +815,9 @@ class Poser {
 
   const AnimationSettings& settings_;
   const Timeline& timeline_;
-  SkeletonDimensions dims_;
-  double k_;  ///< body scale: leg length / 0.95 m
+  SkeletonDimensions dims_;       ///< the head dancer's
+  SkeletonDimensions tail_dims_;  ///< the tail dancer's: arms fitted by fitTailArms
+  double k_;                      ///< body scale: leg length / 0.95 m
 };
 
 void checkPlan(const Scene& scene, const Plan& plan) {
@@ -809,7 +870,8 @@ Motion animate(const Scene& scene, const Plan& plan, const AnimationSettings& gi
   } else if (settings.shin_length <= 0) {
     settings.shin_length = std::max(chain - settings.thigh_length, 0.1 * scene.dancer.leg_length);
   }
-  const Poser poser(scene, settings, timeline);
+  Poser poser(scene, settings, timeline);
+  poser.fitTailArms(timeline.frameCount());
 
   Motion motion;
   motion.scene = scene.name;

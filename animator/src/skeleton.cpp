@@ -19,7 +19,11 @@ SkeletonDimensions skeletonFor(double leg_length, double thigh_length, double sh
 std::array<glm::dvec3, 2> waistGrips(const DancerPose& head_dancer) {
   const auto& j = head_dancer.joints;
   const glm::dvec3 up = 0.5 * (j[kSpine] - j[kPelvis]);
-  return {j[kLeftHip] + up, j[kRightHip] + up};
+  // Towards the back of the waist, where the tail dancer reaches from, by
+  // 60% of the hip half-width: the facing is the hips' right-to-left turned by −90°.
+  const glm::dvec3 across = j[kLeftHip] - j[kRightHip];
+  const glm::dvec3 back = 0.3 * glm::dvec3(-across.y, across.x, 0.0);
+  return {j[kLeftHip] + up + back, j[kRightHip] + up + back};
 }
 
 }  // namespace liondance

@@ -17,7 +17,10 @@ namespace {
 struct Exported : ::testing::Test {
   Scene scene = testing::laneScene();
   Motion motion = animate(scene, testing::lanePlan(scene), AnimationSettings{});
-  std::filesystem::path dir = std::filesystem::temp_directory_path() / "liondance_gltf_test";
+  // One folder per test: ctest runs them in parallel.
+  std::filesystem::path dir =
+      std::filesystem::temp_directory_path() /
+      (std::string("liondance_gltf_test_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
   std::string path = (dir / "lion.glb").string();
   tinygltf::Model model;
 

@@ -26,7 +26,7 @@ async function main() {
   const info = report.info || {};
   console.log(`${file}: ${issues.numErrors} errors, ${issues.numWarnings} warnings, ` +
               `${issues.numInfos} infos, ${issues.numHints} hints; ` +
-              `${info.animationCount || 0} animations, ${info.nodeCount || 0} nodes`);
+              `${info.animationCount || 0} animations, ${info.materialCount || 0} materials, ${info.drawCallCount || 0} draw calls`);
   return issues.numErrors === 0 ? 0 : 1;
 }
 

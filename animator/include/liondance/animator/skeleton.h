@@ -30,8 +30,9 @@ struct SkeletonDimensions {
 /// Proportions for leg length R, thigh and shin as given.
 SkeletonDimensions skeletonFor(double leg_length, double thigh_length, double shin_length);
 
-/// Where the tail dancer's hands hold the head dancer's waist: the sides of
-/// the waist, half-way from each hip joint up towards the spine. [left, right].
+/// Where the tail dancer's hands hold the head dancer's waist: the back of
+/// each side of the waist, half-way from each hip joint up towards the spine
+/// and 60% of the hip half-width behind it. [left, right].
 std::array<glm::dvec3, 2> waistGrips(const DancerPose& head_dancer);
 
 }  // namespace liondance

@@ -156,6 +156,9 @@ void writeExr(const FramePixels& frame, const std::string& path) {
   spec.z_channel = 4;
   spec.attribute("compression", "zip");
   spec.attribute("oiio:ColorSpace", "Linear");
+  // OpenImageIO stamps EXR files with the current time unless DateTime is
+  // set; a fixed value keeps reruns byte-identical.
+  spec.attribute("DateTime", "1970:01:01 00:00:00");
   writeAtomically(path, [&](const std::string& temporary) {
     auto out = openOutput(temporary, spec);
     if (!out->write_image(OIIO::TypeDesc::UNKNOWN, pixels.data(), sizeof(Pixel)) || !out->close())

@@ -49,6 +49,34 @@ void main() {
 }
 )";
 
+// The resolve: one full-screen triangle averaging the colour samples (linear
+// light, so edges blend correctly) and keeping the nearest depth sample
+// (depth cannot be averaged: an edge would get a surface that is not there).
+const char* const kResolveVertexShader = R"(#version 330 core
+void main() {
+  vec2 corner = vec2(float((gl_VertexID & 1) << 2) - 1.0, float((gl_VertexID & 2) << 1) - 1.0);
+  gl_Position = vec4(corner, 0.0, 1.0);
+}
+)";
+
+const char* const kResolveFragmentShader = R"(#version 330 core
+uniform sampler2DMS u_color;
+uniform sampler2DMS u_depth;
+uniform int u_samples;
+layout(location = 0) out vec4 o_color;
+void main() {
+  ivec2 p = ivec2(gl_FragCoord.xy);
+  vec4 sum = vec4(0.0);
+  float nearest = 1.0;
+  for (int i = 0; i < u_samples; ++i) {
+    sum += texelFetch(u_color, p, i);
+    nearest = min(nearest, texelFetch(u_depth, p, i).r);
+  }
+  o_color = sum / float(u_samples);
+  gl_FragDepth = nearest;
+}
+)";
+
 double seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
@@ -77,6 +105,32 @@ GLuint compile(GLenum type, const char* source) {
   return shader;
 }
 
+GLuint link(const char* vertex, const char* fragment) {
+  const GLuint vs = compile(GL_VERTEX_SHADER, vertex);
+  const GLuint fs = compile(GL_FRAGMENT_SHADER, fragment);
+  const GLuint program = glCreateProgram();
+  glAttachShader(program, vs);
+  glAttachShader(program, fs);
+  glLinkProgram(program);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint linked = 0;
+  glGetProgramiv(program, GL_LINK_STATUS, &linked);
+  if (!linked) {
+    char log[2048];
+    glGetProgramInfoLog(program, sizeof log, nullptr, log);
+    glDeleteProgram(program);
+    throw std::runtime_error(std::string("shader program does not link: ") + log);
+  }
+  return program;
+}
+
+std::string hex(GLenum value) {
+  char code[16];
+  std::snprintf(code, sizeof code, "0x%04X", value);
+  return code;
+}
+
 struct GpuPart {
   GLuint vao = 0;
   GLuint buffers[2] = {0, 0};
@@ -90,8 +144,11 @@ struct FrameRenderer::Gpu {
   GLuint program = 0;
   GLint u_model = -1, u_normal_matrix = -1, u_view_projection = -1, u_color = -1, u_light_direction = -1,
         u_light_color = -1, u_ambient = -1;
-  GLuint msaa_fbo = 0, msaa_color = 0, msaa_depth = 0;
-  GLuint resolve_fbo = 0, resolve_color = 0, resolve_depth = 0;
+  GLuint resolve_program = 0, empty_vao = 0;
+  // Multisampled target: textures, so the resolve shader can read samples.
+  GLuint msaa_fbo = 0, msaa_textures[2] = {0, 0};
+  // Single-sampled target: what is read back (and drawn into directly with one sample).
+  GLuint resolve_fbo = 0, resolve_buffers[2] = {0, 0};
   std::vector<std::vector<GpuPart>> models;
   std::vector<std::size_t> triangles;
 
@@ -101,11 +158,13 @@ struct FrameRenderer::Gpu {
         glDeleteVertexArrays(1, &part.vao);
         glDeleteBuffers(2, part.buffers);
       }
+    glDeleteVertexArrays(1, &empty_vao);
     const GLuint fbos[] = {msaa_fbo, resolve_fbo};
     glDeleteFramebuffers(2, fbos);
-    const GLuint rbos[] = {msaa_color, msaa_depth, resolve_color, resolve_depth};
-    glDeleteRenderbuffers(4, rbos);
+    glDeleteTextures(2, msaa_textures);
+    glDeleteRenderbuffers(2, resolve_buffers);
     glDeleteProgram(program);
+    glDeleteProgram(resolve_program);
   }
 };
 
@@ -136,17 +195,7 @@ FrameRenderer::FrameRenderer(GlContext& context, int width, int height, int samp
                          " allows at most " + std::to_string(max_size) + " per side");
   Gpu& g = *gpu_;
 
-  const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader);
-  const GLuint fs = compile(GL_FRAGMENT_SHADER, kFragmentShader);
-  g.program = glCreateProgram();
-  glAttachShader(g.program, vs);
-  glAttachShader(g.program, fs);
-  glLinkProgram(g.program);
-  glDeleteShader(vs);
-  glDeleteShader(fs);
-  GLint linked = 0;
-  glGetProgramiv(g.program, GL_LINK_STATUS, &linked);
-  if (!linked) throw std::runtime_error("shader program does not link");
+  g.program = link(kVertexShader, kFragmentShader);
   g.u_model = glGetUniformLocation(g.program, "u_model");
   g.u_normal_matrix = glGetUniformLocation(g.program, "u_normal_matrix");
   g.u_view_projection = glGetUniformLocation(g.program, "u_view_projection");
@@ -155,33 +204,44 @@ FrameRenderer::FrameRenderer(GlContext& context, int width, int height, int samp
   g.u_light_color = glGetUniformLocation(g.program, "u_light_color");
   g.u_ambient = glGetUniformLocation(g.program, "u_ambient");
 
-  auto makeTarget = [&](GLuint& fbo, GLuint& color, GLuint& depth, int n) {
-    glGenFramebuffers(1, &fbo);
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-    glGenRenderbuffers(1, &color);
-    glBindRenderbuffer(GL_RENDERBUFFER, color);
-    if (n > 1)
-      glRenderbufferStorageMultisample(GL_RENDERBUFFER, n, GL_RGBA16F, width, height);
-    else
-      glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA16F, width, height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
-    glGenRenderbuffers(1, &depth);
-    glBindRenderbuffer(GL_RENDERBUFFER, depth);
-    if (n > 1)
-      glRenderbufferStorageMultisample(GL_RENDERBUFFER, n, GL_DEPTH_COMPONENT32F, width, height);
-    else
-      glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, width, height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
+  auto complete = [](const char* what) {
     const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
-    if (status != GL_FRAMEBUFFER_COMPLETE) {
-      char code[16];
-      std::snprintf(code, sizeof code, "0x%04X", status);
-      throw std::runtime_error(std::string("framebuffer incomplete: ") + code);
-    }
+    if (status != GL_FRAMEBUFFER_COMPLETE)
+      throw std::runtime_error(std::string(what) + " framebuffer incomplete: " + hex(status));
   };
-  // With one sample the "multisampled" target is the resolved one.
-  makeTarget(g.resolve_fbo, g.resolve_color, g.resolve_depth, 1);
-  if (samples > 1) makeTarget(g.msaa_fbo, g.msaa_color, g.msaa_depth, samples);
+  glGenFramebuffers(1, &g.resolve_fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, g.resolve_fbo);
+  glGenRenderbuffers(2, g.resolve_buffers);
+  glBindRenderbuffer(GL_RENDERBUFFER, g.resolve_buffers[0]);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA16F, width, height);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, g.resolve_buffers[0]);
+  glBindRenderbuffer(GL_RENDERBUFFER, g.resolve_buffers[1]);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, width, height);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, g.resolve_buffers[1]);
+  complete("resolve");
+  if (samples > 1) {
+    glGenFramebuffers(1, &g.msaa_fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, g.msaa_fbo);
+    glGenTextures(2, g.msaa_textures);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, g.msaa_textures[0]);
+    glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, samples, GL_RGBA16F, width, height, GL_TRUE);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D_MULTISAMPLE,
+                           g.msaa_textures[0], 0);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, g.msaa_textures[1]);
+    glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, samples, GL_DEPTH_COMPONENT32F, width, height,
+                            GL_TRUE);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D_MULTISAMPLE, g.msaa_textures[1],
+                           0);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
+    complete("multisampled");
+    g.resolve_program = link(kResolveVertexShader, kResolveFragmentShader);
+    glUseProgram(g.resolve_program);
+    glUniform1i(glGetUniformLocation(g.resolve_program, "u_color"), 0);
+    glUniform1i(glGetUniformLocation(g.resolve_program, "u_depth"), 1);
+    glUniform1i(glGetUniformLocation(g.resolve_program, "u_samples"), samples);
+    glUseProgram(0);
+    glGenVertexArrays(1, &g.empty_vao);
+  }
   checkGl("framebuffer setup");
 }
 
@@ -270,10 +330,19 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
   }
 
   if (samples_ > 1) {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, g.msaa_fbo);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, g.resolve_fbo);
-    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_,
-                      GL_COLOR_BUFFER_BIT | (with_depth ? GL_DEPTH_BUFFER_BIT : 0u), GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, g.resolve_fbo);
+    glDepthFunc(GL_ALWAYS);
+    glUseProgram(g.resolve_program);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, g.msaa_textures[0]);
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, g.msaa_textures[1]);
+    glBindVertexArray(g.empty_vao);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
   }
   if (timings) {
     glFinish();

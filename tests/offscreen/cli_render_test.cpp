@@ -1,0 +1,110 @@
+// `liondance render` as a user runs it: exit codes, messages, files.
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+
+#include "test_support.h"
+
+namespace liondance::offscreen {
+namespace {
+
+struct CliRun {
+  int code = -1;
+  std::string output;  ///< stdout and stderr together
+};
+
+CliRun liondance(const std::string& arguments) {
+  const std::string command = std::string(LIONDANCE_CLI) + " " + arguments + " 2>&1";
+  CliRun run;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return run;
+  std::array<char, 4096> buffer{};
+  std::size_t n;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.output.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  run.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+TEST(CliRenderValidity, BadInputIsExitTwo) {
+  const auto dir = test::scratchDir();
+  const std::string scene = test::writeTinySceneFile(dir);
+  const std::string out = " -o " + (dir / "out").string();
+  struct Case {
+    const char* arguments;
+    const char* message;
+  };
+  const Case cases[] = {
+      {" --size 10x10", "--size"},        {" --size big", "WIDTHxHEIGHT"},
+      {" --samples 3", "--samples"},      {" --format gif", "--format"},
+      {" --backend vulkan", "--backend"}, {" --png-compression 12", "--png-compression"},
+      {" --frames 3:1", "--frames"},
+  };
+  for (const Case& c : cases) {
+    const CliRun run = liondance("render " + scene + " --still" + out + c.arguments);
+    EXPECT_EQ(run.code, 2) << c.arguments << "\n" << run.output;
+    EXPECT_NE(run.output.find(c.message), std::string::npos) << run.output;
+  }
+  const std::string bad_field = test::writeTinySceneFile(dir, R"({"camera": {"fov": 30}})");
+  const CliRun run = liondance("render " + bad_field + " --still" + out);
+  EXPECT_EQ(run.code, 2) << run.output;
+  EXPECT_NE(run.output.find("/render/camera/fov"), std::string::npos) << run.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "frame_0000.png"));
+}
+
+TEST(CliRenderValidity, MissingEglDeviceIsExitThree) {
+  const auto dir = test::scratchDir();
+  const CliRun run = liondance("render " + test::writeTinySceneFile(dir) +
+                               " --still --backend egl --device 99 -o " + dir.string());
+  EXPECT_EQ(run.code, 3) << run.output;
+  EXPECT_NE(run.output.find("EGL device 99 does not exist"), std::string::npos) << run.output;
+}
+
+TEST(CliRender, StillOnEachBackendSaysWhichAndRerunsIdentically) {
+  const auto dir = test::scratchDir();
+  const std::string scene = test::writeTinySceneFile(dir, R"({"width": 160, "height": 90})");
+  for (const char* backend : {"osmesa", "egl"}) {
+    const std::filesystem::path a = dir / (std::string(backend) + "_a"),
+                                b = dir / (std::string(backend) + "_b");
+    const std::string common = "render " + scene + " --still --format both --backend " + backend;
+    const CliRun first = liondance(common + " -o " + a.string());
+    ASSERT_EQ(first.code, 0) << first.output;
+    EXPECT_NE(
+        first.output.find(backend == std::string("osmesa") ? "backend: osmesa (llvmpipe" : "backend: egl-"),
+        std::string::npos)
+        << first.output;
+    ASSERT_EQ(liondance(common + " -o " + b.string()).code, 0);
+    for (const char* file : {"frame_0000.png", "frame_0000.exr"})
+      EXPECT_EQ(test::readBytes(a / file), test::readBytes(b / file)) << backend << " " << file;
+  }
+  EXPECT_TRUE(test::leftoverTemporaries(dir).empty());
+}
+
+TEST(CliRender, PlansAndAnimatesWhenNoMotionIsGiven) {
+  const auto dir = test::scratchDir();
+  const std::string scene = std::string(LIONDANCE_SCENES_DIR) + "/default.json";
+  const CliRun run =
+      liondance("render " + scene + " --size 160x90 --frames 0:1 -o " + (dir / "lion_####.png").string());
+  ASSERT_EQ(run.code, 0) << run.output;
+  EXPECT_TRUE(std::filesystem::exists(dir / "lion_0000.png"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "lion_0001.png"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "lion_0002.png"));
+  EXPECT_NE(run.output.find("rendered 2 frame(s) 160x90"), std::string::npos) << run.output;
+}
+
+TEST(CliRender, UnwritableOutputIsExitThreeAndLeavesNoPartialFile) {
+  const auto dir = test::scratchDir();
+  std::filesystem::create_directories(dir / "out" / "frame_0000.png" / "blocker");
+  const CliRun run = liondance("render " + test::writeTinySceneFile(dir) + " --still --size 160x90 -o " +
+                               (dir / "out").string());
+  EXPECT_EQ(run.code, 3) << run.output;
+  EXPECT_TRUE(test::leftoverTemporaries(dir).empty());
+}
+
+}  // namespace
+}  // namespace liondance::offscreen

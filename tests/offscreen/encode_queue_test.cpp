@@ -1,0 +1,57 @@
+// The encode queue: bounded memory, every job runs, errors stop the sequence.
+
+#include "liondance/offscreen/encode_queue.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <set>
+#include <stdexcept>
+#include <thread>
+
+namespace liondance::offscreen {
+namespace {
+
+TEST(EncodeQueue, RunsEveryJobWithinTheBufferBound) {
+  std::atomic<int> done{0};
+  std::mutex m;
+  std::set<FramePixels*> seen;
+  {
+    EncodeQueue queue(2, 3);
+    for (int i = 0; i < 40; ++i) {
+      FramePixels* frame = queue.acquire();
+      frame->width = i;
+      queue.submit(frame, [&, i](const FramePixels& f) {
+        EXPECT_EQ(f.width, i);
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        std::lock_guard<std::mutex> lock(m);
+        seen.insert(const_cast<FramePixels*>(&f));
+        ++done;
+      });
+    }
+    queue.finish();
+    EXPECT_LE(queue.peakInUse(), 3);
+  }
+  EXPECT_EQ(done.load(), 40);
+  EXPECT_LE(seen.size(), 3u);  // buffers are reused, not allocated per frame
+}
+
+TEST(EncodeQueue, FirstErrorStopsTheSequence) {
+  EncodeQueue queue(1, 2);
+  FramePixels* frame = queue.acquire();
+  queue.submit(frame, [](const FramePixels&) { throw std::runtime_error("disk full"); });
+  try {
+    for (int i = 0; i < 100; ++i) {
+      FramePixels* f = queue.acquire();
+      queue.submit(f, [](const FramePixels&) {});
+    }
+    queue.finish();
+    FAIL() << "the error was lost";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "disk full");
+  }
+}
+
+}  // namespace
+}  // namespace liondance::offscreen

@@ -1,0 +1,142 @@
+// Files: sRGB PNG, EXR half RGBA + float Z, atomic writes, identical bytes.
+
+#include "liondance/offscreen/frame_image.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+
+#include "liondance/offscreen/render_settings.h"
+#include "liondance/offscreen/scene_view.h"
+#include "test_support.h"
+
+namespace liondance::offscreen {
+namespace {
+
+TEST(FrameImageValidity, SrgbEncoding) {
+  EXPECT_EQ(linearToSrgb8(0.0f), 0);
+  EXPECT_EQ(linearToSrgb8(-1.0f), 0);
+  EXPECT_EQ(linearToSrgb8(std::numeric_limits<float>::quiet_NaN()), 0);
+  EXPECT_EQ(linearToSrgb8(1.0f), 255);
+  EXPECT_EQ(linearToSrgb8(7.0f), 255);
+  EXPECT_EQ(linearToSrgb8(0.5f), 188);   // 1.055 * 0.5^(1/2.4) - 0.055 = 0.7354
+  EXPECT_EQ(linearToSrgb8(0.18f), 118);  // middle grey
+  EXPECT_EQ(linearToSrgb8(0.002f), 7);   // linear toe: 12.92 * 0.002 * 255 = 6.6
+}
+
+TEST(FrameImageValidity, HalfDecoding) {
+  EXPECT_EQ(halfToFloat(0x0000), 0.0f);
+  EXPECT_EQ(halfToFloat(0x3C00), 1.0f);
+  EXPECT_EQ(halfToFloat(0xC000), -2.0f);
+  EXPECT_EQ(halfToFloat(0x3555), 0.333251953125f);
+  EXPECT_EQ(halfToFloat(0x7BFF), 65504.0f);
+  EXPECT_EQ(halfToFloat(0x0001), std::ldexp(1.0f, -24));
+  EXPECT_TRUE(std::isinf(halfToFloat(0x7C00)));
+  EXPECT_TRUE(std::isnan(halfToFloat(0x7E00)));
+}
+
+/// The tiny scene drawn once on `backend`.
+FramePixels tinyFrame(Backend backend) {
+  ContextRequest request;
+  request.backend = backend;
+  std::unique_ptr<GlContext> context = createContext(request);
+  const Scene scene = test::tinyScene();
+  const RenderSettings settings = parseRenderSettings(scene);
+  FramePixels pixels;
+  FrameRenderer renderer(*context, settings.width, settings.height, settings.samples);
+  const SceneModels models = loadSceneModels(renderer, settings.assets);
+  renderer.render(buildFrame(scene, settings, models, nullptr, 0.0), true, pixels);
+  return pixels;
+}
+
+class FilesOnBackend : public ::testing::TestWithParam<Backend> {};
+
+TEST_P(FilesOnBackend, ExrHasHalfRgbaAndFloatCameraDistance) {
+  const FramePixels frame = tinyFrame(GetParam());
+  const auto dir = test::scratchDir();
+  const std::string path = (dir / "f.exr").string();
+  writeExr(frame, path);
+  const ImageData image = readImage(path);
+  ASSERT_EQ(image.width, 160);
+  ASSERT_EQ(image.height, 90);
+  ASSERT_EQ(image.channels, (std::vector<std::string>{"R", "G", "B", "A", "Z"}));
+  const std::vector<float> distance = cameraDistance(frame);
+  // Top-left in the file is the last GL row; compare a few pixels exactly.
+  for (int y : {0, 45, 89})
+    for (int x : {0, 80, 159}) {
+      const std::size_t gl = static_cast<std::size_t>(89 - y) * 160 + static_cast<std::size_t>(x);
+      EXPECT_EQ(image.at(x, y, 0), halfToFloat(frame.rgba[4 * gl]));
+      EXPECT_EQ(image.at(x, y, 3), 1.0f);
+      EXPECT_EQ(image.at(x, y, 4), distance[gl]);
+    }
+  EXPECT_TRUE(std::isinf(image.at(80, 0, 4)));  // sky
+  EXPECT_TRUE(test::leftoverTemporaries(dir).empty());
+}
+
+TEST_P(FilesOnBackend, PngIsEightBitSrgbOfTheLinearFrame) {
+  const FramePixels frame = tinyFrame(GetParam());
+  const auto dir = test::scratchDir();
+  const std::string path = (dir / "f.png").string();
+  writePng(frame, path, 1);
+  const ImageData image = readImage(path);
+  ASSERT_EQ(image.channels.size(), 3u);
+  for (int y : {0, 45, 89})
+    for (int x : {0, 80, 159}) {
+      const std::size_t gl = static_cast<std::size_t>(89 - y) * 160 + static_cast<std::size_t>(x);
+      for (int c = 0; c < 3; ++c)
+        EXPECT_EQ(std::lround(image.at(x, y, c) * 255.0f),
+                  linearToSrgb8(halfToFloat(frame.rgba[4 * gl + static_cast<std::size_t>(c)])));
+    }
+}
+
+TEST_P(FilesOnBackend, SameFrameSameBytes) {
+  const auto dir = test::scratchDir();
+  const FramePixels a = tinyFrame(GetParam());
+  const FramePixels b = tinyFrame(GetParam());
+  writePng(a, (dir / "a.png").string(), 1);
+  writePng(b, (dir / "b.png").string(), 1);
+  writeExr(a, (dir / "a.exr").string());
+  writeExr(b, (dir / "b.exr").string());
+  EXPECT_EQ(test::readBytes(dir / "a.png"), test::readBytes(dir / "b.png"));
+  EXPECT_EQ(test::readBytes(dir / "a.exr"), test::readBytes(dir / "b.exr"));
+}
+
+INSTANTIATE_TEST_SUITE_P(Offscreen, FilesOnBackend, ::testing::ValuesIn(test::cpuBackends()),
+                         test::backendName);
+
+TEST(FrameImage, CompressionLevelChangesSizeNotPixels) {
+  FramePixels frame;
+  frame.width = 64;
+  frame.height = 32;
+  frame.rgba.resize(64 * 32 * 4);
+  for (std::size_t i = 0; i < frame.rgba.size(); ++i)
+    frame.rgba[i] = static_cast<std::uint16_t>(0x3000 + (i * 7) % 2048);
+  const auto dir = test::scratchDir();
+  writePng(frame, (dir / "fast.png").string(), 1);
+  writePng(frame, (dir / "small.png").string(), 9);
+  writePng(frame, (dir / "none.png").string(), 0);
+  EXPECT_GT(std::filesystem::file_size(dir / "none.png"), std::filesystem::file_size(dir / "small.png"));
+  EXPECT_EQ(readImage((dir / "fast.png").string()).pixels, readImage((dir / "small.png").string()).pixels);
+}
+
+TEST(FrameImage, FailedWriteLeavesNoFile) {
+  FramePixels frame;
+  frame.width = 16;
+  frame.height = 16;
+  frame.rgba.assign(16 * 16 * 4, 0x3C00);
+  frame.depth.assign(16 * 16, 0.5f);
+  const auto dir = test::scratchDir();
+  // The target name is taken by a directory: the rename fails after the
+  // whole temporary was written, and the temporary must go.
+  std::filesystem::create_directories(dir / "taken.png" / "x");
+  std::filesystem::create_directories(dir / "taken.exr" / "x");
+  EXPECT_THROW(writePng(frame, (dir / "taken.png").string(), 1), std::runtime_error);
+  EXPECT_THROW(writeExr(frame, (dir / "taken.exr").string()), std::runtime_error);
+  EXPECT_THROW(writePng(frame, (dir / "no" / "such" / "dir.png").string(), 1), std::runtime_error);
+  EXPECT_TRUE(test::leftoverTemporaries(dir).empty());
+}
+
+}  // namespace
+}  // namespace liondance::offscreen

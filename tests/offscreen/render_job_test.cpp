@@ -1,0 +1,112 @@
+// Whole sequences: every frame written under its name, frame ranges, the
+// follow camera, bad assets named.
+
+#include "liondance/offscreen/render_job.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "liondance/offscreen/frame_image.h"
+#include "liondance/planner/input_error.h"
+#include "test_support.h"
+
+namespace liondance::offscreen {
+namespace {
+
+/// A dancer standing at (x, y) with every joint on a vertical line, pelvis at 1 m.
+DancerPose standing(double x, double y, double base) {
+  DancerPose pose;
+  for (int j = 0; j < kJointCount; ++j) pose.joints[static_cast<std::size_t>(j)] = {x, y, base + 1.0};
+  pose.joints[kSpine].z = pose.joints[kChest].z = base + 1.3;
+  pose.joints[kNeck].z = base + 1.5;
+  pose.joints[kHeadJoint].z = base + 1.7;
+  for (Joint j : {kLeftAnkle, kRightAnkle, kLeftToe, kRightToe}) pose.joints[j].z = base;
+  for (Joint j : {kLeftKnee, kRightKnee}) pose.joints[j].z = base + 0.5;
+  pose.joints[kLeftAnkle].x -= 0.1;
+  pose.joints[kRightAnkle].x += 0.1;
+  return pose;
+}
+
+/// Three frames of the lion sliding along +x over the tiny scene's pole A.
+Motion slidingLion() {
+  Motion motion;
+  motion.scene = "tiny";
+  for (int f = 0; f < 3; ++f) {
+    MotionFrame frame;
+    frame.time = f / 30.0;
+    const double x = 0.3 * f;
+    frame.head = standing(x, 0.0, 1.5);
+    frame.tail = standing(x, -1.0, 1.5);
+    frame.lion_head.position = {x, 0.3, 3.3};
+    frame.body = {{x, 0.1, 3.2}, {x, -0.5, 3.0}, {x, -1.2, 2.9}};
+    motion.frames.push_back(frame);
+  }
+  return motion;
+}
+
+RenderOptions options(const std::filesystem::path& output) {
+  RenderOptions o;
+  o.context.backend = Backend::kEgl;
+  o.output = output.string();
+  o.encode_threads = 2;
+  return o;
+}
+
+TEST(RenderJobValidity, OptionsAndAssets) {
+  const auto dir = test::scratchDir();
+  RenderOptions o = options(dir);
+  o.png_compression = 10;
+  EXPECT_THROW(renderSequence(test::tinyScene(), nullptr, o, nullptr), InputError);
+  o = options(dir);
+  o.first_frame = 5;  // a still has one frame
+  EXPECT_THROW(renderSequence(test::tinyScene(), nullptr, o, nullptr), InputError);
+  Scene scene = test::tinyScene();
+  scene.file = (dir / "tiny.json").string();
+  scene.render["assets"] = {{"pole", "missing.glb"}};
+  try {
+    renderSequence(scene, nullptr, options(dir), nullptr);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), (dir / "missing.glb").string());
+  }
+}
+
+TEST(RenderJob, WritesEveryFrameUnderItsName) {
+  const auto dir = test::scratchDir();
+  const Motion motion = slidingLion();
+  RenderOptions o = options(dir / "seq" / "lion_###.png");
+  o.formats = {ImageFormat::kPng, ImageFormat::kExr};
+  std::ostringstream log;
+  const RenderReport report = renderSequence(test::tinyScene(), &motion, o, &log);
+  EXPECT_EQ(report.frames, 3);
+  EXPECT_EQ(report.backend, "egl-surfaceless");
+  EXPECT_NE(log.str().find("backend: egl-surfaceless (llvmpipe"), std::string::npos) << log.str();
+  for (const char* name : {"lion_000.png", "lion_001.png", "lion_002.png", "lion_000.exr", "lion_002.exr"})
+    EXPECT_TRUE(std::filesystem::exists(dir / "seq" / name)) << name;
+  EXPECT_EQ(report.files.size(), 6u);
+  EXPECT_GT(report.triangles, 1000u);
+  EXPECT_TRUE(test::leftoverTemporaries(dir).empty());
+  // The lion moves, so the frames differ.
+  EXPECT_NE(test::readBytes(dir / "seq" / "lion_000.png"), test::readBytes(dir / "seq" / "lion_002.png"));
+}
+
+TEST(RenderJob, FrameRangeAndFollowCamera) {
+  const auto dir = test::scratchDir();
+  const Motion motion = slidingLion();
+  Scene scene = test::tinyScene();
+  scene.render["camera"] = {{"mode", "follow"}, {"offset", {0, -5, 2}}};
+  RenderOptions o = options(dir);
+  o.first_frame = 1;
+  o.last_frame = 2;
+  const RenderReport report = renderSequence(scene, &motion, o, nullptr);
+  EXPECT_EQ(report.frames, 2);
+  EXPECT_FALSE(std::filesystem::exists(dir / "frame_0000.png"));
+  ASSERT_TRUE(std::filesystem::exists(dir / "frame_0002.png"));
+  // The camera moves with the lion: the lion's head stays where it was in
+  // the picture while the poles shift, so the frames differ.
+  EXPECT_NE(test::readBytes(dir / "frame_0001.png"), test::readBytes(dir / "frame_0002.png"));
+}
+
+}  // namespace
+}  // namespace liondance::offscreen

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Installs what is needed, builds liondance and runs the main job on the
-# default scene (scenes/default.json). Outputs go to out/.
+# Installs what is needed, builds liondance and runs the whole job on the
+# default scene (scenes/default.json): plan, animate, render. Outputs go to
+# out/: plan.json, plan.svg, motion.json, lion.glb and frames/0000.png ...
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
@@ -9,6 +10,10 @@ bash scripts/setup.sh
 cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release -DLIONDANCE_BUILD_TESTS=OFF
 cmake --build build/release -j "$(nproc)" --target liondance
 bin=build/release/cli/liondance
-mkdir -p out
-"$bin" plan scenes/default.json -o out/plan.json --svg out/plan.svg
-"$bin" plan scenes/default.json
+scene=${1:-scenes/default.json}
+mkdir -p out/frames
+"$bin" plan "$scene"
+"$bin" plan "$scene" -o out/plan.json --svg out/plan.svg
+"$bin" animate "$scene" --plan out/plan.json -o out/motion.json --glb out/lion.glb
+"$bin" render "$scene" --motion out/motion.json -o out/frames
+echo "demo: out/plan.json out/plan.svg out/motion.json out/lion.glb out/frames/"

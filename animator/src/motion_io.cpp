@@ -22,19 +22,75 @@ double rounded(double v, double scale) {
   return r == 0.0 ? 0.0 : r;  // never "-0.0"
 }
 
-nlohmann::json point(const glm::dvec3& p) {
-  return nlohmann::json::array({rounded(p.x, 1e5), rounded(p.y, 1e5), rounded(p.z, 1e5)});
+template <class Json>
+Json point(const glm::dvec3& p) {
+  return Json::array({rounded(p.x, 1e5), rounded(p.y, 1e5), rounded(p.z, 1e5)});
 }
 
-nlohmann::json contact(PoleIndex pole) {
-  return pole == kNoPole ? nlohmann::json(nullptr) : nlohmann::json(pole);
+template <class Json>
+Json contact(PoleIndex pole) {
+  return pole == kNoPole ? Json(nullptr) : Json(pole);
 }
 
-nlohmann::json dancerToJson(const DancerPose& pose) {
-  nlohmann::json joints = nlohmann::json::array();
-  for (const glm::dvec3& p : pose.joints) joints.push_back(point(p));
-  return {{"joints", std::move(joints)},
-          {"contact", {{"left", contact(pose.contact_left)}, {"right", contact(pose.contact_right)}}}};
+template <class Json>
+Json dancerToJson(const DancerPose& pose) {
+  Json joints = Json::array();
+  for (const glm::dvec3& p : pose.joints) joints.push_back(point<Json>(p));
+  Json contacts = Json::object();
+  contacts["left"] = contact<Json>(pose.contact_left);
+  contacts["right"] = contact<Json>(pose.contact_right);
+  Json dancer = Json::object();
+  dancer["joints"] = std::move(joints);
+  dancer["contact"] = std::move(contacts);
+  return dancer;
+}
+
+/// The document, keys in the contract's order when Json keeps insertion order.
+template <class Json>
+Json buildDocument(const Motion& motion) {
+  Json joints = Json::array();
+  for (const char* name : kJointNames) joints.push_back(name);
+  Json bones = Json::array();
+  for (const Bone& b : kBones) bones.push_back(Json::array({kJointNames[b.parent], kJointNames[b.child]}));
+
+  Json events = Json::array();
+  for (const MotionEvent& e : motion.events) {
+    Json event = Json::object();
+    event["frame"] = e.frame;
+    event["move"] = e.move;
+    event["type"] = e.type;
+    event["phase"] = e.phase;
+    events.push_back(std::move(event));
+  }
+
+  Json frames = Json::array();
+  for (const MotionFrame& f : motion.frames) {
+    Json body = Json::array();
+    for (const glm::dvec3& p : f.body) body.push_back(point<Json>(p));
+    const glm::dquat& q = f.lion_head.rotation;
+    Json lion = Json::object();
+    lion["position"] = point<Json>(f.lion_head.position);
+    lion["rotation"] =
+        Json::array({rounded(q.x, 1e7), rounded(q.y, 1e7), rounded(q.z, 1e7), rounded(q.w, 1e7)});
+    Json frame = Json::object();
+    frame["time"] = rounded(f.time, 1e9);
+    frame["head"] = dancerToJson<Json>(f.head);
+    frame["tail"] = dancerToJson<Json>(f.tail);
+    frame["lion_head"] = std::move(lion);
+    frame["body"] = std::move(body);
+    frames.push_back(std::move(frame));
+  }
+  Json doc = Json::object();
+  doc["format"] = kFormat;
+  doc["scene"] = motion.scene;
+  doc["fps"] = motion.fps;
+  doc["frame_count"] = motion.frames.size();
+  doc["duration"] = motion.frames.empty() ? 0.0 : rounded(motion.frames.back().time, 1e9);
+  doc["joints"] = std::move(joints);
+  doc["bones"] = std::move(bones);
+  doc["events"] = std::move(events);
+  doc["frames"] = std::move(frames);
+  return doc;
 }
 
 // --- reading ---------------------------------------------------------------
@@ -79,40 +135,7 @@ DancerPose dancerFromJson(const nlohmann::json& v, const std::string& file, cons
 
 }  // namespace
 
-nlohmann::json motionToJson(const Motion& motion) {
-  nlohmann::json joints = nlohmann::json::array();
-  for (const char* name : kJointNames) joints.push_back(name);
-  nlohmann::json bones = nlohmann::json::array();
-  for (const Bone& b : kBones) bones.push_back({kJointNames[b.parent], kJointNames[b.child]});
-
-  nlohmann::json events = nlohmann::json::array();
-  for (const MotionEvent& e : motion.events)
-    events.push_back({{"frame", e.frame}, {"move", e.move}, {"type", e.type}, {"phase", e.phase}});
-
-  nlohmann::json frames = nlohmann::json::array();
-  for (const MotionFrame& f : motion.frames) {
-    nlohmann::json body = nlohmann::json::array();
-    for (const glm::dvec3& p : f.body) body.push_back(point(p));
-    const glm::dquat& q = f.lion_head.rotation;
-    frames.push_back(
-        {{"time", rounded(f.time, 1e9)},
-         {"head", dancerToJson(f.head)},
-         {"tail", dancerToJson(f.tail)},
-         {"lion_head",
-          {{"position", point(f.lion_head.position)},
-           {"rotation", {rounded(q.x, 1e7), rounded(q.y, 1e7), rounded(q.z, 1e7), rounded(q.w, 1e7)}}}},
-         {"body", std::move(body)}});
-  }
-  return {{"format", kFormat},
-          {"scene", motion.scene},
-          {"fps", motion.fps},
-          {"frame_count", motion.frames.size()},
-          {"duration", motion.frames.empty() ? 0.0 : rounded(motion.frames.back().time, 1e9)},
-          {"joints", std::move(joints)},
-          {"bones", std::move(bones)},
-          {"events", std::move(events)},
-          {"frames", std::move(frames)}};
-}
+nlohmann::json motionToJson(const Motion& motion) { return buildDocument<nlohmann::json>(motion); }
 
 Motion motionFromJson(const nlohmann::json& document, const std::string& file) {
   if (!document.is_object()) throw InputError(file, "", "a motion document must be a JSON object");
@@ -191,13 +214,16 @@ Motion motionFromJson(const nlohmann::json& document, const std::string& file) {
 Motion loadMotion(const std::string& path) { return motionFromJson(readJsonFile(path), path); }
 
 std::string motionToText(const Motion& motion) {
-  // One frame per line: the file stays readable and diffs stay small.
-  nlohmann::json doc = motionToJson(motion);
+  // Keys in the contract's order, one frame per line: the file stays
+  // readable and diffs stay small.
+  const nlohmann::ordered_json doc = buildDocument<nlohmann::ordered_json>(motion);
   std::string text = "{\n";
-  for (const char* key : {"format", "scene", "fps", "frame_count", "duration", "joints", "bones", "events"})
-    text += "  \"" + std::string(key) + "\": " + doc[key].dump() + ",\n";
+  for (const auto& [key, value] : doc.items()) {
+    if (key == "frames") continue;
+    text += "  \"" + key + "\": " + value.dump() + ",\n";
+  }
   text += "  \"frames\": [";
-  const nlohmann::json& frames = doc["frames"];
+  const nlohmann::ordered_json& frames = doc["frames"];
   for (std::size_t i = 0; i < frames.size(); ++i) text += (i ? ",\n    " : "\n    ") + frames[i].dump();
   text += frames.empty() ? "]\n}\n" : "\n  ]\n}\n";
   return text;

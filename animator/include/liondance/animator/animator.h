@@ -15,7 +15,7 @@ namespace liondance {
 /// the shortest a phase takes; longer moves are slowed down so that no joint
 /// moves faster than a dancer can (see the README).
 struct AnimationSettings {
-  double fps = 30.0;  ///< frames per second of the output, (0, 240]
+  double fps = 30.0;  ///< frames per second of the output, [1, 240]
 
   // Holds
   double hold_start = 0.5;  ///< s standing still on the start configuration

@@ -326,3 +326,88 @@ TEST_F(Lane, BodyRunsFromLionHeadOverTheTailDancerToTheTail) {
 
 }  // namespace
 }  // namespace liondance
+
+namespace liondance {
+namespace {
+
+using namespace liondance::testing;
+
+// A taller pole between a foot's two poles: the arc must rise over it.
+Scene tallPoleBetween() {
+  Scene s;
+  s.name = "tall_pole_between";
+  s.poles = {{-0.25, 0.0, 1.2, 0.15}, {0.25, 0.0, 1.2, 0.15},   {-0.25, 0.45, 1.7, 0.15},
+             {-0.25, 0.9, 1.2, 0.15}, {-0.25, -1.0, 1.2, 0.15}, {0.25, -1.0, 1.2, 0.15},
+             {0.25, 0.45, 1.8, 0.15}, {0.25, 0.9, 1.2, 0.15}};
+  return s;
+}
+
+TEST(AnimateObstacles, SwingRisesOverATallerPoleInBetween) {
+  const Scene scene = tallPoleBetween();
+  Plan plan;
+  plan.status = SearchStatus::kFound;
+  plan.configurations = {{0, 1, 4, 5}, {3, 1, 4, 5}};
+  Move walk;
+  walk.order = WalkOrder::kHeadLeftTailRightFirst;
+  walk.via = {3, 1, 4, 5};
+  plan.moves = {walk};
+  const AnimationSettings settings;
+  const Motion m = animate(scene, plan, settings);
+  EXPECT_LE(footBelowPoleTop(scene, m), 1e-9);
+  EXPECT_LT(plantedFootDrift(m), 1e-4);
+  double over = 0.0;  // the sole's height while the ankle is over the tall pole
+  for (const MotionFrame& f : m.frames)
+    if (std::hypot(f.head.joints[kLeftAnkle].x + 0.25, f.head.joints[kLeftAnkle].y - 0.45) < 0.05)
+      over = std::max(over, f.head.joints[kLeftAnkle].z - settings.ankle_height);
+  EXPECT_GT(over, 1.7 + 0.5 * settings.swing_clearance);
+}
+
+TEST(AnimateObstacles, JumpRisesOverTallerPolesInBetween) {
+  const Scene scene = tallPoleBetween();
+  Plan plan;
+  plan.status = SearchStatus::kFound;
+  plan.configurations = {{0, 1, 4, 5}, {3, 7, 4, 5}};
+  Move jump;
+  jump.type = MoveType::kJump;
+  plan.moves = {jump};
+  const Motion m = animate(scene, plan, AnimationSettings{});
+  EXPECT_LE(footBelowPoleTop(scene, m), 1e-9);
+  EXPECT_LT(plantedFootDrift(m), 1e-4);
+  EXPECT_LE(fastestJoint(m), 8.0);
+  // The tail dancer does not move a foot, so it does not jump.
+  for (const MotionFrame& f : m.frames) EXPECT_EQ(f.tail.contact_left, 4);
+}
+
+}  // namespace
+}  // namespace liondance
+
+namespace liondance {
+namespace {
+
+using namespace liondance::testing;
+
+// Jumps as long as a scene's default jump_reach (2 m) and longer: durations
+// grow with the distance so that no joint outruns 8 m/s.
+class LongJump : public ::testing::TestWithParam<int> {};
+
+TEST_P(LongJump, NoJointFasterThan8MetresPerSecond) {
+  const Scene scene = laneScene(16);
+  const int rows_jumped = GetParam();
+  Plan plan;
+  plan.status = SearchStatus::kFound;
+  plan.configurations = {rows(2, 0), rows(2 + rows_jumped, rows_jumped)};
+  Move jump;
+  jump.type = MoveType::kJump;
+  plan.moves = {jump};
+  const Motion m = animate(scene, plan, AnimationSettings{});
+  EXPECT_LE(fastestJoint(m), 8.0);
+  EXPECT_LE(handsFromWaist(m), 0.05);
+  EXPECT_LE(footBelowPoleTop(scene, m), 1e-9);
+  EXPECT_LT(landingError(scene, m, AnimationSettings{}.ankle_height), 0.01);
+}
+
+// 0.5 m per row: 1, 2 and 2.5 m.
+INSTANTIATE_TEST_SUITE_P(Rows, LongJump, ::testing::Values(2, 4, 5));
+
+}  // namespace
+}  // namespace liondance

@@ -46,3 +46,7 @@ add_test(NAME cli.schema COMMAND ${LIONDANCE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOUR
 # The top view: one circle per pole, goal poles white, every configuration labelled.
 add_test(NAME cli.plan_svg
          COMMAND bash -c "set -e; ${bin} plan ${scenes}/default.json -o ${out}/svg.plan.json --svg ${out}/top.svg; ${LIONDANCE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_svg.py ${out}/top.svg ${out}/svg.plan.json 21")
+# `scene` checks the later stages' sections too.
+cli_test(scene_bad_render 2 "bad_render.json: /render/camra: unknown key" -- ${bin} scene ${data}/bad_render.json)
+cli_test(scene_bad_animation 2 "bad_animation.json: /animation/fps" -- ${bin} scene ${data}/bad_animation.json)
+cli_test(scene_resolved_animation 0 "\"walk_phase_duration\": " -- ${bin} scene --resolved ${scenes}/default.json)

@@ -411,3 +411,40 @@ INSTANTIATE_TEST_SUITE_P(Rows, LongJump, ::testing::Values(2, 4, 5));
 
 }  // namespace
 }  // namespace liondance
+
+namespace liondance {
+namespace {
+
+using namespace liondance::testing;
+
+TEST(AnimateLion, HeadBobsWithTheSteps) {
+  const Scene scene = laneScene();
+  const Plan plan = lanePlan(scene);
+  AnimationSettings still;
+  still.lion_head_bob = 0.0;
+  const Motion a = animate(scene, plan, AnimationSettings{});
+  const Motion b = animate(scene, plan, still);
+  double most = 0.0;
+  for (std::size_t i = 0; i < a.frames.size(); ++i)
+    most = std::max(most, a.frames[i].lion_head.position.z - b.frames[i].lion_head.position.z);
+  EXPECT_GT(most, 0.5 * AnimationSettings{}.lion_head_bob);
+}
+
+TEST(AnimateLion, ClothSags) {
+  const Scene scene = laneScene();
+  const Plan plan = lanePlan(scene);
+  AnimationSettings taut;
+  taut.body_sag = 0.0;
+  const Motion a = animate(scene, plan, AnimationSettings{});
+  const Motion b = animate(scene, plan, taut);
+  const std::size_t n = a.frames.front().body.size();
+  // The ends are anchored; points between hang lower than the taut line.
+  EXPECT_NEAR(a.frames.front().body.front().z, b.frames.front().body.front().z, 1e-12);
+  EXPECT_NEAR(a.frames.front().body.back().z, b.frames.front().body.back().z, 1e-12);
+  double lower = 0.0;
+  for (std::size_t k = 1; k + 1 < n; ++k) lower += b.frames.front().body[k].z - a.frames.front().body[k].z;
+  EXPECT_GT(lower / static_cast<double>(n - 2), 0.01);
+}
+
+}  // namespace
+}  // namespace liondance

@@ -40,7 +40,7 @@ struct AnimationSettings {
   double foot_tuck = 0.15;            ///< m the feet draw up towards the pelvis in flight
 
   // Turns (moves the plan labels "turn")
-  double turn_duration = 1.6;  ///< s, shortest duration of a turning move
+  double turn_duration = 1.6;  ///< s, shortest duration of a walk labelled turn (a jump turns in the air)
   double head_lead = 0.35;     ///< s the lion's head looks ahead of the hips: it leads into turns
 
   // Bodies

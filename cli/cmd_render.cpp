@@ -41,7 +41,8 @@ void parseFrames(const std::string& text, offscreen::RenderOptions& options) {
 
 CommandRun addRenderCommand(CLI::App& app) {
   struct Options {
-    std::string scene, motion, output, format = "png", size, backend = "auto", frames;
+    std::string scene, motion, output, format = "png", size, backend = "auto", frames,
+                                       exr_compression = "zip";
     std::optional<int> samples;
     int device = -1;
     int png_compression = 1;
@@ -68,6 +69,8 @@ CommandRun addRenderCommand(CLI::App& app) {
   sub->add_option("--device", o->device,
                   "EGL device index (default: $LIONDANCE_EGL_DEVICE, else the first GPU)");
   sub->add_option("--png-compression", o->png_compression, "PNG zlib level 0..9 (default 1, fast)");
+  sub->add_option("--exr-compression", o->exr_compression,
+                  "EXR: zip (default, fast level), none, rle or piz");
   sub->add_option("--threads", o->threads, "Encoder threads (default: one per hardware thread)");
   sub->add_option("--frames", o->frames, "Render frames FIRST[:LAST] only (indices from 0)");
   sub->add_flag("--timings", o->timings, "Print the draw / resolve / read-back / encode split");
@@ -83,6 +86,7 @@ CommandRun addRenderCommand(CLI::App& app) {
     options.formats = offscreen::parseFormats(o->format, "--format");
     options.output = o->output;
     options.png_compression = o->png_compression;
+    options.exr_compression = offscreen::parseExrCompression(o->exr_compression, "--exr-compression");
     options.samples = o->samples;
     options.encode_threads = o->threads;
     if (!o->size.empty()) parseSize(o->size, options);

@@ -14,6 +14,7 @@
 #include <glm/vec4.hpp>
 
 #include "liondance/planner/atomic_file.h"
+#include "liondance/planner/input_error.h"
 
 namespace liondance::offscreen {
 
@@ -130,7 +131,15 @@ void writePng(const FramePixels& frame, const std::string& path, int compression
   });
 }
 
-void writeExr(const FramePixels& frame, const std::string& path) {
+ExrCompression parseExrCompression(const std::string& text, const std::string& option) {
+  if (text == "zip") return ExrCompression::kZip;
+  if (text == "none") return ExrCompression::kNone;
+  if (text == "rle") return ExrCompression::kRle;
+  if (text == "piz") return ExrCompression::kPiz;
+  throw InputError("", option, "must be zip, none, rle or piz, not \"" + text + "\"");
+}
+
+void writeExr(const FramePixels& frame, const std::string& path, ExrCompression compression) {
   const std::size_t w = static_cast<std::size_t>(frame.width), h = static_cast<std::size_t>(frame.height);
   const std::vector<float> distance = cameraDistance(frame);
   // Native layout of the file's channels: R, G, B, A half, Z float.
@@ -154,7 +163,10 @@ void writeExr(const FramePixels& frame, const std::string& path) {
                          OIIO::TypeDesc::HALF, OIIO::TypeDesc::FLOAT};
   spec.alpha_channel = 3;
   spec.z_channel = 4;
-  spec.attribute("compression", "zip");
+  // zip at level 1 costs about 100 ms at 1280x720 against 130+ at the
+  // default level, for 4 % more bytes.
+  const char* const names[] = {"zip:1", "none", "rle", "piz"};
+  spec.attribute("compression", names[static_cast<int>(compression)]);
   spec.attribute("oiio:ColorSpace", "Linear");
   // OpenImageIO stamps EXR files with the current time unless DateTime is
   // set; a fixed value keeps reruns byte-identical.

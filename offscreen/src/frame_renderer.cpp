@@ -49,9 +49,11 @@ void main() {
 }
 )";
 
-// The resolve: one full-screen triangle averaging the colour samples (linear
-// light, so edges blend correctly) and keeping the nearest depth sample
-// (depth cannot be averaged: an edge would get a surface that is not there).
+// Colour is resolved by glBlitFramebuffer (the driver averages the samples,
+// in linear light since the buffer is linear). Depth cannot be averaged (an
+// edge would get a surface that is not there), and a depth blit picks one
+// sample the driver chooses; so depth is resolved by one full-screen triangle
+// that keeps the nearest sample.
 const char* const kResolveVertexShader = R"(#version 330 core
 void main() {
   vec2 corner = vec2(float((gl_VertexID & 1) << 2) - 1.0, float((gl_VertexID & 2) << 1) - 1.0);
@@ -60,19 +62,12 @@ void main() {
 )";
 
 const char* const kResolveFragmentShader = R"(#version 330 core
-uniform sampler2DMS u_color;
 uniform sampler2DMS u_depth;
 uniform int u_samples;
-layout(location = 0) out vec4 o_color;
 void main() {
   ivec2 p = ivec2(gl_FragCoord.xy);
-  vec4 sum = vec4(0.0);
   float nearest = 1.0;
-  for (int i = 0; i < u_samples; ++i) {
-    sum += texelFetch(u_color, p, i);
-    nearest = min(nearest, texelFetch(u_depth, p, i).r);
-  }
-  o_color = sum / float(u_samples);
+  for (int i = 0; i < u_samples; ++i) nearest = min(nearest, texelFetch(u_depth, p, i).r);
   gl_FragDepth = nearest;
 }
 )";
@@ -236,8 +231,7 @@ FrameRenderer::FrameRenderer(GlContext& context, int width, int height, int samp
     complete("multisampled");
     g.resolve_program = link(kResolveVertexShader, kResolveFragmentShader);
     glUseProgram(g.resolve_program);
-    glUniform1i(glGetUniformLocation(g.resolve_program, "u_color"), 0);
-    glUniform1i(glGetUniformLocation(g.resolve_program, "u_depth"), 1);
+    glUniform1i(glGetUniformLocation(g.resolve_program, "u_depth"), 0);
     glUniform1i(glGetUniformLocation(g.resolve_program, "u_samples"), samples);
     glUseProgram(0);
     glGenVertexArrays(1, &g.empty_vao);
@@ -330,19 +324,22 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
   }
 
   if (samples_ > 1) {
-    glBindFramebuffer(GL_FRAMEBUFFER, g.resolve_fbo);
-    glDepthFunc(GL_ALWAYS);
-    glUseProgram(g.resolve_program);
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, g.msaa_textures[0]);
-    glActiveTexture(GL_TEXTURE1);
-    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, g.msaa_textures[1]);
-    glBindVertexArray(g.empty_vao);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    glBindVertexArray(0);
-    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, g.msaa_fbo);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, g.resolve_fbo);
+    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    if (with_depth) {
+      glBindFramebuffer(GL_FRAMEBUFFER, g.resolve_fbo);
+      glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+      glDepthFunc(GL_ALWAYS);
+      glUseProgram(g.resolve_program);
+      glActiveTexture(GL_TEXTURE0);
+      glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, g.msaa_textures[1]);
+      glBindVertexArray(g.empty_vao);
+      glDrawArrays(GL_TRIANGLES, 0, 3);
+      glBindVertexArray(0);
+      glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
+      glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    }
   }
   if (timings) {
     glFinish();

@@ -119,7 +119,7 @@ RenderReport renderSequence(const Scene& scene, const Motion* motion, const Rend
             if (formats[i] == ImageFormat::kPng)
               writePng(p, paths[i], options.png_compression);
             else
-              writeExr(p, paths[i]);
+              writeExr(p, paths[i], options.exr_compression);
           }
           const double spent = since(start);
           std::lock_guard<std::mutex> lock(encode_mutex);

@@ -40,9 +40,13 @@ TEST(CliRenderValidity, BadInputIsExitTwo) {
     const char* message;
   };
   const Case cases[] = {
-      {" --size 10x10", "--size"},        {" --size big", "WIDTHxHEIGHT"},
-      {" --samples 3", "--samples"},      {" --format gif", "--format"},
-      {" --backend vulkan", "--backend"}, {" --png-compression 12", "--png-compression"},
+      {" --size 10x10", "--size"},
+      {" --size big", "WIDTHxHEIGHT"},
+      {" --samples 3", "--samples"},
+      {" --format gif", "--format"},
+      {" --backend vulkan", "--backend"},
+      {" --png-compression 12", "--png-compression"},
+      {" --exr-compression lzw", "--exr-compression"},
       {" --frames 3:1", "--frames"},
   };
   for (const Case& c : cases) {

@@ -10,6 +10,7 @@
 
 #include "liondance/offscreen/render_settings.h"
 #include "liondance/offscreen/scene_view.h"
+#include "liondance/planner/input_error.h"
 #include "test_support.h"
 
 namespace liondance::offscreen {
@@ -119,6 +120,26 @@ TEST(FrameImage, CompressionLevelChangesSizeNotPixels) {
   writePng(frame, (dir / "none.png").string(), 0);
   EXPECT_GT(std::filesystem::file_size(dir / "none.png"), std::filesystem::file_size(dir / "small.png"));
   EXPECT_EQ(readImage((dir / "fast.png").string()).pixels, readImage((dir / "small.png").string()).pixels);
+}
+
+TEST(FrameImage, EveryExrCompressionKeepsThePixels) {
+  FramePixels frame;
+  frame.width = 32;
+  frame.height = 16;
+  frame.rgba.resize(32 * 16 * 4);
+  for (std::size_t i = 0; i < frame.rgba.size(); ++i)
+    frame.rgba[i] = static_cast<std::uint16_t>(0x3000 + (i * 13) % 4096);
+  frame.depth.assign(32 * 16, 0.25f);
+  const auto dir = test::scratchDir();
+  std::vector<float> reference;
+  for (const char* name : {"zip", "none", "rle", "piz"}) {
+    const std::string path = (dir / (std::string(name) + ".exr")).string();
+    writeExr(frame, path, parseExrCompression(name, "--exr-compression"));
+    const ImageData image = readImage(path);
+    if (reference.empty()) reference = image.pixels;
+    EXPECT_EQ(image.pixels, reference) << name;
+  }
+  EXPECT_THROW(parseExrCompression("lzw", "--exr-compression"), InputError);
 }
 
 TEST(FrameImage, FailedWriteLeavesNoFile) {

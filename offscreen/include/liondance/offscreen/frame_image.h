@@ -24,8 +24,14 @@ std::vector<float> cameraDistance(const FramePixels& frame);
 
 /// PNG zlib level 0..9 (1: fast, the default; 6: libpng's default).
 void writePng(const FramePixels& frame, const std::string& path, int compression_level);
+/// EXR compression: "zip" (level 1, fast; the default), "none", "rle",
+/// "piz" (smaller, slower). All lossless.
+enum class ExrCompression { kZip, kNone, kRle, kPiz };
+/// Parses the names above; InputError naming `option` otherwise.
+ExrCompression parseExrCompression(const std::string& text, const std::string& option);
 /// Needs `frame.depth`.
-void writeExr(const FramePixels& frame, const std::string& path);
+void writeExr(const FramePixels& frame, const std::string& path,
+              ExrCompression compression = ExrCompression::kZip);
 
 /// An image read back for tests and comparisons: float pixels, top row first.
 struct ImageData {

@@ -9,6 +9,7 @@
 
 #include "liondance/animator/motion.h"
 #include "liondance/offscreen/context.h"
+#include "liondance/offscreen/frame_image.h"
 #include "liondance/offscreen/output_paths.h"
 #include "liondance/offscreen/render_settings.h"
 #include "liondance/planner/scene.h"
@@ -18,7 +19,8 @@ namespace liondance::offscreen {
 struct RenderOptions {
   ContextRequest context;
   std::vector<ImageFormat> formats{ImageFormat::kPng};
-  std::string output = "out";                 ///< directory or pattern (output_paths.h)
+  std::string output = "out";  ///< directory or pattern (output_paths.h)
+  ExrCompression exr_compression = ExrCompression::kZip;
   int png_compression = 1;                    ///< zlib level 0..9; 1 is fast
   std::optional<int> width, height, samples;  ///< override the scene's render section
   int encode_threads = 0;                     ///< encoder threads; 0: one per hardware thread

@@ -448,3 +448,30 @@ TEST(AnimateLion, ClothSags) {
 
 }  // namespace
 }  // namespace liondance
+
+namespace liondance {
+namespace {
+
+using namespace liondance::testing;
+
+TEST(AnimateValidity, ZeroHoldsStartAndEndAtRest) {
+  const Scene scene = laneScene();
+  const Plan plan = lanePlan(scene);
+  AnimationSettings s;
+  s.hold_start = 0.0;
+  s.hold_end = 0.0;
+  const Motion m = animate(scene, plan, s);
+  EXPECT_EQ(m.events.front().frame, 0);
+  EXPECT_EQ(m.events.back().frame, static_cast<int>(m.frames.size()) - 1);
+  EXPECT_LT(restPelvisError(scene, m), 1e-3);
+  EXPECT_EQ(m.frames.back().head.contact_left, plan.configurations.back()[kHeadLeft]);
+  EXPECT_EQ(m.frames.back().tail.contact_right, plan.configurations.back()[kTailRight]);
+
+  Plan single;
+  single.status = SearchStatus::kFound;
+  single.configurations = {rows(2, 0)};
+  EXPECT_EQ(animate(scene, single, s).frames.size(), 1u);
+}
+
+}  // namespace
+}  // namespace liondance

@@ -1,5 +1,6 @@
 #include "liondance/animator/motion_io.h"
 
+#include <charconv>
 #include <climits>
 #include <cmath>
 #include <cstdint>
@@ -213,19 +214,104 @@ Motion motionFromJson(const nlohmann::json& document, const std::string& file) {
 
 Motion loadMotion(const std::string& path) { return motionFromJson(readJsonFile(path), path); }
 
+namespace {
+
+// The frames are most of the file: they are written directly, with the same
+// rounding as motionToJson, rather than through a JSON tree.
+class FrameWriter {
+ public:
+  explicit FrameWriter(std::string& out) : out_(out) {}
+
+  /// `v` rounded to `digits` decimals, without trailing zeros ("2.5", "0.0").
+  void number(double v, int digits) {
+    const double scale = digits == 5 ? 1e5 : digits == 7 ? 1e7 : 1e9;
+    const double r = rounded(v, scale);
+    char buf[64];
+    const auto result = std::to_chars(buf, buf + sizeof buf, r, std::chars_format::fixed, digits);
+    char* end = result.ptr;
+    while (end > buf + 1 && end[-1] == '0' && end[-2] != '.') --end;
+    out_.append(buf, end);
+  }
+  void point(const glm::dvec3& p) {
+    out_ += '[';
+    number(p.x, 5);
+    out_ += ',';
+    number(p.y, 5);
+    out_ += ',';
+    number(p.z, 5);
+    out_ += ']';
+  }
+  void contact(PoleIndex pole) { out_ += pole == kNoPole ? std::string("null") : std::to_string(pole); }
+  void dancer(const DancerPose& pose) {
+    out_ += "{\"joints\":[";
+    for (std::size_t i = 0; i < pose.joints.size(); ++i) {
+      if (i) out_ += ',';
+      point(pose.joints[i]);
+    }
+    out_ += "],\"contact\":{\"left\":";
+    contact(pose.contact_left);
+    out_ += ",\"right\":";
+    contact(pose.contact_right);
+    out_ += "}}";
+  }
+  void frame(const MotionFrame& f) {
+    out_ += "{\"time\":";
+    number(f.time, 9);
+    out_ += ",\"head\":";
+    dancer(f.head);
+    out_ += ",\"tail\":";
+    dancer(f.tail);
+    out_ += ",\"lion_head\":{\"position\":";
+    point(f.lion_head.position);
+    out_ += ",\"rotation\":[";
+    const glm::dquat& q = f.lion_head.rotation;
+    number(q.x, 7);
+    out_ += ',';
+    number(q.y, 7);
+    out_ += ',';
+    number(q.z, 7);
+    out_ += ',';
+    number(q.w, 7);
+    out_ += "]},\"body\":[";
+    for (std::size_t i = 0; i < f.body.size(); ++i) {
+      if (i) out_ += ',';
+      point(f.body[i]);
+    }
+    out_ += "]}";
+  }
+
+ private:
+  std::string& out_;
+};
+
+}  // namespace
+
 std::string motionToText(const Motion& motion) {
   // Keys in the contract's order, one frame per line: the file stays
   // readable and diffs stay small.
-  const nlohmann::ordered_json doc = buildDocument<nlohmann::ordered_json>(motion);
+  Motion header;
+  header.scene = motion.scene;
+  header.fps = motion.fps;
+  header.events = motion.events;
+  const nlohmann::ordered_json doc = buildDocument<nlohmann::ordered_json>(header);
   std::string text = "{\n";
   for (const auto& [key, value] : doc.items()) {
     if (key == "frames") continue;
-    text += "  \"" + key + "\": " + value.dump() + ",\n";
+    const nlohmann::ordered_json& v =
+        key == "frame_count" ? nlohmann::ordered_json(motion.frames.size())
+        : key == "duration"
+            ? nlohmann::ordered_json(motion.frames.empty() ? 0.0 : rounded(motion.frames.back().time, 1e9))
+            : value;
+    text += "  \"" + key + "\": " + v.dump() + ",\n";
   }
+  text.reserve(text.size() + motion.frames.size() * 2000);
   text += "  \"frames\": [";
-  const nlohmann::ordered_json& frames = doc["frames"];
-  for (std::size_t i = 0; i < frames.size(); ++i) text += (i ? ",\n    " : "\n    ") + frames[i].dump();
-  text += frames.empty() ? "]\n}\n" : "\n  ]\n}\n";
+  FrameWriter writer(text);
+  for (std::size_t i = 0; i < motion.frames.size(); ++i) {
+    text += i ? ",\n    " : "\n    ";
+    writer.frame(motion.frames[i]);
+  }
+  text += motion.frames.empty() ? "]\n}\n" : "\n  ]\n}\n";
   return text;
 }
 

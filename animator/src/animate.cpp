@@ -150,7 +150,7 @@ class Timeline {
     const double tau = std::clamp(t - seg.start, 0.0, seg.duration);
     switch (seg.kind) {
       case SegmentKind::kHold:
-        return restDrive(seg, dancer, seg.from, seg.rest_from[dancer], seg.foot_yaw_from);
+        return restDrive(dancer, seg.from, seg.rest_from[dancer], seg.foot_yaw_from);
       case SegmentKind::kWalkPhase:
         return walkDrive(seg, dancer, seg.duration > 0 ? tau / seg.duration : 1.0);
       case SegmentKind::kJump:
@@ -193,8 +193,7 @@ class Timeline {
     return {s.pelvis, yawOf(s.facing)};
   }
 
-  DancerDrive restDrive(const Segment&, int dancer, const Configuration& q, const Rest& rest,
-                        const double* foot_yaw) const {
+  DancerDrive restDrive(int dancer, const Configuration& q, const Rest& rest, const double* foot_yaw) const {
     DancerDrive d;
     d.pelvis = rest.pelvis;
     d.yaw = rest.yaw;
@@ -252,12 +251,12 @@ class Timeline {
 
   DancerDrive jumpDrive(const Segment& seg, int dancer, double tau) const {
     const DancerJump& j = seg.jump[dancer];
-    if (!j.jumps) return restDrive(seg, dancer, seg.from, seg.rest_from[dancer], seg.foot_yaw_from);
+    if (!j.jumps) return restDrive(dancer, seg.from, seg.rest_from[dancer], seg.foot_yaw_from);
     const AnimationSettings& a = settings_;
     const Rest& r0 = seg.rest_from[dancer];
     const Rest& r1 = seg.rest_to[dancer];
     double t = tau - j.delay;
-    DancerDrive d = restDrive(seg, dancer, seg.from, r0, seg.foot_yaw_from);
+    DancerDrive d = restDrive(dancer, seg.from, r0, seg.foot_yaw_from);
     const glm::dvec3 zero(0.0);
     if (t <= 0) return d;
     if (t < a.jump_crouch_duration) {
@@ -290,7 +289,7 @@ class Timeline {
       return d;
     }
     t -= seg.flight;
-    d = restDrive(seg, dancer, seg.to, r1, seg.foot_yaw_to);
+    d = restDrive(dancer, seg.to, r1, seg.foot_yaw_to);
     if (t < a.jump_landing_duration) {
       const double s = t / a.jump_landing_duration;
       d.pelvis = hermite(j.landing, j.v_landing, j.crouch1, zero, a.jump_landing_duration, s);

@@ -75,7 +75,6 @@ struct EglLibrary {
   PFNEGLGETERRORPROC getError = nullptr;
   PFNEGLQUERYSTRINGPROC queryString = nullptr;
   PFNEGLINITIALIZEPROC initialize = nullptr;
-  PFNEGLTERMINATEPROC terminate = nullptr;
   PFNEGLBINDAPIPROC bindApi = nullptr;
   PFNEGLCHOOSECONFIGPROC chooseConfig = nullptr;
   PFNEGLCREATECONTEXTPROC createContext = nullptr;
@@ -100,7 +99,6 @@ struct EglLibrary {
     getError = load<PFNEGLGETERRORPROC>("eglGetError");
     queryString = load<PFNEGLQUERYSTRINGPROC>("eglQueryString");
     initialize = load<PFNEGLINITIALIZEPROC>("eglInitialize");
-    terminate = load<PFNEGLTERMINATEPROC>("eglTerminate");
     bindApi = load<PFNEGLBINDAPIPROC>("eglBindAPI");
     chooseConfig = load<PFNEGLCHOOSECONFIGPROC>("eglChooseConfig");
     createContext = load<PFNEGLCREATECONTEXTPROC>("eglCreateContext");
@@ -109,8 +107,8 @@ struct EglLibrary {
     getPlatformDisplay = load<PFNEGLGETPLATFORMDISPLAYEXTPROC>("eglGetPlatformDisplayEXT");
     queryDevices = load<PFNEGLQUERYDEVICESEXTPROC>("eglQueryDevicesEXT");
     queryDeviceString = load<PFNEGLQUERYDEVICESTRINGEXTPROC>("eglQueryDeviceStringEXT");
-    if (!getError || !queryString || !initialize || !terminate || !bindApi || !chooseConfig ||
-        !createContext || !destroyContext || !makeCurrent) {
+    if (!getError || !queryString || !initialize || !bindApi || !chooseConfig || !createContext ||
+        !destroyContext || !makeCurrent) {
       open_error = "libEGL.so.1 lacks EGL 1.4 core functions";
       return;
     }
@@ -190,17 +188,19 @@ class EglContext final : public GlContext {
         lib.makeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
         lib.destroyContext(display_, context_);
       }
-      lib.terminate(display_);
       throw;
     }
   }
 
+  // The display stays initialised: EGL displays are per process and shared
+  // by every context on them (eglTerminate would pull the others' down),
+  // Mesa unloads its driver on eglTerminate (leak checkers then lose the
+  // driver's frames), and initialising again costs more than keeping it.
   ~EglContext() override {
     EglLibrary& lib = egl();
     forgetGlLoaded();
     lib.makeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     lib.destroyContext(display_, context_);
-    lib.terminate(display_);
   }
 
   void makeCurrent() override {

@@ -57,6 +57,7 @@ class OsmesaContext final : public GlContext {
 
   ~OsmesaContext() override {
     forgetGl(*this);
+    make_current_(nullptr, nullptr, 0, 0, 0);  // releases the buffer's framebuffer
     destroy_(context_);
     // libOSMesa stays loaded: llvmpipe's threads and LLVM's globals do not
     // survive being unloaded.

@@ -124,6 +124,11 @@ void writePng(const FramePixels& frame, const std::string& path, int compression
   OIIO::ImageSpec spec(frame.width, frame.height, 3, OIIO::TypeDesc::UINT8);
   spec.attribute("oiio:ColorSpace", "sRGB");
   spec.attribute("png:compressionLevel", compression_level);
+  // libpng's adaptive filtering tries five filters per row; "up" alone gives
+  // the same size on rendered frames (smooth vertical gradients) in a third
+  // of the time (1280x720: 9 ms instead of 28 ms at level 1).
+  constexpr int kPngFilterUp = 0x20;  // PNG_FILTER_UP
+  spec.attribute("png:filter", kPngFilterUp);
   writeAtomically(path, [&](const std::string& temporary) {
     auto out = openOutput(temporary, spec);
     if (!out->write_image(OIIO::TypeDesc::UINT8, rgb.data()) || !out->close())

@@ -82,6 +82,8 @@ CommandRun addRenderCommand(CLI::App& app) {
     offscreen::RenderOptions options;
     options.context.backend = offscreen::parseBackend(o->backend, "--backend");
     if (o->device < -1) throw InputError("", "--device", "must be a device index >= 0");
+    if (o->device >= 0 && options.context.backend == offscreen::Backend::kOsmesa)
+      throw InputError("", "--device", "selects an EGL device; --backend osmesa has none");
     options.context.device = o->device;
     options.formats = offscreen::parseFormats(o->format, "--format");
     options.output = o->output;

@@ -48,6 +48,7 @@ TEST(CliRenderValidity, BadInputIsExitTwo) {
       {" --png-compression 12", "--png-compression"},
       {" --exr-compression lzw", "--exr-compression"},
       {" --frames 3:1", "--frames"},
+      {" --backend osmesa --device 0", "--device"},
   };
   for (const Case& c : cases) {
     const CliRun run = liondance("render " + scene + " --still" + out + c.arguments);

@@ -107,6 +107,20 @@ TEST(ContextAuto, BadEnvironmentDeviceFallsBack) {
   EXPECT_EQ(context->name(), "egl-surfaceless");
 }
 
+TEST(ContextEglDevice, DevicePlatformRunsOnAnyListedDevice) {
+  // Mesa lists its software device too: the device platform's code path
+  // (enumeration, eglGetPlatformDisplay(EGL_PLATFORM_DEVICE_EXT), no surface)
+  // runs here even without a GPU.
+  const std::vector<EglDeviceInfo> devices = listEglDevices();
+  if (devices.empty()) GTEST_SKIP() << "EGL lists no devices (no EGL_EXT_device_enumeration)";
+  ContextRequest request;
+  request.backend = Backend::kEgl;
+  request.device = devices.back().index;
+  std::unique_ptr<GlContext> context = createContext(request);
+  EXPECT_EQ(context->name(), "egl-device " + std::to_string(devices.back().index));
+  EXPECT_FALSE(context->renderer().empty());
+}
+
 TEST(ContextGpu, EglDeviceOnHardware) {
   if (!hasHardwareEglDevice())
     GTEST_SKIP() << "no hardware EGL device (EGL_EXT_device_enumeration lists only software)";

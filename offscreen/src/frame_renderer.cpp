@@ -51,25 +51,12 @@ void main() {
 
 // Colour is resolved by glBlitFramebuffer (the driver averages the samples,
 // in linear light since the buffer is linear). Depth cannot be averaged (an
-// edge would get a surface that is not there), and a depth blit picks one
-// sample the driver chooses; so depth is resolved by one full-screen triangle
-// that keeps the nearest sample.
-const char* const kResolveVertexShader = R"(#version 330 core
-void main() {
-  vec2 corner = vec2(float((gl_VertexID & 1) << 2) - 1.0, float((gl_VertexID & 2) << 1) - 1.0);
-  gl_Position = vec4(corner, 0.0, 1.0);
-}
-)";
-
-const char* const kResolveFragmentShader = R"(#version 330 core
-uniform sampler2DMS u_depth;
-uniform int u_samples;
-void main() {
-  ivec2 p = ivec2(gl_FragCoord.xy);
-  float nearest = 1.0;
-  for (int i = 0; i < u_samples; ++i) nearest = min(nearest, texelFetch(u_depth, p, i).r);
-  gl_FragDepth = nearest;
-}
+// edge would get a surface that is not there) and a depth blit keeps a sample
+// of the driver's choosing; a shader that reads the samples costs llvmpipe
+// more than drawing again. So the depth that is read back comes from a
+// depth-only pass without multisampling: the depth at each pixel's centre.
+const char* const kDepthFragmentShader = R"(#version 330 core
+void main() {}
 )";
 
 double seconds(std::chrono::steady_clock::time_point since) {
@@ -139,7 +126,8 @@ struct FrameRenderer::Gpu {
   GLuint program = 0;
   GLint u_model = -1, u_normal_matrix = -1, u_view_projection = -1, u_color = -1, u_light_direction = -1,
         u_light_color = -1, u_ambient = -1;
-  GLuint resolve_program = 0, empty_vao = 0;
+  GLuint depth_program = 0;
+  GLint depth_u_model = -1, depth_u_view_projection = -1;
   // Multisampled target: textures, so the resolve shader can read samples.
   GLuint msaa_fbo = 0, msaa_textures[2] = {0, 0};
   // Single-sampled target: what is read back (and drawn into directly with one sample).
@@ -153,13 +141,12 @@ struct FrameRenderer::Gpu {
         glDeleteVertexArrays(1, &part.vao);
         glDeleteBuffers(2, part.buffers);
       }
-    glDeleteVertexArrays(1, &empty_vao);
     const GLuint fbos[] = {msaa_fbo, resolve_fbo};
     glDeleteFramebuffers(2, fbos);
     glDeleteTextures(2, msaa_textures);
     glDeleteRenderbuffers(2, resolve_buffers);
     glDeleteProgram(program);
-    glDeleteProgram(resolve_program);
+    glDeleteProgram(depth_program);
   }
 };
 
@@ -229,12 +216,9 @@ FrameRenderer::FrameRenderer(GlContext& context, int width, int height, int samp
                            0);
     glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
     complete("multisampled");
-    g.resolve_program = link(kResolveVertexShader, kResolveFragmentShader);
-    glUseProgram(g.resolve_program);
-    glUniform1i(glGetUniformLocation(g.resolve_program, "u_depth"), 0);
-    glUniform1i(glGetUniformLocation(g.resolve_program, "u_samples"), samples);
-    glUseProgram(0);
-    glGenVertexArrays(1, &g.empty_vao);
+    g.depth_program = link(kVertexShader, kDepthFragmentShader);
+    g.depth_u_model = glGetUniformLocation(g.depth_program, "u_model");
+    g.depth_u_view_projection = glGetUniformLocation(g.depth_program, "u_view_projection");
   }
   checkGl("framebuffer setup");
 }
@@ -330,14 +314,18 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
     if (with_depth) {
       glBindFramebuffer(GL_FRAMEBUFFER, g.resolve_fbo);
       glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-      glDepthFunc(GL_ALWAYS);
-      glUseProgram(g.resolve_program);
-      glActiveTexture(GL_TEXTURE0);
-      glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, g.msaa_textures[1]);
-      glBindVertexArray(g.empty_vao);
-      glDrawArrays(GL_TRIANGLES, 0, 3);
+      glDepthFunc(GL_LESS);
+      glClear(GL_DEPTH_BUFFER_BIT);
+      glUseProgram(g.depth_program);
+      glUniformMatrix4fv(g.depth_u_view_projection, 1, GL_FALSE, glm::value_ptr(view_projection));
+      for (const DrawItem& item : scene.items) {
+        glUniformMatrix4fv(g.depth_u_model, 1, GL_FALSE, glm::value_ptr(item.transform));
+        for (const GpuPart& part : g.models.at(static_cast<std::size_t>(item.model))) {
+          glBindVertexArray(part.vao);
+          glDrawElements(GL_TRIANGLES, part.index_count, GL_UNSIGNED_INT, nullptr);
+        }
+      }
       glBindVertexArray(0);
-      glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
       glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     }
   }

@@ -123,19 +123,14 @@ TEST_P(RendererOnBackend, DepthIsTheDistanceToThePlate) {
   EXPECT_TRUE(std::isinf(distance[89 * 160 + 80])) << "the sky has no surface";
 }
 
-TEST_P(RendererOnBackend, MultisampledDepthIsTheNearestSample) {
+TEST_P(RendererOnBackend, MultisampledDepthIsAtThePixelCentre) {
+  // With MSAA the depth read back comes from a single-sample depth pass, so
+  // it is the surface at the pixel's centre, as with one sample.
   const Rendered r = renderTiny(GetParam(), 4);
   const glm::ivec2 px = project(r, {0.0, 0.0, 1.5});
   const float actual =
       cameraDistance(r.pixels)[static_cast<std::size_t>(px.y) * 160 + static_cast<std::size_t>(px.x)];
-  // The samples lie inside the pixel: the nearest is no farther than the
-  // centre and no nearer than the pixel's nearest corner.
-  double nearest_corner = 1e30;
-  for (double dx : {0.0, 1.0})
-    for (double dy : {0.0, 1.0})
-      nearest_corner = std::min(nearest_corner, distanceToPlane(r, glm::dvec2(px) + glm::dvec2(dx, dy), 1.5));
-  EXPECT_LE(actual, distanceToPlane(r, glm::dvec2(px) + 0.5, 1.5) + 1e-3);
-  EXPECT_GE(actual, nearest_corner - 1e-3);
+  EXPECT_NEAR(actual, distanceToPlane(r, glm::dvec2(px) + 0.5, 1.5), 1e-3);
 }
 
 TEST_P(RendererOnBackend, MultisamplingSmoothsEdges) {

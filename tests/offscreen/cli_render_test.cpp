@@ -70,6 +70,24 @@ TEST(CliRenderValidity, MissingEglDeviceIsExitThree) {
   EXPECT_NE(run.output.find("EGL device 99 does not exist"), std::string::npos) << run.output;
 }
 
+TEST(CliRender, BinaryLinksNeitherGlNorABackEnd) {
+  // libGL or libOpenGL ahead of libOSMesa turns every GL call into a no-op;
+  // the back ends' libraries are opened at run time instead. (libGL may
+  // still arrive indirectly, through OpenImageIO's OpenCV: harmless, since
+  // every entry point comes from the back end's GetProcAddress, which the
+  // OSMesa pixel tests check.)
+  FILE* pipe = popen(("readelf -d " + std::string(LIONDANCE_CLI) + " 2>&1").c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string out;
+  std::array<char, 4096> buffer{};
+  std::size_t n;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) out.append(buffer.data(), n);
+  if (pclose(pipe) != 0) GTEST_SKIP() << "readelf is not available";
+  ASSERT_NE(out.find("NEEDED"), std::string::npos) << out;
+  for (const char* library : {"[libGL.so", "[libOpenGL.so", "[libOSMesa.so", "[libEGL.so", "[libGLX.so"})
+    EXPECT_EQ(out.find(library), std::string::npos) << library << " is linked:\n" << out;
+}
+
 TEST(CliRender, StillOnEachBackendSaysWhichAndRerunsIdentically) {
   const auto dir = test::scratchDir();
   const std::string scene = test::writeTinySceneFile(dir, R"({"width": 160, "height": 90})");

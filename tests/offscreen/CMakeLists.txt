@@ -18,6 +18,6 @@ target_compile_definitions(liondance_offscreen_tests PRIVATE
   LIONDANCE_CLI="$<TARGET_FILE:liondance>"
   LIONDANCE_ASSETS_TOOL="$<TARGET_FILE:liondance_assets>")
 add_dependencies(liondance_offscreen_tests liondance liondance_assets)
-# llvmpipe starts a thread per core for every context; one test at a time
-# per process is plenty on CI's 2 cores.
+# Each test runs in its own process (llvmpipe starts its threads per context);
+# under ASan a rendering test takes a few seconds.
 gtest_discover_tests(liondance_offscreen_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 
+#include "liondance/offscreen/default_assets.h"
 #include "liondance/offscreen/frame_image.h"
 #include "liondance/planner/input_error.h"
 #include "test_support.h"
@@ -70,6 +71,32 @@ TEST(RenderJobValidity, OptionsAndAssets) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.file(), (dir / "missing.glb").string());
   }
+}
+
+/// Pixels of a PNG whose green is more than twice its red and blue.
+int greenPixels(const std::string& path) {
+  const ImageData image = readImage(path);
+  int n = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x)
+      if (image.at(x, y, 1) > 2.0f * image.at(x, y, 0) && image.at(x, y, 1) > 2.0f * image.at(x, y, 2)) ++n;
+  return n;
+}
+
+TEST(RenderJob, SceneMayNameItsOwnMeshes) {
+  const auto dir = test::scratchDir();
+  Model green = defaultAssets()[1].make();  // the pole, with a green plate
+  ASSERT_EQ(green.parts.back().name, "plate");
+  green.parts.back().base_color = {0.0f, 0.8f, 0.0f, 1.0f};
+  std::filesystem::create_directories(dir / "meshes");
+  saveModel((dir / "meshes" / "green_pole.glb").string(), green);
+  Scene scene = test::tinyScene();
+  renderSequence(scene, nullptr, options(dir / "default"), nullptr);
+  scene.file = (dir / "tiny.json").string();
+  scene.render["assets"] = {{"pole", "meshes/green_pole.glb"}};  // relative to the scene file
+  renderSequence(scene, nullptr, options(dir / "green"), nullptr);
+  EXPECT_EQ(greenPixels((dir / "default" / "frame_0000.png").string()), 0);
+  EXPECT_GT(greenPixels((dir / "green" / "frame_0000.png").string()), 20);
 }
 
 TEST(RenderJob, WritesEveryFrameUnderItsName) {

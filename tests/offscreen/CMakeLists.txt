@@ -11,12 +11,15 @@ add_executable(liondance_offscreen_tests
   output_paths_test.cpp
   encode_queue_test.cpp
   render_job_test.cpp
+  reference_image_test.cpp
   cli_render_test.cpp)
 target_link_libraries(liondance_offscreen_tests PRIVATE liondance_offscreen GTest::gtest_main liondance_warnings)
 target_compile_definitions(liondance_offscreen_tests PRIVATE
   LIONDANCE_SCENES_DIR="${LIONDANCE_SCENES_DIR}"
   LIONDANCE_CLI="$<TARGET_FILE:liondance>"
-  LIONDANCE_ASSETS_TOOL="$<TARGET_FILE:liondance_assets>")
+  LIONDANCE_ASSETS_TOOL="$<TARGET_FILE:liondance_assets>"
+  LIONDANCE_OFFSCREEN_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference"
+  LIONDANCE_OFFSCREEN_FAILURE_DIR="${CMAKE_CURRENT_BINARY_DIR}/offscreen_reference_failures")
 add_dependencies(liondance_offscreen_tests liondance liondance_assets)
 # Each test runs in its own process (llvmpipe starts its threads per context);
 # under ASan a rendering test takes a few seconds.

@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# Accepts the current renders as the offscreen reference images, after you
+# have looked at them (a failing run leaves them, with diffs, under
+# BUILD/tests/offscreen/offscreen_reference_failures/). Usage:
+#   tests/offscreen/accept_references.sh [BUILD_DIR]   (default build/release)
+set -euo pipefail
+root=$(cd "$(dirname "$0")/../.." && pwd)
+build=${1:-$root/build/release}
+LIONDANCE_ACCEPT_REFERENCES=1 "$build/tests/offscreen/liondance_offscreen_tests" --gtest_filter='*Reference*'
+git -C "$root" status --short tests/offscreen/reference

@@ -1,0 +1,116 @@
+// Regression images: the tiny scene (still) and the sliding lion of
+// render_job_test against reviewed references in tests/offscreen/reference.
+// A failing run writes the actual image and a diff (|actual - reference|,
+// x8) under the build tree's offscreen_reference_failures/. To accept
+// reviewed images as the new references, run accept_references.sh.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+
+#include "liondance/offscreen/frame_image.h"
+#include "liondance/offscreen/render_job.h"
+#include "test_support.h"
+
+namespace liondance::offscreen {
+namespace {
+
+const std::filesystem::path kReferenceDir = LIONDANCE_OFFSCREEN_REFERENCE_DIR;
+const std::filesystem::path kFailureDir = LIONDANCE_OFFSCREEN_FAILURE_DIR;
+
+// The same llvmpipe gives identical pixels (OSMesa and EGL included); the
+// thresholds leave room for another Mesa/LLVM release moving edge pixels:
+// at most 0.5 % of channel values may differ by more than 8/255, and the mean
+// absolute difference must stay under 0.5/255. A lighting, camera or
+// geometry change moves far more than that.
+constexpr double kLargeDifference = 8.0 / 255.0;
+constexpr double kMaxLargeFraction = 0.005;
+constexpr double kMaxMeanDifference = 0.5 / 255.0;
+
+void compareWithReference(const std::filesystem::path& actual_path, const std::string& name) {
+  const std::filesystem::path reference_path = kReferenceDir / name;
+  if (const char* accept = std::getenv("LIONDANCE_ACCEPT_REFERENCES"); accept && std::string(accept) == "1") {
+    std::filesystem::create_directories(kReferenceDir);
+    std::filesystem::copy_file(actual_path, reference_path,
+                               std::filesystem::copy_options::overwrite_existing);
+    GTEST_SKIP() << "accepted " << reference_path;
+  }
+  ASSERT_TRUE(std::filesystem::exists(reference_path))
+      << reference_path << " is missing: run accept_references.sh";
+  const ImageData actual = readImage(actual_path.string());
+  const ImageData reference = readImage(reference_path.string());
+  ASSERT_EQ(actual.width, reference.width);
+  ASSERT_EQ(actual.height, reference.height);
+  ASSERT_EQ(actual.channels.size(), reference.channels.size());
+  double sum = 0.0;
+  std::size_t large = 0;
+  FramePixels diff;
+  diff.width = actual.width;
+  diff.height = actual.height;
+  diff.rgba.assign(static_cast<std::size_t>(actual.width) * static_cast<std::size_t>(actual.height) * 4,
+                   0x3C00);
+  const std::size_t channels = actual.channels.size();
+  for (std::size_t i = 0; i < actual.pixels.size(); ++i) {
+    const double d = std::abs(static_cast<double>(actual.pixels[i]) - reference.pixels[i]);
+    sum += d;
+    if (d > kLargeDifference) ++large;
+    // Diff image rows bottom-up, as FramePixels keeps them; 0x3C00 = 1.0.
+    const std::size_t pixel = i / channels, c = i % channels;
+    const std::size_t x = pixel % static_cast<std::size_t>(actual.width),
+                      y = static_cast<std::size_t>(actual.height) - 1 -
+                          pixel / static_cast<std::size_t>(actual.width);
+    if (c < 3) {
+      const double v = std::min(1.0, 8.0 * d);
+      // Half of v for v in [0, 1]: good enough through float -> half by hand.
+      const float f = static_cast<float>(v);
+      std::uint32_t bits;
+      std::memcpy(&bits, &f, 4);
+      const int exponent = static_cast<int>((bits >> 23) & 0xFF) - 127 + 15;
+      diff.rgba[(y * static_cast<std::size_t>(actual.width) + x) * 4 + c] =
+          f <= 0.0f || exponent <= 0 ? 0
+                                     : static_cast<std::uint16_t>(exponent << 10 | ((bits >> 13) & 0x3FF));
+    }
+  }
+  const double mean = sum / static_cast<double>(actual.pixels.size());
+  const double large_fraction = static_cast<double>(large) / static_cast<double>(actual.pixels.size());
+  const bool ok = mean <= kMaxMeanDifference && large_fraction <= kMaxLargeFraction;
+  if (!ok) {
+    std::filesystem::create_directories(kFailureDir);
+    std::filesystem::copy_file(actual_path, kFailureDir / name,
+                               std::filesystem::copy_options::overwrite_existing);
+    writePng(diff, (kFailureDir / ("diff_" + name)).string(), 1);
+  }
+  EXPECT_LE(mean, kMaxMeanDifference) << name << ": see " << kFailureDir;
+  EXPECT_LE(large_fraction, kMaxLargeFraction) << name << ": see " << kFailureDir;
+}
+
+class ReferenceOnBackend : public ::testing::TestWithParam<Backend> {};
+
+TEST_P(ReferenceOnBackend, TinyStill) {
+  const auto dir = test::scratchDir();
+  RenderOptions o;
+  o.context.backend = GetParam();
+  o.output = dir.string();
+  renderSequence(test::tinyScene(), nullptr, o, nullptr);
+  compareWithReference(dir / "frame_0000.png", "tiny_still.png");
+}
+
+INSTANTIATE_TEST_SUITE_P(Offscreen, ReferenceOnBackend, ::testing::ValuesIn(test::cpuBackends()),
+                         test::backendName);
+
+TEST(Reference, DefaultSceneFrameWithDancers) {
+  // The whole pipeline's picture: plan, animate, render frame 60 at 320x180.
+  const auto dir = test::scratchDir();
+  const std::string command = std::string(LIONDANCE_CLI) + " render " + LIONDANCE_SCENES_DIR +
+                              "/default.json --size 320x180 --frames 60 -o " + dir.string() +
+                              " > /dev/null 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  compareWithReference(dir / "frame_0060.png", "default_frame_0060.png");
+}
+
+}  // namespace
+}  // namespace liondance::offscreen

@@ -1,8 +1,7 @@
-// Regression images: the tiny scene (still) and the sliding lion of
-// render_job_test against reviewed references in tests/offscreen/reference.
-// A failing run writes the actual image and a diff (|actual - reference|,
-// x8) under the build tree's offscreen_reference_failures/. To accept
-// reviewed images as the new references, run accept_references.sh.
+// Regression images: the tiny scene (still) and the made-up sliding lion against reviewed references in
+// tests/offscreen/reference. A failing run writes the actual image and a diff (|actual - reference|, x8)
+// under the build tree's offscreen_reference_failures/. To accept reviewed images as the new references, run
+// accept_references.sh.
 
 #include <gtest/gtest.h>
 
@@ -102,14 +101,19 @@ TEST_P(ReferenceOnBackend, TinyStill) {
 INSTANTIATE_TEST_SUITE_P(Offscreen, ReferenceOnBackend, ::testing::ValuesIn(test::cpuBackends()),
                          test::backendName);
 
-TEST(Reference, DefaultSceneFrameWithDancers) {
-  // The whole pipeline's picture: plan, animate, render frame 60 at 320x180.
+TEST(Reference, SlidingLionLastFrame) {
+  // Dancers, lion head and cloth from a made-up motion (not the animator's,
+  // so that animation changes do not move this picture).
   const auto dir = test::scratchDir();
-  const std::string command = std::string(LIONDANCE_CLI) + " render " + LIONDANCE_SCENES_DIR +
-                              "/default.json --size 320x180 --frames 60 -o " + dir.string() +
-                              " > /dev/null 2>&1";
-  ASSERT_EQ(std::system(command.c_str()), 0) << command;
-  compareWithReference(dir / "frame_0060.png", "default_frame_0060.png");
+  const Motion motion = test::slidingLion();
+  RenderOptions o;
+  o.context.backend = Backend::kEgl;
+  o.output = dir.string();
+  o.first_frame = 2;
+  Scene scene = test::tinyScene();
+  scene.render["camera"] = {{"mode", "fixed"}, {"eye", {3, -7, 4}}, {"target", {0.3, 0, 2}}, {"fov_deg", 40}};
+  renderSequence(scene, &motion, o, nullptr);
+  compareWithReference(dir / "frame_0002.png", "sliding_lion_0002.png");
 }
 
 }  // namespace

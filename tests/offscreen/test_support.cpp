@@ -20,6 +20,40 @@ Scene tinyScene() {
   return scene;
 }
 
+/// A dancer standing at (x, y) with every joint on a vertical line, pelvis at 1 m.
+namespace {
+
+DancerPose standing(double x, double y, double base) {
+  DancerPose pose;
+  for (int j = 0; j < kJointCount; ++j) pose.joints[static_cast<std::size_t>(j)] = {x, y, base + 1.0};
+  pose.joints[kSpine].z = pose.joints[kChest].z = base + 1.3;
+  pose.joints[kNeck].z = base + 1.5;
+  pose.joints[kHeadJoint].z = base + 1.7;
+  for (Joint j : {kLeftAnkle, kRightAnkle, kLeftToe, kRightToe}) pose.joints[j].z = base;
+  for (Joint j : {kLeftKnee, kRightKnee}) pose.joints[j].z = base + 0.5;
+  pose.joints[kLeftAnkle].x -= 0.1;
+  pose.joints[kRightAnkle].x += 0.1;
+  return pose;
+}
+
+}  // namespace
+
+Motion slidingLion() {
+  Motion motion;
+  motion.scene = "tiny";
+  for (int f = 0; f < 3; ++f) {
+    MotionFrame frame;
+    frame.time = f / 30.0;
+    const double x = 0.3 * f;
+    frame.head = standing(x, 0.0, 1.5);
+    frame.tail = standing(x, -1.0, 1.5);
+    frame.lion_head.position = {x, 0.3, 3.3};
+    frame.body = {{x, 0.1, 3.2}, {x, -0.5, 3.0}, {x, -1.2, 2.9}};
+    motion.frames.push_back(frame);
+  }
+  return motion;
+}
+
 std::string writeTinySceneFile(const std::filesystem::path& dir, const std::string& render_json) {
   const std::filesystem::path path = dir / "tiny.json";
   std::ofstream(path) << R"({"name": "tiny",

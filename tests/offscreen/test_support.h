@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "liondance/animator/motion.h"
 #include "liondance/offscreen/context.h"
 #include "liondance/planner/scene.h"
 
@@ -17,6 +18,10 @@ namespace liondance::offscreen::test {
 /// 1.0 m high, radius 0.3. The render section asks for 160x90, 4 samples,
 /// a fixed camera at (0, -6, 4) looking at (0, 0, 1), light straight down.
 Scene tinyScene();
+
+/// Three frames of a made-up lion (stick dancers, head, cloth) sliding along
+/// +x over the tiny scene's pole A: independent of the planner and animator.
+Motion slidingLion();
 
 /// A four-pole scene file in `dir` (start = goal, facing +y) with `render_json`
 /// as its render section; for command-line tests with --still.

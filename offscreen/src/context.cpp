@@ -49,10 +49,7 @@ Backend parseBackend(const std::string& text, const std::string& option) {
 }
 
 void GlContext::loadGl() {
-  std::lock_guard<std::mutex> lock(loaded_mutex);
-  if (gladLoadGLUserPtr(&loadThrough, const_cast<GlContext*>(this)) == 0)
-    throw std::runtime_error(name() + ": cannot load the OpenGL entry points");
-  loaded_for = this;
+  detail::loadGlFor(*this);
   renderer_ = glString(GL_RENDERER);
   version_ = glString(GL_VERSION);
   GLint major = 0, minor = 0;
@@ -65,13 +62,11 @@ void GlContext::loadGl() {
 namespace detail {
 
 void loadGlFor(const GlContext& context) {
-  {
-    std::lock_guard<std::mutex> lock(loaded_mutex);
-    if (loaded_for == &context) return;
-    if (gladLoadGLUserPtr(&loadThrough, const_cast<GlContext*>(&context)) == 0)
-      throw std::runtime_error(context.name() + ": cannot load the OpenGL entry points");
-    loaded_for = &context;
-  }
+  std::lock_guard<std::mutex> lock(loaded_mutex);
+  if (loaded_for == &context) return;
+  if (gladLoadGLUserPtr(&loadThrough, const_cast<GlContext*>(&context)) == 0)
+    throw std::runtime_error(context.name() + ": cannot load the OpenGL entry points");
+  loaded_for = &context;
 }
 
 void forgetGl(const GlContext& context) {

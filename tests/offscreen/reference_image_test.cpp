@@ -69,9 +69,11 @@ void compareWithReference(const std::filesystem::path& actual_path, const std::s
       std::uint32_t bits;
       std::memcpy(&bits, &f, 4);
       const int exponent = static_cast<int>((bits >> 23) & 0xFF) - 127 + 15;
-      diff.rgba[(y * static_cast<std::size_t>(actual.width) + x) * 4 + c] =
-          f <= 0.0f || exponent <= 0 ? 0
-                                     : static_cast<std::uint16_t>(exponent << 10 | ((bits >> 13) & 0x3FF));
+      std::uint16_t half = 0;
+      if (f > 0.0f && exponent > 0)
+        half =
+            static_cast<std::uint16_t>(static_cast<std::uint32_t>(exponent) << 10 | ((bits >> 13) & 0x3FFu));
+      diff.rgba[(y * static_cast<std::size_t>(actual.width) + x) * 4 + c] = half;
     }
   }
   const double mean = sum / static_cast<double>(actual.pixels.size());

@@ -38,25 +38,6 @@ namespace {
 
 nlohmann::json toJson(const Configuration& q) { return nlohmann::json::array({q[0], q[1], q[2], q[3]}); }
 
-Configuration configurationAt(const nlohmann::json& v, const std::string& file, const std::string& pointer,
-                              const Scene& scene) {
-  if (!v.is_array() || v.size() != 4)
-    throw InputError(file, pointer, "must be an array of 4 pole indices [HL, HR, TL, TR]");
-  Configuration q{};
-  for (std::size_t i = 0; i < 4; ++i) {
-    const std::string p = childPointer(pointer, i);
-    const double d = finiteNumberAt(v[i], file, p);
-    if (d != static_cast<double>(static_cast<std::int64_t>(d)))
-      throw InputError(file, p, "must be an integer pole index");
-    if (d < 0 || d >= static_cast<double>(scene.poles.size()))
-      throw InputError(file, p,
-                       "pole index " + v[i].dump() + " is out of range: the scene has " +
-                           std::to_string(scene.poles.size()) + " poles");
-    q[i] = static_cast<PoleIndex>(d);
-  }
-  return q;
-}
-
 }  // namespace
 
 nlohmann::json planToJson(const Plan& plan, bool with_timing) {
@@ -101,16 +82,16 @@ Plan planFromJson(const nlohmann::json& document, const std::string& file, const
                          SearchStatus::kInvalidStart, SearchStatus::kInvalidGoal})
     if (status == toString(s)) plan.status = s;
   if (status.empty()) root.required("status");
-  plan.start = configurationAt(root.required("start"), file, "/start", scene);
-  plan.goal = configurationAt(root.required("goal"), file, "/goal", scene);
+  plan.start = configurationFromJson(root.required("start"), file, "/start", scene.poles.size());
+  plan.goal = configurationFromJson(root.required("goal"), file, "/goal", scene.poles.size());
   if (plan.start != scene.start) root.fail("start", "does not match the scene's start");
   if (plan.goal != scene.goal) root.fail("goal", "does not match the scene's goal");
 
   const nlohmann::json& configurations = root.required("configurations");
   if (!configurations.is_array()) root.fail("configurations", "must be an array of configurations");
   for (std::size_t k = 0; k < configurations.size(); ++k)
-    plan.configurations.push_back(
-        configurationAt(configurations[k], file, childPointer("/configurations", k), scene));
+    plan.configurations.push_back(configurationFromJson(
+        configurations[k], file, childPointer("/configurations", k), scene.poles.size()));
 
   const nlohmann::json& moves = root.required("moves");
   if (!moves.is_array()) root.fail("moves", "must be an array of moves");
@@ -130,7 +111,8 @@ Plan planFromJson(const nlohmann::json& document, const std::string& file, const
     if (move.type == MoveType::kWalk) {
       move.order = m.string("order", "", {"HL+TR", "HR+TL"}) == "HR+TL" ? WalkOrder::kHeadRightTailLeftFirst
                                                                         : WalkOrder::kHeadLeftTailRightFirst;
-      move.via = configurationAt(m.required("via"), file, childPointer(pointer, "via"), scene);
+      move.via =
+          configurationFromJson(m.required("via"), file, childPointer(pointer, "via"), scene.poles.size());
     }
     m.boolean("turn", false);
     m.number("facing_change_deg", 0.0, -180.0, 180.0);

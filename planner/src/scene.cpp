@@ -72,26 +72,6 @@ void readPlanner(ObjectReader& r, PlannerSettings& p) {
   r.finish();
 }
 
-Configuration readConfiguration(ObjectReader& root, const std::string& key, std::size_t pole_count) {
-  const nlohmann::json& v = root.required(key);
-  const std::string pointer = root.pointerTo(key);
-  if (!v.is_array() || v.size() != 4)
-    throw InputError(root.file(), pointer, "must be an array of 4 pole indices [HL, HR, TL, TR]");
-  Configuration q{};
-  for (std::size_t i = 0; i < 4; ++i) {
-    const std::string p = childPointer(pointer, i);
-    const double d = finiteNumberAt(v[i], root.file(), p);
-    if (std::floor(d) != d)
-      throw InputError(root.file(), p, "must be an integer pole index (got " + v[i].dump() + ")");
-    if (d < 0 || d >= static_cast<double>(pole_count))
-      throw InputError(root.file(), p,
-                       "pole index " + v[i].dump() + " is out of range: the scene has " +
-                           std::to_string(pole_count) + " poles (0.." + std::to_string(pole_count - 1) + ")");
-    q[i] = static_cast<PoleIndex>(d);
-  }
-  return q;
-}
-
 const nlohmann::json& sectionObject(ObjectReader& root, const std::string& key) {
   static const nlohmann::json empty = nlohmann::json::object();
   const nlohmann::json* v = root.raw(key);
@@ -101,6 +81,25 @@ const nlohmann::json& sectionObject(ObjectReader& root, const std::string& key) 
 }
 
 }  // namespace
+
+Configuration configurationFromJson(const nlohmann::json& v, const std::string& file,
+                                    const std::string& pointer, std::size_t pole_count) {
+  if (!v.is_array() || v.size() != 4)
+    throw InputError(file, pointer, "must be an array of 4 pole indices [HL, HR, TL, TR]");
+  Configuration q{};
+  for (std::size_t i = 0; i < 4; ++i) {
+    const std::string p = childPointer(pointer, i);
+    const double d = finiteNumberAt(v[i], file, p);
+    if (std::floor(d) != d)
+      throw InputError(file, p, "must be an integer pole index (got " + v[i].dump() + ")");
+    if (d < 0 || d >= static_cast<double>(pole_count))
+      throw InputError(file, p,
+                       "pole index " + v[i].dump() + " is out of range: the scene has " +
+                           std::to_string(pole_count) + " poles (0.." + std::to_string(pole_count - 1) + ")");
+    q[i] = static_cast<PoleIndex>(d);
+  }
+  return q;
+}
 
 Scene parseScene(const nlohmann::json& document, const std::string& file) {
   ObjectReader root(document, file, "");
@@ -132,8 +131,8 @@ Scene parseScene(const nlohmann::json& document, const std::string& file) {
   }
   scene.animation = sectionObject(root, "animation");
   scene.render = sectionObject(root, "render");
-  scene.start = readConfiguration(root, "start", scene.poles.size());
-  scene.goal = readConfiguration(root, "goal", scene.poles.size());
+  scene.start = configurationFromJson(root.required("start"), file, "/start", scene.poles.size());
+  scene.goal = configurationFromJson(root.required("goal"), file, "/goal", scene.poles.size());
   root.finish();
 
   const ConfigurationChecker checker(scene);

@@ -61,7 +61,7 @@ TEST(PlanFile, RejectsWhatDoesNotFitTheScene) {
   j = l.json;
   j["configurations"][1][0] = 99;
   EXPECT_EQ(errorOf(j, l.scene),
-            "p.json: /configurations/1/0: pole index 99 is out of range: the scene has 21 poles");
+            "p.json: /configurations/1/0: pole index 99 is out of range: the scene has 21 poles (0..20)");
   j = l.json;
   j["moves"].erase(0);
   EXPECT_NE(errorOf(j, l.scene).find("p.json: /moves: has"), std::string::npos);

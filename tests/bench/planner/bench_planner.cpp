@@ -57,8 +57,9 @@ void BM_SquareField(benchmark::State& state) {
 }
 BENCHMARK(BM_SquareField)->Arg(5)->Arg(10)->Arg(20)->Arg(40)->Arg(80)->Unit(benchmark::kMillisecond);
 
-void BM_Competition21(benchmark::State& state) {
-  const Scene scene = loadScene(std::string(LIONDANCE_SCENES_DIR) + "/competition21.json");
+// A shipped scene file, planned as the command line plans it.
+void BM_SceneFile(benchmark::State& state, const char* file) {
+  const Scene scene = loadScene(std::string(LIONDANCE_SCENES_DIR) + "/" + file);
   Plan plan;
   for (auto _ : state) {
     plan = planScene(scene);
@@ -66,18 +67,8 @@ void BM_Competition21(benchmark::State& state) {
   }
   report(state, plan);
 }
-BENCHMARK(BM_Competition21)->Unit(benchmark::kMillisecond);
-
-void BM_Default(benchmark::State& state) {
-  const Scene scene = loadScene(std::string(LIONDANCE_SCENES_DIR) + "/default.json");
-  Plan plan;
-  for (auto _ : state) {
-    plan = planScene(scene);
-    benchmark::DoNotOptimize(plan);
-  }
-  report(state, plan);
-}
-BENCHMARK(BM_Default)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SceneFile, competition21, "competition21.json")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SceneFile, default, "default.json")->Unit(benchmark::kMillisecond);
 
 void BM_LinkTenThousandPoles(benchmark::State& state) {
   std::vector<Pole> poles;

@@ -78,6 +78,11 @@ struct Scene {
 
 constexpr std::size_t kMaxPoles = 100'000;
 
+/// Reads a configuration [HL, HR, TL, TR] at `pointer`: four integer pole
+/// indices below `pole_count`. Throws InputError naming the element.
+Configuration configurationFromJson(const nlohmann::json& value, const std::string& file,
+                                    const std::string& pointer, std::size_t pole_count);
+
 /// Parses and validates a scene document. Throws InputError naming `file`.
 Scene parseScene(const nlohmann::json& document, const std::string& file);
 /// Reads, parses and validates a scene file. Throws InputError.

@@ -28,11 +28,10 @@ CommandRun addSceneCommand(CLI::App& app) {
     // here and not only when rendering starts.
     const AnimationSettings animation = parseAnimationSettings(scene);
     const offscreen::RenderSettings render = offscreen::parseRenderSettings(scene);
-    render.validate(scene.file);
     if (o->resolved) {
       nlohmann::json resolved = sceneToJson(scene);
       resolved["animation"] = animationSettingsToJson(animation);
-      (void)render;
+      resolved["render"] = offscreen::renderSettingsToJson(render);
       std::fputs(formatJson(resolved).c_str(), stdout);
     } else {
       std::printf("%s: valid scene \"%s\" with %zu poles\n", o->scene.c_str(), scene.name.c_str(),

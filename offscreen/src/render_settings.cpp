@@ -136,4 +136,36 @@ RenderSettings parseRenderSettings(const Scene& scene) {
   return s;
 }
 
+nlohmann::json renderSettingsToJson(const RenderSettings& s) {
+  nlohmann::json camera = {{"mode", toString(s.camera.mode)},
+                           {"fov_deg", s.camera.fov_deg},
+                           {"near", s.camera.near},
+                           {"far", s.camera.far},
+                           {"eye", arr(s.camera.eye)},
+                           {"target", arr(s.camera.target)},
+                           {"offset", arr(s.camera.offset)},
+                           {"radius", s.camera.radius},
+                           {"height", s.camera.height},
+                           {"period", s.camera.period},
+                           {"start_angle_deg", s.camera.start_angle_deg}};
+  nlohmann::json light = {{"direction", arr(s.light.direction)},
+                          {"color", arr(s.light.color)},
+                          {"ambient", arr(s.light.ambient)},
+                          {"background", arr(s.light.background)}};
+  nlohmann::json assets = nlohmann::json::object();
+  const std::pair<const char*, const std::string*> named[] = {{"ground", &s.assets.ground},
+                                                              {"pole", &s.assets.pole},
+                                                              {"bone", &s.assets.bone},
+                                                              {"lion_head", &s.assets.lion_head},
+                                                              {"lion_body", &s.assets.lion_body}};
+  for (const auto& [key, path] : named) {
+    const std::string fallback =
+        (std::filesystem::path(defaultAssetsDir()) / (std::string(key) + ".glb")).string();
+    if (*path != fallback) assets[key] = *path;
+  }
+  return {
+      {"width", s.width}, {"height", s.height}, {"samples", s.samples}, {"ground_margin", s.ground_margin},
+      {"camera", camera}, {"light", light},     {"assets", assets}};
+}
+
 }  // namespace liondance::offscreen

@@ -50,3 +50,6 @@ add_test(NAME cli.plan_svg
 cli_test(scene_bad_render 2 "bad_render.json: /render/camra: unknown key" -- ${bin} scene ${data}/bad_render.json)
 cli_test(scene_bad_animation 2 "bad_animation.json: /animation/fps" -- ${bin} scene ${data}/bad_animation.json)
 cli_test(scene_resolved_animation 0 "\"walk_phase_duration\": " -- ${bin} scene --resolved ${scenes}/default.json)
+# Resolving is a fixed point: a resolved scene resolves to itself, every section included.
+add_test(NAME cli.resolved_fixed_point
+         COMMAND bash -c "set -e; ${bin} scene --resolved ${scenes}/curve.json > ${out}/fp1.json; ${bin} scene --resolved ${out}/fp1.json > ${out}/fp2.json; cmp ${out}/fp1.json ${out}/fp2.json; grep -q '\"mode\": \"fixed\"' ${out}/fp1.json; grep -q '\"walk_phase_duration\"' ${out}/fp1.json")

@@ -6,6 +6,7 @@
 #include <string>
 
 #include <glm/vec3.hpp>
+#include <nlohmann/json.hpp>
 
 #include "liondance/planner/scene.h"
 
@@ -64,5 +65,11 @@ struct RenderSettings {
 
 /// Parses `scene.render`, filling defaults (some from the pole layout).
 RenderSettings parseRenderSettings(const Scene& scene);
+
+/// The section with every default filled in (for `liondance scene
+/// --resolved`); parsing it again gives the same settings. Asset paths are
+/// written only where the scene names its own mesh, so the output does not
+/// depend on where the default assets are installed.
+nlohmann::json renderSettingsToJson(const RenderSettings& settings);
 
 }  // namespace liondance::offscreen

@@ -34,13 +34,14 @@ void writeFileAtomically(const std::string& path, const std::string& contents) {
   const std::string temporary = temporaryPathFor(path);
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot create " + temporary + ": " + std::strerror(errno));
+    // Name the file the user asked for; the temporary beside it is ours.
+    if (!out) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
     out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
     out.flush();
     if (!out) {
       out.close();
       std::remove(temporary.c_str());
-      throw std::runtime_error("cannot write " + temporary);
+      throw std::runtime_error("cannot write " + path + " (writing " + temporary + " failed)");
     }
   }
   commitTemporary(temporary, path);

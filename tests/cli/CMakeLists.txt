@@ -53,3 +53,6 @@ cli_test(scene_resolved_animation 0 "\"walk_phase_duration\": " -- ${bin} scene 
 # Resolving is a fixed point: a resolved scene resolves to itself, every section included.
 add_test(NAME cli.resolved_fixed_point
          COMMAND bash -c "set -e; ${bin} scene --resolved ${scenes}/curve.json > ${out}/fp1.json; ${bin} scene --resolved ${out}/fp1.json > ${out}/fp2.json; cmp ${out}/fp1.json ${out}/fp2.json; grep -q '\"mode\": \"fixed\"' ${out}/fp1.json; grep -q '\"walk_phase_duration\"' ${out}/fp1.json")
+# A file that cannot be written is a runtime failure (exit 3) naming it.
+cli_test(plan_unwritable 3 "cannot write /nonexistent/dir/p.json: No such file or directory"
+         -- ${bin} plan ${scenes}/default.json -o /nonexistent/dir/p.json)

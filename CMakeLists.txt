@@ -28,6 +28,8 @@ find_package(CLI11 REQUIRED)
 find_package(glm REQUIRED)
 find_package(Threads REQUIRED)
 
+include(GNUInstallDirs)
+add_subdirectory(base)
 add_subdirectory(planner)
 add_subdirectory(animator)
 add_subdirectory(offscreen)

@@ -12,7 +12,9 @@ add_library(liondance_animator
   # The one tinygltf implementation in the program (the renderer loads glTF
   # through it too): header-only, without its image readers and writers.
   src/tinygltf_impl.cpp)
-target_include_directories(liondance_animator PUBLIC include)
+add_library(liondance::animator ALIAS liondance_animator)
+target_include_directories(liondance_animator PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(liondance_animator PUBLIC liondance_planner glm::glm nlohmann_json::nlohmann_json
                                          PRIVATE liondance_warnings)
 # Every file that includes tiny_gltf.h must see the same configuration.

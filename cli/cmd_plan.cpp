@@ -5,8 +5,8 @@
 #include <string>
 
 #include "commands.h"
-#include "liondance/planner/atomic_file.h"
-#include "liondance/planner/json_fields.h"
+#include "liondance/base/atomic_file.h"
+#include "liondance/base/json.h"
 #include "liondance/planner/scene.h"
 #include "liondance/planner/search.h"
 #include "liondance/planner/svg.h"

@@ -13,14 +13,14 @@
 #include "liondance/animator/animator.h"
 #include "liondance/animator/motion_io.h"
 #include "liondance/offscreen/render_job.h"
-#include "liondance/planner/input_error.h"
+#include "liondance/base/input_error.h"
 #include "liondance/planner/scene.h"
 #include "liondance/planner/search.h"
 
 namespace liondance::cli {
 namespace {
 
-void parseSize(const std::string& text, offscreen::RenderOptions& options) {
+void parseSize(const std::string& text, RenderOptions& options) {
   std::smatch m;
   if (!std::regex_match(text, m, std::regex(R"((\d{1,5})x(\d{1,5}))")))
     throw InputError("", "--size", "must be WIDTHxHEIGHT in pixels (e.g. 1280x720), not \"" + text + "\"");
@@ -28,7 +28,7 @@ void parseSize(const std::string& text, offscreen::RenderOptions& options) {
   options.height = std::stoi(m[2]);
 }
 
-void parseFrames(const std::string& text, offscreen::RenderOptions& options) {
+void parseFrames(const std::string& text, RenderOptions& options) {
   std::smatch m;
   if (!std::regex_match(text, m, std::regex(R"((\d{1,9})(:(\d{1,9}))?)")))
     throw InputError("", "--frames",
@@ -79,16 +79,16 @@ CommandRun addRenderCommand(CLI::App& app) {
       "failed.\n"
       "See offscreen/README.md for the scene file's \"render\" section.");
   return [o]() {
-    offscreen::RenderOptions options;
-    options.context.backend = offscreen::parseBackend(o->backend, "--backend");
+    RenderOptions options;
+    options.context.backend = parseBackend(o->backend, "--backend");
     if (o->device < -1) throw InputError("", "--device", "must be a device index >= 0");
-    if (o->device >= 0 && options.context.backend == offscreen::Backend::kOsmesa)
+    if (o->device >= 0 && options.context.backend == Backend::kOsmesa)
       throw InputError("", "--device", "selects an EGL device; --backend osmesa has none");
     options.context.device = o->device;
-    options.formats = offscreen::parseFormats(o->format, "--format");
+    options.formats = parseFormats(o->format, "--format");
     options.output = o->output;
     options.png_compression = o->png_compression;
-    options.exr_compression = offscreen::parseExrCompression(o->exr_compression, "--exr-compression");
+    options.exr_compression = parseExrCompression(o->exr_compression, "--exr-compression");
     options.samples = o->samples;
     options.encode_threads = o->threads;
     if (!o->size.empty()) parseSize(o->size, options);
@@ -111,8 +111,8 @@ CommandRun addRenderCommand(CLI::App& app) {
       }
       motion = animate(scene, plan, parseAnimationSettings(scene));
     }
-    const offscreen::RenderReport report =
-        offscreen::renderSequence(scene, motion ? &*motion : nullptr, options, &std::cout);
+    const RenderReport report =
+        renderSequence(scene, motion ? &*motion : nullptr, options, &std::cout);
     std::printf("rendered %d frame(s) %dx%d, %d samples, %zu triangles: %zu file(s) in %.2f s (%.1f fps)\n",
                 report.frames, report.width, report.height, report.samples, report.triangles,
                 report.files.size(), report.wall, report.fps());

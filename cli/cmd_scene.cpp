@@ -7,7 +7,7 @@
 #include "commands.h"
 #include "liondance/animator/animator.h"
 #include "liondance/offscreen/render_settings.h"
-#include "liondance/planner/json_fields.h"
+#include "liondance/base/json.h"
 #include "liondance/planner/scene.h"
 
 namespace liondance::cli {
@@ -27,11 +27,11 @@ CommandRun addSceneCommand(CLI::App& app) {
     // Each stage checks its own section, so a bad "render" field is caught
     // here and not only when rendering starts.
     const AnimationSettings animation = parseAnimationSettings(scene);
-    const offscreen::RenderSettings render = offscreen::parseRenderSettings(scene);
+    const RenderSettings render = parseRenderSettings(scene);
     if (o->resolved) {
       nlohmann::json resolved = sceneToJson(scene);
       resolved["animation"] = animationSettingsToJson(animation);
-      resolved["render"] = offscreen::renderSettingsToJson(render);
+      resolved["render"] = renderSettingsToJson(render);
       std::fputs(formatJson(resolved).c_str(), stdout);
     } else {
       std::printf("%s: valid scene \"%s\" with %zu poles\n", o->scene.c_str(), scene.name.c_str(),

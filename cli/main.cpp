@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "commands.h"
-#include "liondance/planner/input_error.h"
+#include "liondance/base/input_error.h"
 
 int main(int argc, char** argv) {
   using namespace liondance::cli;

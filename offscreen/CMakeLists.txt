@@ -44,7 +44,9 @@ add_library(liondance_offscreen
   src/encode_queue.cpp
   src/scene_view.cpp
   src/render_job.cpp)
-target_include_directories(liondance_offscreen PUBLIC include)
+add_library(liondance::offscreen ALIAS liondance_offscreen)
+target_include_directories(liondance_offscreen PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                      $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(liondance_offscreen
   PUBLIC liondance_planner glm::glm
   PRIVATE liondance_glad OpenImageIO::OpenImageIO Threads::Threads ${CMAKE_DL_LIBS} liondance_warnings)

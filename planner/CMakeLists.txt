@@ -1,7 +1,4 @@
 add_library(liondance_planner
-  src/input_error.cpp
-  src/json_fields.cpp
-  src/atomic_file.cpp
   src/geometry.cpp
   src/layout.cpp
   src/scene.cpp
@@ -13,5 +10,7 @@ add_library(liondance_planner
   src/search.cpp
   src/plan.cpp
   src/svg.cpp)
-target_include_directories(liondance_planner PUBLIC include)
-target_link_libraries(liondance_planner PUBLIC nlohmann_json::nlohmann_json glm::glm PRIVATE liondance_warnings)
+add_library(liondance::planner ALIAS liondance_planner)
+target_include_directories(liondance_planner PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(liondance_planner PUBLIC liondance::base nlohmann_json::nlohmann_json glm::glm PRIVATE liondance_warnings)

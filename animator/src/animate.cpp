@@ -16,7 +16,7 @@
 #include "liondance/animator/skeleton.h"
 #include "liondance/animator/two_bone_ik.h"
 #include "liondance/planner/geometry.h"
-#include "liondance/planner/input_error.h"
+#include "liondance/base/input_error.h"
 
 namespace liondance {
 

@@ -11,7 +11,7 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 
-#include "liondance/planner/atomic_file.h"
+#include "liondance/base/atomic_file.h"
 
 namespace liondance {
 

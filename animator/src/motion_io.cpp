@@ -6,9 +6,9 @@
 #include <cstdint>
 #include <string>
 
-#include "liondance/planner/atomic_file.h"
-#include "liondance/planner/input_error.h"
-#include "liondance/planner/json_fields.h"
+#include "liondance/base/atomic_file.h"
+#include "liondance/base/input_error.h"
+#include "liondance/base/json.h"
 
 namespace liondance {
 

@@ -2,7 +2,7 @@
 #include <string>
 
 #include "liondance/animator/animator.h"
-#include "liondance/planner/json_fields.h"
+#include "liondance/base/json.h"
 
 namespace liondance {
 

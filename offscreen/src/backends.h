@@ -8,7 +8,7 @@
 
 #include "liondance/offscreen/context.h"
 
-namespace liondance::offscreen::detail {
+namespace liondance::detail {
 
 std::unique_ptr<GlContext> createOsmesaContext();
 /// EGL on the device platform, device `index` of EGL_EXT_device_enumeration.
@@ -21,4 +21,4 @@ void loadGlFor(const GlContext& context);
 /// Called by a context being destroyed.
 void forgetGl(const GlContext& context);
 
-}  // namespace liondance::offscreen::detail
+}  // namespace liondance::detail

@@ -7,9 +7,9 @@
 #include <stdexcept>
 
 #include "backends.h"
-#include "liondance/planner/input_error.h"
+#include "liondance/base/input_error.h"
 
-namespace liondance::offscreen {
+namespace liondance {
 
 namespace {
 
@@ -142,4 +142,4 @@ std::unique_ptr<GlContext> createContext(const ContextRequest& request, std::str
   return context;
 }
 
-}  // namespace liondance::offscreen
+}  // namespace liondance

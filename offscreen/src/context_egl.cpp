@@ -15,7 +15,7 @@
 
 #include "backends.h"
 
-namespace liondance::offscreen {
+namespace liondance {
 
 namespace {
 
@@ -279,4 +279,4 @@ std::unique_ptr<GlContext> createEglSurfacelessContext() {
 
 }  // namespace detail
 
-}  // namespace liondance::offscreen
+}  // namespace liondance

@@ -12,7 +12,7 @@
 
 #include "backends.h"
 
-namespace liondance::offscreen::detail {
+namespace liondance::detail {
 
 namespace {
 
@@ -99,4 +99,4 @@ class OsmesaContext final : public GlContext {
 
 std::unique_ptr<GlContext> createOsmesaContext() { return std::make_unique<OsmesaContext>(); }
 
-}  // namespace liondance::offscreen::detail
+}  // namespace liondance::detail

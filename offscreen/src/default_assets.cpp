@@ -6,7 +6,7 @@
 
 #include <glm/geometric.hpp>
 
-namespace liondance::offscreen {
+namespace liondance {
 
 namespace {
 
@@ -136,4 +136,4 @@ std::string defaultAssetsDir() {
   return LIONDANCE_DEFAULT_ASSETS_DIR;
 }
 
-}  // namespace liondance::offscreen
+}  // namespace liondance

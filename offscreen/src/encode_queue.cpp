@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace liondance::offscreen {
+namespace liondance {
 
 EncodeQueue::EncodeQueue(int workers, int buffers) {
   for (int i = 0; i < std::max(1, buffers); ++i) {
@@ -79,4 +79,4 @@ void EncodeQueue::work() {
   }
 }
 
-}  // namespace liondance::offscreen
+}  // namespace liondance

@@ -13,10 +13,10 @@
 #include <glm/geometric.hpp>
 #include <glm/vec4.hpp>
 
-#include "liondance/planner/atomic_file.h"
-#include "liondance/planner/input_error.h"
+#include "liondance/base/atomic_file.h"
+#include "liondance/base/input_error.h"
 
-namespace liondance::offscreen {
+namespace liondance {
 
 namespace {
 
@@ -205,4 +205,4 @@ ImageData readImage(const std::string& path) {
   return image;
 }
 
-}  // namespace liondance::offscreen
+}  // namespace liondance

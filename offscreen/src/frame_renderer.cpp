@@ -11,9 +11,9 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
-#include "liondance/planner/input_error.h"
+#include "liondance/base/input_error.h"
 
-namespace liondance::offscreen {
+namespace liondance {
 
 namespace {
 
@@ -354,4 +354,4 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
   if (timings) timings->read_back = seconds(start);
 }
 
-}  // namespace liondance::offscreen
+}  // namespace liondance

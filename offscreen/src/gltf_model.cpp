@@ -15,10 +15,10 @@
 #include <glm/mat4x4.hpp>
 
 #include "liondance/offscreen/model.h"
-#include "liondance/planner/atomic_file.h"
-#include "liondance/planner/input_error.h"
+#include "liondance/base/atomic_file.h"
+#include "liondance/base/input_error.h"
 
-namespace liondance::offscreen {
+namespace liondance {
 
 namespace {
 
@@ -290,4 +290,4 @@ void saveModel(const std::string& path, const Model& model) {
   writeFileAtomically(path, stream.str());
 }
 
-}  // namespace liondance::offscreen
+}  // namespace liondance

@@ -3,9 +3,9 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "liondance/planner/input_error.h"
+#include "liondance/base/input_error.h"
 
-namespace liondance::offscreen {
+namespace liondance {
 
 std::vector<ImageFormat> parseFormats(const std::string& text, const std::string& option) {
   if (text == "png") return {ImageFormat::kPng};
@@ -53,4 +53,4 @@ std::string OutputNaming::path(int frame, ImageFormat format) const {
   return prefix_ + number + suffix_ + extension(format);
 }
 
-}  // namespace liondance::offscreen
+}  // namespace liondance

@@ -14,9 +14,9 @@
 #include "liondance/offscreen/frame_image.h"
 #include "liondance/offscreen/frame_renderer.h"
 #include "liondance/offscreen/scene_view.h"
-#include "liondance/planner/input_error.h"
+#include "liondance/base/input_error.h"
 
-namespace liondance::offscreen {
+namespace liondance {
 
 namespace {
 
@@ -135,4 +135,4 @@ RenderReport renderSequence(const Scene& scene, const Motion* motion, const Rend
   return report;
 }
 
-}  // namespace liondance::offscreen
+}  // namespace liondance

@@ -8,9 +8,9 @@
 #include <glm/vec2.hpp>
 
 #include "liondance/offscreen/default_assets.h"
-#include "liondance/planner/json_fields.h"
+#include "liondance/base/json.h"
 
-namespace liondance::offscreen {
+namespace liondance {
 
 namespace {
 
@@ -168,4 +168,4 @@ nlohmann::json renderSettingsToJson(const RenderSettings& s) {
       {"camera", camera}, {"light", light},     {"assets", assets}};
 }
 
-}  // namespace liondance::offscreen
+}  // namespace liondance

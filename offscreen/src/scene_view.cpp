@@ -8,7 +8,7 @@
 
 #include "liondance/offscreen/model.h"
 
-namespace liondance::offscreen {
+namespace liondance {
 
 namespace {
 
@@ -139,4 +139,4 @@ FrameScene buildFrame(const Scene& scene, const RenderSettings& settings, const 
   return out;
 }
 
-}  // namespace liondance::offscreen
+}  // namespace liondance

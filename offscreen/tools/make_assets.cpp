@@ -16,9 +16,9 @@ int main(int argc, char** argv) {
   try {
     const std::filesystem::path dir = argv[1];
     std::filesystem::create_directories(dir);
-    for (const liondance::offscreen::DefaultAsset& asset : liondance::offscreen::defaultAssets()) {
+    for (const liondance::DefaultAsset& asset : liondance::defaultAssets()) {
       const std::string path = (dir / asset.file).string();
-      liondance::offscreen::saveModel(path, asset.make());
+      liondance::saveModel(path, asset.make());
       std::printf("%s\n", path.c_str());
     }
   } catch (const std::exception& e) {

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdint>
 
-#include "liondance/planner/json_fields.h"
+#include "liondance/base/json.h"
 
 namespace liondance {
 namespace {

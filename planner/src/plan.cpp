@@ -1,38 +1,25 @@
 #include "liondance/planner/plan.h"
 
-#include "liondance/planner/json_fields.h"
+#include "liondance/base/enum_names.h"
+#include "liondance/base/format_version.h"
+#include "liondance/base/json.h"
 #include "liondance/planner/moves.h"
 #include "liondance/planner/scene.h"
 
 namespace liondance {
 
-const char* toString(SearchStatus status) {
-  switch (status) {
-    case SearchStatus::kFound:
-      return "found";
-    case SearchStatus::kNoPath:
-      return "no_path";
-    case SearchStatus::kGaveUp:
-      return "gave_up";
-    case SearchStatus::kInvalidStart:
-      return "invalid_start";
-    case SearchStatus::kInvalidGoal:
-      return "invalid_goal";
-  }
-  return "?";
-}
+const std::array<EnumName<SearchStatus>, 5> kSearchStatusNames{{{SearchStatus::kFound, "found"},
+                                                                  {SearchStatus::kNoPath, "no_path"},
+                                                                  {SearchStatus::kGaveUp, "gave_up"},
+                                                                  {SearchStatus::kInvalidStart, "invalid_start"},
+                                                                  {SearchStatus::kInvalidGoal, "invalid_goal"}}};
+const std::array<EnumName<MoveType>, 2> kMoveTypeNames{{{MoveType::kWalk, "walk"}, {MoveType::kJump, "jump"}}};
+const std::array<EnumName<WalkOrder>, 2> kWalkOrderNames{
+    {{WalkOrder::kHeadLeftTailRightFirst, "HL+TR"}, {WalkOrder::kHeadRightTailLeftFirst, "HR+TL"}}};
 
-const char* toString(WalkOrder order) {
-  switch (order) {
-    case WalkOrder::kHeadLeftTailRightFirst:
-      return "HL+TR";
-    case WalkOrder::kHeadRightTailLeftFirst:
-      return "HR+TL";
-    case WalkOrder::kNone:
-      return "";
-  }
-  return "";
-}
+const char* toString(SearchStatus status) { return nameOf(kSearchStatusNames, status); }
+
+const char* toString(WalkOrder order) { return order == WalkOrder::kNone ? "" : nameOf(kWalkOrderNames, order); }
 
 namespace {
 
@@ -42,7 +29,7 @@ nlohmann::json toJson(const Configuration& q) { return nlohmann::json::array({q[
 
 nlohmann::json planToJson(const Plan& plan, bool with_timing) {
   nlohmann::json j = nlohmann::json::object();
-  j["format"] = "liondance-plan/1";
+  j["format"] = formatString("plan", kPlanFormat);
   j["scene"] = plan.scene;
   j["status"] = toString(plan.status);
   j["start"] = toJson(plan.start);
@@ -53,7 +40,7 @@ nlohmann::json planToJson(const Plan& plan, bool with_timing) {
   nlohmann::json moves = nlohmann::json::array();
   for (const Move& m : plan.moves) {
     nlohmann::json move = nlohmann::json::object();
-    move["type"] = m.type == MoveType::kWalk ? "walk" : "jump";
+    move["type"] = nameOf(kMoveTypeNames, m.type);
     if (m.type == MoveType::kWalk) {
       move["order"] = toString(m.order);
       move["via"] = toJson(m.via);
@@ -71,17 +58,10 @@ nlohmann::json planToJson(const Plan& plan, bool with_timing) {
 
 Plan planFromJson(const nlohmann::json& document, const std::string& file, const Scene& scene) {
   ObjectReader root(document, file, "");
-  const std::string format = root.string("format", "");
-  if (format != "liondance-plan/1")
-    root.fail("format", "must be \"liondance-plan/1\" (got \"" + format + "\")");
+  parseFormat(root.string("format", ""), "plan", {kPlanFormat}, file, "/format");
   Plan plan;
   plan.scene = root.string("scene", scene.name);
-  const std::string status =
-      root.string("status", "", {"found", "no_path", "gave_up", "invalid_start", "invalid_goal"});
-  for (SearchStatus s : {SearchStatus::kFound, SearchStatus::kNoPath, SearchStatus::kGaveUp,
-                         SearchStatus::kInvalidStart, SearchStatus::kInvalidGoal})
-    if (status == toString(s)) plan.status = s;
-  if (status.empty()) root.required("status");
+  plan.status = root.requiredName("status", kSearchStatusNames);
   plan.start = configurationFromJson(root.required("start"), file, "/start", scene.poles.size());
   plan.goal = configurationFromJson(root.required("goal"), file, "/goal", scene.poles.size());
   if (plan.start != scene.start) root.fail("start", "does not match the scene's start");
@@ -107,10 +87,9 @@ Plan planFromJson(const nlohmann::json& document, const std::string& file, const
     const std::string pointer = childPointer("/moves", k);
     ObjectReader m(moves[k], file, pointer);
     Move move;
-    move.type = m.string("type", "", {"walk", "jump"}) == "jump" ? MoveType::kJump : MoveType::kWalk;
+    move.type = m.requiredName("type", kMoveTypeNames);
     if (move.type == MoveType::kWalk) {
-      move.order = m.string("order", "", {"HL+TR", "HR+TL"}) == "HR+TL" ? WalkOrder::kHeadRightTailLeftFirst
-                                                                        : WalkOrder::kHeadLeftTailRightFirst;
+      move.order = m.requiredName("order", kWalkOrderNames);
       move.via =
           configurationFromJson(m.required("via"), file, childPointer(pointer, "via"), scene.poles.size());
     }

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "liondance/planner/json_fields.h"
+#include "liondance/base/json.h"
 #include "liondance/planner/layout.h"
 #include "liondance/planner/rules.h"
 

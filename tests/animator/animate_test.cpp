@@ -8,14 +8,14 @@
 
 #include "liondance/animator/animator.h"
 #include "liondance/animator/motion_io.h"
-#include "liondance/planner/input_error.h"
+#include "liondance/base/input_error.h"
 #include "motion_checks.h"
 #include "test_scenes.h"
 
 namespace liondance {
 namespace {
 
-using namespace liondance::testing;
+using namespace liondance::test;
 
 struct Lane : ::testing::Test {
   Scene scene = laneScene();
@@ -330,7 +330,7 @@ TEST_F(Lane, BodyRunsFromLionHeadOverTheTailDancerToTheTail) {
 namespace liondance {
 namespace {
 
-using namespace liondance::testing;
+using namespace liondance::test;
 
 // A taller pole between a foot's two poles: the arc must rise over it.
 Scene tallPoleBetween() {
@@ -384,7 +384,7 @@ TEST(AnimateObstacles, JumpRisesOverTallerPolesInBetween) {
 namespace liondance {
 namespace {
 
-using namespace liondance::testing;
+using namespace liondance::test;
 
 // Jumps as long as a scene's default jump_reach (2 m) and longer: durations
 // grow with the distance so that no joint outruns 8 m/s.
@@ -415,7 +415,7 @@ INSTANTIATE_TEST_SUITE_P(Rows, LongJump, ::testing::Values(2, 4, 5));
 namespace liondance {
 namespace {
 
-using namespace liondance::testing;
+using namespace liondance::test;
 
 TEST(AnimateLion, HeadBobsWithTheSteps) {
   const Scene scene = laneScene();
@@ -452,7 +452,7 @@ TEST(AnimateLion, ClothSags) {
 namespace liondance {
 namespace {
 
-using namespace liondance::testing;
+using namespace liondance::test;
 
 TEST(AnimateValidity, ZeroHoldsStartAndEndAtRest) {
   const Scene scene = laneScene();

@@ -15,8 +15,8 @@ namespace liondance {
 namespace {
 
 struct Exported : ::testing::Test {
-  Scene scene = testing::laneScene();
-  Motion motion = animate(scene, testing::lanePlan(scene), AnimationSettings{});
+  Scene scene = test::laneScene();
+  Motion motion = animate(scene, test::lanePlan(scene), AnimationSettings{});
   // One folder per test: ctest runs them in parallel.
   std::filesystem::path dir =
       std::filesystem::temp_directory_path() /

@@ -13,7 +13,7 @@
 #include "liondance/animator/skeleton.h"
 #include "liondance/planner/geometry.h"
 
-namespace liondance::testing {
+namespace liondance::test {
 
 inline const DancerPose& dancerOf(const MotionFrame& f, int d) { return d == 0 ? f.head : f.tail; }
 inline PoleIndex contactOf(const DancerPose& p, int side) {
@@ -148,4 +148,4 @@ inline bool allFinite(const Motion& m) {
   return true;
 }
 
-}  // namespace liondance::testing
+}  // namespace liondance::test

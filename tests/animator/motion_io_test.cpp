@@ -6,15 +6,15 @@
 #include <gtest/gtest.h>
 
 #include "liondance/animator/animator.h"
-#include "liondance/planner/input_error.h"
+#include "liondance/base/input_error.h"
 #include "test_scenes.h"
 
 namespace liondance {
 namespace {
 
 Motion smallMotion() {
-  const Scene scene = testing::laneScene();
-  return animate(scene, testing::lanePlan(scene), AnimationSettings{});
+  const Scene scene = test::laneScene();
+  return animate(scene, test::lanePlan(scene), AnimationSettings{});
 }
 
 std::string errorOf(const nlohmann::json& doc) {

@@ -16,7 +16,7 @@
 namespace liondance {
 namespace {
 
-using namespace liondance::testing;
+using namespace liondance::test;
 
 std::vector<std::string> sceneFiles() {
   std::vector<std::string> files;

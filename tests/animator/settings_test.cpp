@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "liondance/animator/animator.h"
-#include "liondance/planner/input_error.h"
+#include "liondance/base/input_error.h"
 
 namespace liondance {
 namespace {

@@ -8,7 +8,7 @@
 #include "liondance/planner/plan.h"
 #include "liondance/planner/scene.h"
 
-namespace liondance::testing {
+namespace liondance::test {
 
 /// Two rows of poles along +y, 0.5 m apart (left row x = −0.25, right x = +0.25),
 /// tops stepping between 1.2 and 1.5 m; pole 2i is left, 2i + 1 right in row i.
@@ -73,4 +73,4 @@ inline Plan lanePlan(const Scene& s, int rows_in_scene = 8) {
   return p;
 }
 
-}  // namespace liondance::testing
+}  // namespace liondance::test

@@ -10,7 +10,7 @@
 
 #include "test_support.h"
 
-namespace liondance::offscreen {
+namespace liondance {
 namespace {
 
 struct CliRun {
@@ -130,4 +130,4 @@ TEST(CliRender, UnwritableOutputIsExitThreeAndLeavesNoPartialFile) {
 }
 
 }  // namespace
-}  // namespace liondance::offscreen
+}  // namespace liondance

@@ -8,10 +8,10 @@
 #include <cstdlib>
 #include <stdexcept>
 
-#include "liondance/planner/input_error.h"
+#include "liondance/base/input_error.h"
 #include "test_support.h"
 
-namespace liondance::offscreen {
+namespace liondance {
 namespace {
 
 /// Sets an environment variable for one scope.
@@ -136,4 +136,4 @@ TEST(ContextGpu, EglDeviceOnHardware) {
 }
 
 }  // namespace
-}  // namespace liondance::offscreen
+}  // namespace liondance

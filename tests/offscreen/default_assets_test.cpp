@@ -9,7 +9,7 @@
 
 #include "test_support.h"
 
-namespace liondance::offscreen {
+namespace liondance {
 namespace {
 
 TEST(DefaultAssets, ToolRegeneratesTheCommittedFilesByteForByte) {
@@ -50,4 +50,4 @@ TEST(DefaultAssets, PoleIsAUnitCylinderWithAPlateOnTop) {
 }
 
 }  // namespace
-}  // namespace liondance::offscreen
+}  // namespace liondance

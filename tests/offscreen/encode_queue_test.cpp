@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <thread>
 
-namespace liondance::offscreen {
+namespace liondance {
 namespace {
 
 TEST(EncodeQueue, RunsEveryJobWithinTheBufferBound) {
@@ -54,4 +54,4 @@ TEST(EncodeQueue, FirstErrorStopsTheSequence) {
 }
 
 }  // namespace
-}  // namespace liondance::offscreen
+}  // namespace liondance

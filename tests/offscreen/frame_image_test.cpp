@@ -10,10 +10,10 @@
 
 #include "liondance/offscreen/render_settings.h"
 #include "liondance/offscreen/scene_view.h"
-#include "liondance/planner/input_error.h"
+#include "liondance/base/input_error.h"
 #include "test_support.h"
 
-namespace liondance::offscreen {
+namespace liondance {
 namespace {
 
 TEST(FrameImageValidity, SrgbEncoding) {
@@ -160,4 +160,4 @@ TEST(FrameImage, FailedWriteLeavesNoFile) {
 }
 
 }  // namespace
-}  // namespace liondance::offscreen
+}  // namespace liondance

@@ -12,10 +12,10 @@
 #include "liondance/offscreen/frame_image.h"
 #include "liondance/offscreen/render_settings.h"
 #include "liondance/offscreen/scene_view.h"
-#include "liondance/planner/input_error.h"
+#include "liondance/base/input_error.h"
 #include "test_support.h"
 
-namespace liondance::offscreen {
+namespace liondance {
 namespace {
 
 struct Rendered {
@@ -158,4 +158,4 @@ INSTANTIATE_TEST_SUITE_P(Offscreen, RendererOnBackend, ::testing::ValuesIn(test:
                          test::backendName);
 
 }  // namespace
-}  // namespace liondance::offscreen
+}  // namespace liondance

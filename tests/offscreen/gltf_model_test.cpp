@@ -6,10 +6,10 @@
 #include <fstream>
 
 #include "liondance/offscreen/model.h"
-#include "liondance/planner/input_error.h"
+#include "liondance/base/input_error.h"
 #include "test_support.h"
 
-namespace liondance::offscreen {
+namespace liondance {
 namespace {
 
 // One triangle (0,0,0) (1,0,0) (0,1,0) under a parent node translated by
@@ -77,4 +77,4 @@ TEST(GltfModel, SavesAndLoadsBack) {
 }
 
 }  // namespace
-}  // namespace liondance::offscreen
+}  // namespace liondance

@@ -4,9 +4,9 @@
 
 #include <gtest/gtest.h>
 
-#include "liondance/planner/input_error.h"
+#include "liondance/base/input_error.h"
 
-namespace liondance::offscreen {
+namespace liondance {
 namespace {
 
 TEST(OutputPathsValidity, RejectsWhatCannotNameASequence) {
@@ -39,4 +39,4 @@ TEST(OutputPaths, NamesFrames) {
 }
 
 }  // namespace
-}  // namespace liondance::offscreen
+}  // namespace liondance

@@ -15,7 +15,7 @@
 #include "liondance/offscreen/render_job.h"
 #include "test_support.h"
 
-namespace liondance::offscreen {
+namespace liondance {
 namespace {
 
 const std::filesystem::path kReferenceDir = LIONDANCE_OFFSCREEN_REFERENCE_DIR;
@@ -119,4 +119,4 @@ TEST(Reference, SlidingLionLastFrame) {
 }
 
 }  // namespace
-}  // namespace liondance::offscreen
+}  // namespace liondance

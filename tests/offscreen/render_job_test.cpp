@@ -9,10 +9,10 @@
 
 #include "liondance/offscreen/default_assets.h"
 #include "liondance/offscreen/frame_image.h"
-#include "liondance/planner/input_error.h"
+#include "liondance/base/input_error.h"
 #include "test_support.h"
 
-namespace liondance::offscreen {
+namespace liondance {
 namespace {
 
 RenderOptions options(const std::filesystem::path& output) {
@@ -105,4 +105,4 @@ TEST(RenderJob, FrameRangeAndFollowCamera) {
 }
 
 }  // namespace
-}  // namespace liondance::offscreen
+}  // namespace liondance

@@ -4,10 +4,10 @@
 
 #include <gtest/gtest.h>
 
-#include "liondance/planner/input_error.h"
+#include "liondance/base/input_error.h"
 #include "test_support.h"
 
-namespace liondance::offscreen {
+namespace liondance {
 namespace {
 
 Scene withRender(const std::string& json) {
@@ -84,4 +84,4 @@ TEST(RenderSettings, ReadsEveryField) {
 }
 
 }  // namespace
-}  // namespace liondance::offscreen
+}  // namespace liondance

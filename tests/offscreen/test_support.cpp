@@ -5,7 +5,7 @@
 #include <fstream>
 #include <sstream>
 
-namespace liondance::offscreen::test {
+namespace liondance::test {
 
 Scene tinyScene() {
   Scene scene;
@@ -92,4 +92,4 @@ std::vector<std::string> leftoverTemporaries(const std::filesystem::path& dir) {
   return out;
 }
 
-}  // namespace liondance::offscreen::test
+}  // namespace liondance::test

@@ -12,7 +12,7 @@
 #include "liondance/offscreen/context.h"
 #include "liondance/planner/scene.h"
 
-namespace liondance::offscreen::test {
+namespace liondance::test {
 
 /// Two poles: A at (0, 0), 1.5 m high, plate radius 0.4; B at (2, 1),
 /// 1.0 m high, radius 0.3. The render section asks for 160x90, 4 samples,
@@ -47,4 +47,4 @@ inline std::string backendName(const ::testing::TestParamInfo<Backend>& param) {
   return toString(param.param);
 }
 
-}  // namespace liondance::offscreen::test
+}  // namespace liondance::test

@@ -1,6 +1,5 @@
 # Planner tests: each file mirrors a planner source; scenes come from scenes/.
 add_executable(planner_tests
-  json_fields_test.cpp
   scene_test.cpp
   pole_graph_test.cpp
   rules_test.cpp

@@ -11,7 +11,7 @@ namespace {
 
 // A lane of 6 rows; the lion starts on rows 0/2 and ends on rows 3/5.
 struct Fixture {
-  Scene scene = testing::sceneWith(testing::lanePairs(6), {4, 5, 0, 1}, {10, 11, 6, 7});
+  Scene scene = test::sceneWith(test::lanePairs(6), {4, 5, 0, 1}, {10, 11, 6, 7});
   CostModel model = make();
   CostModel make() const {
     const PoleGraph graph(scene);

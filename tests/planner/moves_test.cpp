@@ -25,7 +25,7 @@ struct Generated {
 };
 
 Scene lane(int rows) {
-  Scene s = testing::sceneWith(testing::lanePairs(rows), {4, 5, 0, 1}, {4, 5, 0, 1});
+  Scene s = test::sceneWith(test::lanePairs(rows), {4, 5, 0, 1}, {4, 5, 0, 1});
   return s;
 }
 
@@ -84,7 +84,7 @@ TEST(Moves, IllegalViaRejectsTheWalk) {
 
 TEST(Moves, JumpsCrossWhatStepsCannot) {
   // Rows 1.2 m apart: beyond step_reach 0.9, within jump_reach 2.0.
-  Scene s = testing::sceneWith(testing::lanePairs(4, 1.5, 1.0), {2, 3, 0, 1}, {2, 3, 0, 1});
+  Scene s = test::sceneWith(test::lanePairs(4, 1.5, 1.0), {2, 3, 0, 1}, {2, 3, 0, 1});
   const Generated g(s, {2, 3, 0, 1});
   const Successor* hop = g.find({4, 5, 2, 3});
   ASSERT_NE(hop, nullptr);
@@ -108,7 +108,7 @@ TEST(Moves, WhenNeededOffersJumpsOnlyWithoutWalks) {
 
 TEST(Moves, TurnLabelFollowsTheThreshold) {
   // The head's left foot steps forward-right: the head turns 45° clockwise.
-  Scene s = testing::sceneWith(testing::squareOfFour());
+  Scene s = test::sceneWith(test::squareOfFour());
   s.poles.push_back({-0.15, 1.4, 1.5, 0.15});  // 4
   const PoleGraph graph(s);
   const ConfigurationChecker checker(s);

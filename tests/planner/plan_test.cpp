@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "liondance/planner/input_error.h"
+#include "liondance/base/input_error.h"
 #include "liondance/planner/scene.h"
 #include "liondance/planner/search.h"
 #include "test_scenes.h"
@@ -11,7 +11,7 @@ namespace liondance {
 namespace {
 
 struct Loaded {
-  Scene scene = loadScene(testing::scenePath("default.json"));
+  Scene scene = loadScene(test::scenePath("default.json"));
   Plan plan = planScene(scene);
   nlohmann::json json = planToJson(plan, false);
 };
@@ -57,7 +57,8 @@ TEST(PlanFile, RejectsWhatDoesNotFitTheScene) {
   Loaded l;
   nlohmann::json j = l.json;
   j["format"] = "liondance-plan/0";
-  EXPECT_EQ(errorOf(j, l.scene), "p.json: /format: must be \"liondance-plan/1\" (got \"liondance-plan/0\")");
+  EXPECT_EQ(errorOf(j, l.scene),
+            "p.json: /format: version 0.0 of \"liondance-plan/0\" is not one this program reads (it reads 1.0)");
   j = l.json;
   j["configurations"][1][0] = 99;
   EXPECT_EQ(errorOf(j, l.scene),

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdint>
 
-#include "liondance/planner/json_fields.h"
+#include "liondance/base/json.h"
 #include "liondance/planner/layout.h"
 
 namespace liondance {

@@ -11,7 +11,7 @@ namespace {
 
 // Four poles on a line 0.5 m apart, the third 0.3 m taller, and one far away.
 Scene lineScene() {
-  return testing::sceneWith({{0.0, 0, 1.0, 0.15},
+  return test::sceneWith({{0.0, 0, 1.0, 0.15},
                              {0.5, 0, 1.0, 0.15},
                              {1.0, 0, 1.3, 0.15},
                              {1.5, 0, 1.3, 0.15},

@@ -9,8 +9,8 @@
 namespace liondance {
 namespace {
 
-using testing::sceneWith;
-using testing::squareOfFour;
+using test::sceneWith;
+using test::squareOfFour;
 
 const Configuration kQ{0, 1, 2, 3};
 

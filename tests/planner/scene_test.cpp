@@ -5,7 +5,7 @@
 #include <cmath>
 #include <fstream>
 
-#include "liondance/planner/json_fields.h"
+#include "liondance/base/json.h"
 #include "liondance/planner/layout.h"
 #include "test_scenes.h"
 
@@ -194,7 +194,7 @@ TEST(Scene, NameDefaultsToFileStem) {
 
 TEST(Scene, ResolvedSceneParsesToTheSameScene) {
   for (const char* name : {"default.json", "grid.json", "curve.json", "lane.json"}) {
-    const Scene a = loadScene(testing::scenePath(name));
+    const Scene a = loadScene(test::scenePath(name));
     const nlohmann::json resolved = sceneToJson(a);
     const Scene b = parseScene(resolved, "resolved.json");
     EXPECT_EQ(sceneToJson(b), resolved) << name;

@@ -19,7 +19,7 @@ class ScenePlans : public ::testing::TestWithParam<SceneExpectation> {};
 
 TEST_P(ScenePlans, StatusAndIndependentRecheck) {
   const SceneExpectation& e = GetParam();
-  const Scene scene = loadScene(testing::scenePath(e.file));
+  const Scene scene = loadScene(test::scenePath(e.file));
   const Plan plan = planScene(scene);
   ASSERT_EQ(plan.status, e.status) << e.file;
   if (plan.status != SearchStatus::kFound) {
@@ -53,13 +53,13 @@ INSTANTIATE_TEST_SUITE_P(
     });
 
 TEST(Search, GapNeedsTheJump) {
-  Scene scene = loadScene(testing::scenePath("gap.json"));
+  Scene scene = loadScene(test::scenePath("gap.json"));
   scene.moves.jumps = false;
   EXPECT_EQ(planScene(scene).status, SearchStatus::kNoPath);
 }
 
 TEST(Search, GaveUpIsNotNoPath) {
-  Scene scene = loadScene(testing::scenePath("lane.json"));
+  Scene scene = loadScene(test::scenePath("lane.json"));
   scene.planner.max_expansions = 2;
   const Plan plan = planScene(scene);
   EXPECT_EQ(plan.status, SearchStatus::kGaveUp);
@@ -69,14 +69,14 @@ TEST(Search, GaveUpIsNotNoPath) {
 
 TEST(Search, NoPathExhaustsTheOpenList) {
   // The goal's poles are reachable, but only by walking backwards (rule 6).
-  Scene scene = testing::sceneWith(testing::lanePairs(6), {8, 9, 4, 5}, {4, 5, 0, 1});
+  Scene scene = test::sceneWith(test::lanePairs(6), {8, 9, 4, 5}, {4, 5, 0, 1});
   const Plan plan = planScene(scene);
   EXPECT_EQ(plan.status, SearchStatus::kNoPath);
   EXPECT_GT(plan.stats.expanded, 0u);
 }
 
 TEST(Search, InvalidStartAndGoal) {
-  const Scene scene = testing::sceneWith(testing::lanePairs(6), {4, 5, 0, 1}, {10, 11, 6, 7});
+  const Scene scene = test::sceneWith(test::lanePairs(6), {4, 5, 0, 1}, {10, 11, 6, 7});
   const PoleGraph graph(scene);
   const ConfigurationChecker checker(scene);
   const MoveGenerator moves(scene, graph, checker);
@@ -98,7 +98,7 @@ TEST(Search, FollowsTheCheapestConfigurationFirst) {
   // On a lane without jumps every expansion advances the lion, so the search
   // never expands more configurations than the path has plus dead ends it
   // must leave; the plan's length equals the expansions that led to it.
-  Scene scene = loadScene(testing::scenePath("lane.json"));
+  Scene scene = loadScene(test::scenePath("lane.json"));
   const Plan plan = planScene(scene);
   ASSERT_EQ(plan.status, SearchStatus::kFound);
   EXPECT_LE(plan.moves.size(), plan.stats.expanded);
@@ -107,7 +107,7 @@ TEST(Search, FollowsTheCheapestConfigurationFirst) {
 
 TEST(Search, IsDeterministic) {
   for (const char* file : {"default.json", "grid.json", "curve.json"}) {
-    const Scene scene = loadScene(testing::scenePath(file));
+    const Scene scene = loadScene(test::scenePath(file));
     EXPECT_EQ(planToJson(planScene(scene), false).dump(), planToJson(planScene(scene), false).dump()) << file;
   }
 }

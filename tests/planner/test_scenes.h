@@ -6,7 +6,7 @@
 
 #include "liondance/planner/scene.h"
 
-namespace liondance::testing {
+namespace liondance::test {
 
 /// A scene with the given poles, the default limits and the given start/goal.
 inline Scene sceneWith(std::vector<Pole> poles, Configuration start = {0, 1, 2, 3},
@@ -42,4 +42,4 @@ inline std::string scenePath(const std::string& name) {
   return std::string(LIONDANCE_SCENES_DIR) + "/" + name;
 }
 
-}  // namespace liondance::testing
+}  // namespace liondance::test

@@ -11,9 +11,9 @@
 namespace liondance {
 namespace {
 
-using testing::leftPole;
-using testing::rightPole;
-using testing::rows;
+using test::leftPole;
+using test::rightPole;
+using test::rows;
 
 Plan longPlan(const Scene& scene, int moves) {
   Plan p;
@@ -43,7 +43,7 @@ Plan longPlan(const Scene& scene, int moves) {
 }
 
 struct Fixture {
-  Scene scene = testing::laneScene(120);
+  Scene scene = test::laneScene(120);
   Plan plan = longPlan(scene, 100);
   AnimationSettings settings = [] {
     AnimationSettings s;

@@ -69,9 +69,9 @@ int main(int argc, char** argv) {
     for (const std::string& size : sizes)
       for (const std::string& format : formats) {
         std::filesystem::remove_all(out);
-        offscreen::RenderOptions o;
-        o.context.backend = offscreen::parseBackend(backend, "--backends");
-        o.formats = offscreen::parseFormats(format, "--formats");
+        RenderOptions o;
+        o.context.backend = parseBackend(backend, "--backends");
+        o.formats = parseFormats(format, "--formats");
         o.output = out.string();
         o.samples = 4;
         const std::size_t x = size.find('x');
@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
         o.encode_threads = threads;
         o.png_compression = png_compression;
         o.last_frame = frames - 1;
-        const offscreen::RenderReport r = offscreen::renderSequence(scene, &motion, o, nullptr);
+        const RenderReport r = renderSequence(scene, &motion, o, nullptr);
         const double n = r.frames;
         std::printf("| %s | %s | %s | %.1f | %.1f | %.1f | %.1f | %.1f | %.2f | %.2f | %.2f |\n",
                     r.backend.c_str(), size.c_str(), format.c_str(), 1e3 * r.draw / n, 1e3 * r.resolve / n,

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace liondance::offscreen {
+namespace liondance {
 
 enum class Backend { kAuto, kOsmesa, kEgl };
 /// "auto", "osmesa", "egl".
@@ -71,4 +71,4 @@ struct EglDeviceInfo {
 /// Lists the EGL devices; empty when EGL or the device extensions are missing.
 std::vector<EglDeviceInfo> listEglDevices();
 
-}  // namespace liondance::offscreen
+}  // namespace liondance

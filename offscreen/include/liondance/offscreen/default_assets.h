@@ -14,7 +14,7 @@
 
 #include "liondance/offscreen/model.h"
 
-namespace liondance::offscreen {
+namespace liondance {
 
 struct DefaultAsset {
   std::string file;  ///< file name under the assets directory
@@ -28,4 +28,4 @@ const std::vector<DefaultAsset>& defaultAssets();
 /// else the source tree's scenes/assets.
 std::string defaultAssetsDir();
 
-}  // namespace liondance::offscreen
+}  // namespace liondance

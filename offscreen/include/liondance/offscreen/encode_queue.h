@@ -15,7 +15,7 @@
 
 #include "liondance/offscreen/frame_renderer.h"
 
-namespace liondance::offscreen {
+namespace liondance {
 
 class EncodeQueue {
  public:
@@ -56,4 +56,4 @@ class EncodeQueue {
   std::vector<std::thread> threads_;
 };
 
-}  // namespace liondance::offscreen
+}  // namespace liondance

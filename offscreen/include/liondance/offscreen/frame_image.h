@@ -11,7 +11,7 @@
 
 #include "liondance/offscreen/frame_renderer.h"
 
-namespace liondance::offscreen {
+namespace liondance {
 
 /// Linear value -> 8-bit sRGB (IEC 61966-2-1), clamped to [0, 1], rounded.
 std::uint8_t linearToSrgb8(float linear);
@@ -51,4 +51,4 @@ struct ImageData {
 /// Throws std::runtime_error when the file cannot be read.
 ImageData readImage(const std::string& path);
 
-}  // namespace liondance::offscreen
+}  // namespace liondance

@@ -14,7 +14,7 @@
 #include "liondance/offscreen/context.h"
 #include "liondance/offscreen/model.h"
 
-namespace liondance::offscreen {
+namespace liondance {
 
 /// A pinhole camera, world space, metres, z up.
 struct Camera {
@@ -97,4 +97,4 @@ class FrameRenderer {
 glm::dmat4 projectionMatrix(const Camera& camera, double aspect);
 glm::dmat4 viewMatrix(const Camera& camera);
 
-}  // namespace liondance::offscreen
+}  // namespace liondance

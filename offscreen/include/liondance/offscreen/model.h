@@ -9,7 +9,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
-namespace liondance::offscreen {
+namespace liondance {
 
 /// One glTF primitive with its node transforms applied: model space.
 struct MeshPart {
@@ -36,4 +36,4 @@ Model loadModel(const std::string& path);
 /// a temporary file. The bytes depend only on `model`.
 void saveModel(const std::string& path, const Model& model);
 
-}  // namespace liondance::offscreen
+}  // namespace liondance

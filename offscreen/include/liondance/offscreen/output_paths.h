@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace liondance::offscreen {
+namespace liondance {
 
 enum class ImageFormat { kPng, kExr };
 /// "png" | "exr" | "both" -> the formats to write; InputError otherwise.
@@ -32,4 +32,4 @@ class OutputNaming {
   int digits_ = 4;
 };
 
-}  // namespace liondance::offscreen
+}  // namespace liondance

@@ -14,7 +14,7 @@
 #include "liondance/offscreen/render_settings.h"
 #include "liondance/planner/scene.h"
 
-namespace liondance::offscreen {
+namespace liondance {
 
 struct RenderOptions {
   ContextRequest context;
@@ -53,4 +53,4 @@ struct RenderReport {
 RenderReport renderSequence(const Scene& scene, const Motion* motion, const RenderOptions& options,
                             std::ostream* log);
 
-}  // namespace liondance::offscreen
+}  // namespace liondance

@@ -10,7 +10,7 @@
 
 #include "liondance/planner/scene.h"
 
-namespace liondance::offscreen {
+namespace liondance {
 
 enum class CameraMode { kFixed, kFollow, kOrbit };
 /// "fixed", "follow", "orbit".
@@ -72,4 +72,4 @@ RenderSettings parseRenderSettings(const Scene& scene);
 /// depend on where the default assets are installed.
 nlohmann::json renderSettingsToJson(const RenderSettings& settings);
 
-}  // namespace liondance::offscreen
+}  // namespace liondance

@@ -8,7 +8,7 @@
 #include "liondance/offscreen/render_settings.h"
 #include "liondance/planner/scene.h"
 
-namespace liondance::offscreen {
+namespace liondance {
 
 /// Model indices in a FrameRenderer, one per asset.
 struct SceneModels {
@@ -33,4 +33,4 @@ FrameScene buildFrame(const Scene& scene, const RenderSettings& settings, const 
 /// default assets between `a` and `b` with `radius`; metres, world space.
 glm::mat4 segmentTransform(const glm::dvec3& a, const glm::dvec3& b, double radius);
 
-}  // namespace liondance::offscreen
+}  // namespace liondance

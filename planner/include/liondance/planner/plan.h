@@ -1,5 +1,6 @@
 #pragma once
-// The planner's answer (SPEC §4–6) and its file format "liondance-plan/1".
+// The planner's answer (SPEC §4–6) and its file format "liondance-plan/1"
+// (version 1.0 under the rule of base/format_version.h).
 
 #include <cstdint>
 #include <string>
@@ -7,20 +8,30 @@
 
 #include <nlohmann/json.hpp>
 
+#include "liondance/base/enum_names.h"
+#include "liondance/base/format_version.h"
 #include "liondance/planner/configuration.h"
 
 namespace liondance {
 
 struct Scene;
 
+/// The newest plan format version this program reads and writes.
+constexpr FormatVersion kPlanFormat{1, 0};
+
 enum class SearchStatus { kFound, kNoPath, kGaveUp, kInvalidStart, kInvalidGoal };
 /// "found", "no_path", "gave_up", "invalid_start", "invalid_goal".
+extern const std::array<EnumName<SearchStatus>, 5> kSearchStatusNames;
 const char* toString(SearchStatus status);
 
 enum class MoveType { kWalk, kJump };
+/// "walk", "jump".
+extern const std::array<EnumName<MoveType>, 2> kMoveTypeNames;
 /// Which pair of feet moves in a walk's first phase.
 enum class WalkOrder { kNone, kHeadLeftTailRightFirst, kHeadRightTailLeftFirst };
-/// "HL+TR", "HR+TL", "" for none.
+/// "HL+TR", "HR+TL" (kNone has no name: jumps carry no order).
+extern const std::array<EnumName<WalkOrder>, 2> kWalkOrderNames;
+/// The name, or "" for kNone.
 const char* toString(WalkOrder order);
 
 struct Move {

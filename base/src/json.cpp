@@ -1,4 +1,4 @@
-#include "liondance/planner/json_fields.h"
+#include "liondance/base/json.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "liondance/planner/input_error.h"
+#include "liondance/base/input_error.h"
 
 #include <utility>
 

@@ -1,4 +1,4 @@
-#include "liondance/planner/atomic_file.h"
+#include "liondance/base/atomic_file.h"
 
 #include <unistd.h>
 

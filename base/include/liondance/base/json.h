@@ -12,7 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "liondance/planner/input_error.h"
+#include "liondance/base/enum_names.h"
+#include "liondance/base/input_error.h"
 
 namespace liondance {
 
@@ -60,6 +61,15 @@ class ObjectReader {
   /// A [min, max] pair of finite numbers with min <= max, both in [lo, hi].
   std::array<double, 2> range(const std::string& key, std::array<double, 2> fallback, double lo = -1e300,
                               double hi = 1e300);
+  /// One of a name table's words, as its enum value; `fallback` when absent.
+  template <typename Enum, std::size_t N>
+  Enum name(const std::string& key, Enum fallback, const std::array<EnumName<Enum>, N>& table);
+  /// The same for a required key.
+  template <typename Enum, std::size_t N>
+  Enum requiredName(const std::string& key, const std::array<EnumName<Enum>, N>& table) {
+    required(key);
+    return name(key, Enum{}, table);
+  }
   /// A fixed-size array of finite numbers.
   template <std::size_t N>
   std::array<double, N> numbers(const std::string& key, std::array<double, N> fallback);
@@ -82,6 +92,16 @@ class ObjectReader {
 
 /// A finite JSON number at `pointer`, or an InputError.
 double finiteNumberAt(const nlohmann::json& v, const std::string& file, const std::string& pointer);
+
+template <typename Enum, std::size_t N>
+Enum ObjectReader::name(const std::string& key, Enum fallback, const std::array<EnumName<Enum>, N>& table) {
+  const nlohmann::json* v = raw(key);
+  if (!v) return fallback;
+  const std::string text = string(key, "");
+  Enum out{};
+  if (!tryParseName(table, text, out)) fail(key, unknownNameReason(table, text));
+  return out;
+}
 
 template <std::size_t N>
 std::array<double, N> ObjectReader::numbers(const std::string& key, std::array<double, N> fallback) {

@@ -10,3 +10,16 @@ add_library(liondance::base ALIAS liondance_base)
 target_include_directories(liondance_base PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(liondance_base PUBLIC nlohmann_json::nlohmann_json PRIVATE liondance_warnings)
+
+# The glTF layer: the one tinygltf implementation unit and the one GLB writer
+# (the animator's export, the asset tool). Header-only tinygltf, without its
+# image readers and writers; every file that includes tiny_gltf.h links this
+# target and so sees the same configuration.
+find_package(TinyGLTF REQUIRED)
+add_library(liondance_gltf src/glb_writer.cpp src/tinygltf_impl.cpp)
+add_library(liondance::gltf ALIAS liondance_gltf)
+target_include_directories(liondance_gltf PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(liondance_gltf PUBLIC liondance_base PRIVATE liondance_warnings)
+target_compile_definitions(liondance_gltf PUBLIC TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE
+                                                 TINYGLTF_NO_EXTERNAL_IMAGE TINYGLTF_USE_CPP14)

@@ -53,9 +53,9 @@ target_link_libraries(liondance_offscreen
 # Where the default meshes live (scenes/assets, written by liondance_assets).
 target_compile_definitions(liondance_offscreen PRIVATE
   LIONDANCE_DEFAULT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/scenes/assets")
-# The animator library carries the motion types and the one tinygltf
-# implementation of the program (with the TINYGLTF_* configuration, PUBLIC).
-target_link_libraries(liondance_offscreen PUBLIC liondance_animator)
+# The motion types (the animator's contract) and the glTF layer (the loader
+# includes tiny_gltf.h with liondance_gltf's configuration).
+target_link_libraries(liondance_offscreen PUBLIC liondance::animator PRIVATE liondance::gltf)
 
 # Writes the default assets under scenes/assets, byte for byte reproducibly.
 add_executable(liondance_assets tools/make_assets.cpp)

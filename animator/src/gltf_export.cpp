@@ -7,67 +7,27 @@
 #include <string>
 #include <vector>
 
-#include <tiny_gltf.h>
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 
-#include "liondance/base/atomic_file.h"
+#include "liondance/base/glb_writer.h"
 
 namespace liondance {
 
 namespace {
 
-/// Builds one buffer, its views and accessors, and the model around them.
+/// The animator's meshes over the one GLB writer: flat-shaded boxes.
 class GlbBuilder {
  public:
-  GlbBuilder() {
-    model_.asset.version = "2.0";
-    model_.asset.generator = "liondance animator";
-    model_.buffers.emplace_back();
-  }
+  GlbBuilder() : writer_("liondance animator") {}
 
-  tinygltf::Model& model() { return model_; }
+  GlbWriter& writer() { return writer_; }
 
-  int floats(const std::vector<float>& values, int type, int count, int target, bool with_bounds) {
-    const int view = addView(values.data(), values.size() * sizeof(float), target);
-    tinygltf::Accessor a;
-    a.bufferView = view;
-    a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
-    a.type = type;
-    a.count = static_cast<std::size_t>(count);
-    if (with_bounds) {
-      const std::size_t n = values.size() / static_cast<std::size_t>(count);
-      a.minValues.assign(n, 1e300);
-      a.maxValues.assign(n, -1e300);
-      for (std::size_t i = 0; i < values.size(); ++i) {
-        a.minValues[i % n] = std::min(a.minValues[i % n], static_cast<double>(values[i]));
-        a.maxValues[i % n] = std::max(a.maxValues[i % n], static_cast<double>(values[i]));
-      }
-    }
-    model_.accessors.push_back(a);
-    return static_cast<int>(model_.accessors.size() - 1);
-  }
-
-  int indices(const std::vector<std::uint16_t>& values) {
-    const int view =
-        addView(values.data(), values.size() * sizeof(std::uint16_t), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
-    tinygltf::Accessor a;
-    a.bufferView = view;
-    a.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
-    a.type = TINYGLTF_TYPE_SCALAR;
-    a.count = values.size();
-    model_.accessors.push_back(a);
-    return static_cast<int>(model_.accessors.size() - 1);
-  }
-
-  int material(const std::string& name, float r, float g, float b) {
-    tinygltf::Material m;
+  int material(const std::string& name, double r, double g, double b) {
+    GlbMaterial m;
     m.name = name;
-    m.pbrMetallicRoughness.baseColorFactor = {r, g, b, 1.0};
-    m.pbrMetallicRoughness.metallicFactor = 0.0;
-    m.pbrMetallicRoughness.roughnessFactor = 0.8;
-    model_.materials.push_back(m);
-    return static_cast<int>(model_.materials.size() - 1);
+    m.base_color = {r, g, b, 1.0};
+    return writer_.addMaterial(m);
   }
 
   /// A box from (−½, y0, −½) to (½, y0 + 1, ½), with flat normals.
@@ -92,45 +52,22 @@ class GlbBuilder {
       }
       for (int k : {0, 1, 2, 0, 2, 3}) index.push_back(static_cast<std::uint16_t>(base + k));
     }
-    tinygltf::Primitive prim;
-    prim.attributes["POSITION"] =
-        floats(positions, TINYGLTF_TYPE_VEC3, 24, TINYGLTF_TARGET_ARRAY_BUFFER, true);
-    prim.attributes["NORMAL"] = floats(normals, TINYGLTF_TYPE_VEC3, 24, TINYGLTF_TARGET_ARRAY_BUFFER, false);
-    prim.indices = indices(index);
-    prim.material = material_index;
-    prim.mode = TINYGLTF_MODE_TRIANGLES;
-    tinygltf::Mesh mesh;
-    mesh.name = name;
-    mesh.primitives.push_back(prim);
-    model_.meshes.push_back(mesh);
-    return static_cast<int>(model_.meshes.size() - 1);
+    const int p = writer_.addFloats(positions, 3, 24, GlbTarget::kVertices, true);
+    const int nrm = writer_.addFloats(normals, 3, 24, GlbTarget::kVertices, false);
+    const int i = writer_.addIndices(index);
+    return writer_.addMesh(name, p, nrm, i, material_index);
   }
 
   int node(const std::string& name, int mesh, const glm::dvec3& scale) {
-    tinygltf::Node n;
+    GlbNode n;
     n.name = name;
     n.mesh = mesh;
     if (scale != glm::dvec3(1.0)) n.scale = {scale.x, scale.y, scale.z};
-    model_.nodes.push_back(n);
-    return static_cast<int>(model_.nodes.size() - 1);
+    return writer_.addNode(n);
   }
 
  private:
-  int addView(const void* data, std::size_t bytes, int target) {
-    auto& buffer = model_.buffers.front().data;
-    while (buffer.size() % 4) buffer.push_back(0);
-    tinygltf::BufferView v;
-    v.buffer = 0;
-    v.byteOffset = buffer.size();
-    v.byteLength = bytes;
-    v.target = target;
-    const auto* p = static_cast<const unsigned char*>(data);
-    buffer.insert(buffer.end(), p, p + bytes);
-    model_.bufferViews.push_back(v);
-    return static_cast<int>(model_.bufferViews.size() - 1);
-  }
-
-  tinygltf::Model model_;
+  GlbWriter writer_;
 };
 
 /// Rotation taking +y to unit `dir`, the shorter way round; `previous` keeps
@@ -177,41 +114,36 @@ void exportGlb(const std::string& path, const Scene& scene, const Motion& motion
   const int pole_mesh = b.box("pole", m_pole, -0.5f);
 
   // The motion is z up; glTF is y up: one root turns the whole scene.
-  tinygltf::Node root;
+  GlbNode root;
   root.name = "liondance";
   root.rotation = {-std::sqrt(0.5), 0.0, 0.0, std::sqrt(0.5)};
-  b.model().nodes.push_back(root);
+  GlbWriter& w = b.writer();
+  const int root_node = w.addNode(root);
   std::vector<int> children;
 
   for (std::size_t i = 0; i < scene.poles.size(); ++i) {
     const Pole& p = scene.poles[i];
     const int n = b.node("pole." + std::to_string(i), pole_mesh, {2 * p.radius, p.height, 2 * p.radius});
     // The box mesh's long axis is y; the pole stands along z.
-    b.model().nodes[static_cast<std::size_t>(n)].rotation = {std::sqrt(0.5), 0.0, 0.0, std::sqrt(0.5)};
-    b.model().nodes[static_cast<std::size_t>(n)].translation = {p.x, p.y, 0.5 * p.height};
+    w.node(n).rotation = {std::sqrt(0.5), 0.0, 0.0, std::sqrt(0.5)};
+    w.node(n).translation = {p.x, p.y, 0.5 * p.height};
     children.push_back(n);
   }
 
   const std::size_t frames = motion.frames.size();
   std::vector<float> times;
   for (const MotionFrame& f : motion.frames) times.push_back(static_cast<float>(f.time));
-  const int time_accessor = b.floats(times, TINYGLTF_TYPE_SCALAR, static_cast<int>(frames), 0, true);
+  const int time_accessor = w.addFloats(times, 1, frames, GlbTarget::kNone, true);
 
-  tinygltf::Animation animation;
-  animation.name = "lion_dance";
-  const auto channel = [&](int node, const char* path_name, const std::vector<float>& values, int type) {
-    tinygltf::AnimationSampler sampler;
-    sampler.input = time_accessor;
-    sampler.output = b.floats(values, type, static_cast<int>(frames), 0, false);
-    sampler.interpolation = "LINEAR";
-    animation.samplers.push_back(sampler);
-    tinygltf::AnimationChannel c;
-    c.sampler = static_cast<int>(animation.samplers.size() - 1);
-    c.target_node = node;
-    c.target_path = path_name;
-    animation.channels.push_back(c);
-    auto& n = b.model().nodes[static_cast<std::size_t>(node)];
-    if (type == TINYGLTF_TYPE_VEC3)
+  const int animation = w.addAnimation("lion_dance");
+  // Channels of 3 components are translations, of 4 rotations; the node's
+  // rest value is the first frame's.
+  const auto channel = [&](int node, const char* path_name, const std::vector<float>& values,
+                           int components) {
+    w.addChannel(animation, node, path_name, time_accessor,
+                 w.addFloats(values, components, frames, GlbTarget::kNone, false));
+    GlbNode& n = w.node(node);
+    if (components == 3)
       n.translation = {values[0], values[1], values[2]};
     else
       n.rotation = {values[0], values[1], values[2], values[3]};
@@ -225,7 +157,7 @@ void exportGlb(const std::string& path, const Scene& scene, const Motion& motion
       for (const MotionFrame& f : motion.frames) push(t, pose(f).joints[static_cast<std::size_t>(j)]);
       const int n = b.node(std::string(dancer_names[d]) + "." + kJointNames[static_cast<std::size_t>(j)],
                            joint_mesh[d], glm::dvec3(0.07 * k));
-      channel(n, "translation", t, TINYGLTF_TYPE_VEC3);
+      channel(n, "translation", t, 3);
       children.push_back(n);
     }
     for (const Bone& bone : kBones) {
@@ -244,8 +176,8 @@ void exportGlb(const std::string& path, const Scene& scene, const Motion& motion
       const int n = b.node(
           std::string(dancer_names[d]) + "." + kJointNames[bone.parent] + "-" + kJointNames[bone.child],
           bone_mesh[d], {0.045 * k, length, 0.045 * k});
-      channel(n, "translation", t, TINYGLTF_TYPE_VEC3);
-      channel(n, "rotation", r, TINYGLTF_TYPE_VEC4);
+      channel(n, "translation", t, 3);
+      channel(n, "rotation", r, 4);
       children.push_back(n);
     }
   }
@@ -259,8 +191,8 @@ void exportGlb(const std::string& path, const Scene& scene, const Motion& motion
       push(r, glm::normalize(previous));
     }
     const int n = b.node("lion_head", lion_mesh, glm::dvec3(0.6, 0.7, 0.5) * k);
-    channel(n, "translation", t, TINYGLTF_TYPE_VEC3);
-    channel(n, "rotation", r, TINYGLTF_TYPE_VEC4);
+    channel(n, "translation", t, 3);
+    channel(n, "rotation", r, 4);
     children.push_back(n);
   }
   const std::size_t body_points = motion.frames.front().body.size();
@@ -269,25 +201,13 @@ void exportGlb(const std::string& path, const Scene& scene, const Motion& motion
     for (const MotionFrame& f : motion.frames) push(t, i < f.body.size() ? f.body[i] : f.body.back());
     const int n =
         b.node("lion_body." + std::to_string(i), body_mesh, glm::dvec3(0.35 * k, 0.35 * k, 0.3 * k));
-    channel(n, "translation", t, TINYGLTF_TYPE_VEC3);
+    channel(n, "translation", t, 3);
     children.push_back(n);
   }
 
-  tinygltf::Model& model = b.model();
-  model.nodes.front().children = children;
-  model.animations.push_back(animation);
-  tinygltf::Scene s;
-  s.name = motion.scene;
-  s.nodes = {0};
-  model.scenes.push_back(s);
-  model.defaultScene = 0;
-  model.buffers.front().data.resize((model.buffers.front().data.size() + 3) / 4 * 4, 0);
-
-  std::ostringstream out;
-  tinygltf::TinyGLTF writer;
-  if (!writer.WriteGltfSceneToStream(&model, out, false, true))
-    throw std::runtime_error("could not encode the glTF binary for " + path);
-  writeFileAtomically(path, out.str());
+  w.node(root_node).children = children;
+  w.addScene(motion.scene, {root_node});
+  w.save(path);
 }
 
 }  // namespace liondance

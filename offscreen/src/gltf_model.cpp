@@ -1,7 +1,7 @@
 // The thin wrapper over tinygltf (model.h).
 
-// The TINYGLTF_* configuration comes from the animator library (one for the
-// whole program, next to its implementation).
+// The TINYGLTF_* configuration comes from liondance_gltf (base/), with the
+// program's one tinygltf implementation.
 #include <tiny_gltf.h>
 
 #include <cstring>
@@ -14,9 +14,9 @@
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 
-#include "liondance/offscreen/model.h"
-#include "liondance/base/atomic_file.h"
+#include "liondance/base/glb_writer.h"
 #include "liondance/base/input_error.h"
+#include "liondance/offscreen/model.h"
 
 namespace liondance {
 
@@ -204,90 +204,25 @@ Model loadModel(const std::string& path) {
 }
 
 void saveModel(const std::string& path, const Model& model) {
-  tinygltf::Model gltf;
-  gltf.asset.version = "2.0";
-  gltf.asset.generator = "liondance_assets";
-  tinygltf::Buffer buffer;
-  auto append = [&](const void* data, std::size_t bytes) {
-    const std::size_t offset = buffer.data.size();
-    buffer.data.resize(offset + bytes);
-    std::memcpy(buffer.data.data() + offset, data, bytes);
-    while (buffer.data.size() % 4) buffer.data.push_back(0);
-    return offset;
-  };
-  auto addView = [&](const void* data, std::size_t bytes, int target) {
-    tinygltf::BufferView view;
-    view.buffer = 0;
-    view.byteOffset = append(data, bytes);
-    view.byteLength = bytes;
-    view.target = target;
-    gltf.bufferViews.push_back(view);
-    return static_cast<int>(gltf.bufferViews.size() - 1);
-  };
-  tinygltf::Scene scene;
+  GlbWriter writer("liondance_assets");
+  std::vector<int> nodes;
   for (const MeshPart& part : model.parts) {
-    glm::vec3 lo(1e30f), hi(-1e30f);
-    for (const glm::vec3& p : part.positions) {
-      lo = glm::min(lo, p);
-      hi = glm::max(hi, p);
-    }
-    tinygltf::Accessor positions;
-    positions.bufferView = addView(part.positions.data(), part.positions.size() * sizeof(glm::vec3),
-                                   TINYGLTF_TARGET_ARRAY_BUFFER);
-    positions.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
-    positions.type = TINYGLTF_TYPE_VEC3;
-    positions.count = part.positions.size();
-    positions.minValues = {lo.x, lo.y, lo.z};
-    positions.maxValues = {hi.x, hi.y, hi.z};
-    gltf.accessors.push_back(positions);
-    tinygltf::Accessor normals;
-    normals.bufferView =
-        addView(part.normals.data(), part.normals.size() * sizeof(glm::vec3), TINYGLTF_TARGET_ARRAY_BUFFER);
-    normals.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
-    normals.type = TINYGLTF_TYPE_VEC3;
-    normals.count = part.normals.size();
-    gltf.accessors.push_back(normals);
-    tinygltf::Accessor indices;
-    indices.bufferView = addView(part.indices.data(), part.indices.size() * sizeof(std::uint32_t),
-                                 TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
-    indices.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
-    indices.type = TINYGLTF_TYPE_SCALAR;
-    indices.count = part.indices.size();
-    gltf.accessors.push_back(indices);
-
-    tinygltf::Material material;
+    std::vector<float> positions, normals;
+    for (const glm::vec3& p : part.positions) positions.insert(positions.end(), {p.x, p.y, p.z});
+    for (const glm::vec3& n : part.normals) normals.insert(normals.end(), {n.x, n.y, n.z});
+    const int p = writer.addFloats(positions, 3, part.positions.size(), GlbTarget::kVertices, true);
+    const int n = writer.addFloats(normals, 3, part.normals.size(), GlbTarget::kVertices, false);
+    const int i = writer.addIndices(part.indices);
+    GlbMaterial material;
     material.name = part.name;
-    material.pbrMetallicRoughness.baseColorFactor = {part.base_color.r, part.base_color.g, part.base_color.b,
-                                                     part.base_color.a};
-    material.pbrMetallicRoughness.metallicFactor = 0.0;
-    material.pbrMetallicRoughness.roughnessFactor = 0.8;
-    gltf.materials.push_back(material);
-
-    tinygltf::Primitive primitive;
-    const int first = static_cast<int>(gltf.accessors.size()) - 3;
-    primitive.attributes["POSITION"] = first;
-    primitive.attributes["NORMAL"] = first + 1;
-    primitive.indices = first + 2;
-    primitive.material = static_cast<int>(gltf.materials.size() - 1);
-    primitive.mode = TINYGLTF_MODE_TRIANGLES;
-    tinygltf::Mesh mesh;
-    mesh.name = part.name;
-    mesh.primitives.push_back(primitive);
-    gltf.meshes.push_back(mesh);
-    tinygltf::Node node;
+    material.base_color = {part.base_color.r, part.base_color.g, part.base_color.b, part.base_color.a};
+    GlbNode node;
     node.name = part.name;
-    node.mesh = static_cast<int>(gltf.meshes.size() - 1);
-    gltf.nodes.push_back(node);
-    scene.nodes.push_back(static_cast<int>(gltf.nodes.size() - 1));
+    node.mesh = writer.addMesh(part.name, p, n, i, writer.addMaterial(material));
+    nodes.push_back(writer.addNode(node));
   }
-  gltf.buffers.push_back(buffer);
-  gltf.scenes.push_back(scene);
-  gltf.defaultScene = 0;
-  std::ostringstream stream;
-  tinygltf::TinyGLTF writer;
-  if (!writer.WriteGltfSceneToStream(&gltf, stream, false, true))
-    throw std::runtime_error("cannot encode glTF for " + path);
-  writeFileAtomically(path, stream.str());
+  writer.addScene("", nodes);
+  writer.save(path);
 }
 
 }  // namespace liondance

@@ -7,7 +7,10 @@ add_library(liondance_base
   src/atomic_file.cpp
   src/format_version.cpp)
 add_library(liondance::base ALIAS liondance_base)
+# liondance/base/version.h: the version of project(VERSION).
+configure_file(include/liondance/base/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/liondance/base/version.h @ONLY)
 target_include_directories(liondance_base PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                 $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(liondance_base PUBLIC nlohmann_json::nlohmann_json PRIVATE liondance_warnings)
 

@@ -12,8 +12,8 @@
 #include "commands.h"
 #include "liondance/animator/animator.h"
 #include "liondance/animator/motion_io.h"
-#include "liondance/offscreen/render_job.h"
 #include "liondance/base/input_error.h"
+#include "liondance/offscreen/render_job.h"
 #include "liondance/planner/scene.h"
 #include "liondance/planner/search.h"
 
@@ -23,16 +23,17 @@ namespace {
 void parseSize(const std::string& text, RenderOptions& options) {
   std::smatch m;
   if (!std::regex_match(text, m, std::regex(R"((\d{1,5})x(\d{1,5}))")))
-    throw InputError("", "--size", "must be WIDTHxHEIGHT in pixels (e.g. 1280x720), not \"" + text + "\"");
-  options.width = std::stoi(m[1]);
-  options.height = std::stoi(m[2]);
+    throw InputError::option("--size",
+                             "must be WIDTHxHEIGHT in pixels (e.g. 1280x720), not \"" + text + "\"");
+  options.render.width = std::stoi(m[1]);
+  options.render.height = std::stoi(m[2]);
 }
 
 void parseFrames(const std::string& text, RenderOptions& options) {
   std::smatch m;
   if (!std::regex_match(text, m, std::regex(R"((\d{1,9})(:(\d{1,9}))?)")))
-    throw InputError("", "--frames",
-                     "must be FIRST or FIRST:LAST (frame indices from 0), not \"" + text + "\"");
+    throw InputError::option("--frames",
+                             "must be FIRST or FIRST:LAST (frame indices from 0), not \"" + text + "\"");
   options.first_frame = std::stoi(m[1]);
   options.last_frame = m[3].matched ? std::stoi(m[3]) : options.first_frame;
 }
@@ -81,15 +82,15 @@ CommandRun addRenderCommand(CLI::App& app) {
   return [o]() {
     RenderOptions options;
     options.context.backend = parseBackend(o->backend, "--backend");
-    if (o->device < -1) throw InputError("", "--device", "must be a device index >= 0");
+    if (o->device < -1) throw InputError::option("--device", "must be a device index >= 0");
     if (o->device >= 0 && options.context.backend == Backend::kOsmesa)
-      throw InputError("", "--device", "selects an EGL device; --backend osmesa has none");
+      throw InputError::option("--device", "selects an EGL device; --backend osmesa has none");
     options.context.device = o->device;
     options.formats = parseFormats(o->format, "--format");
     options.output = o->output;
     options.png_compression = o->png_compression;
     options.exr_compression = parseExrCompression(o->exr_compression, "--exr-compression");
-    options.samples = o->samples;
+    options.render.samples = o->samples;
     options.encode_threads = o->threads;
     if (!o->size.empty()) parseSize(o->size, options);
     if (!o->frames.empty()) parseFrames(o->frames, options);
@@ -111,8 +112,7 @@ CommandRun addRenderCommand(CLI::App& app) {
       }
       motion = animate(scene, plan, parseAnimationSettings(scene));
     }
-    const RenderReport report =
-        renderSequence(scene, motion ? &*motion : nullptr, options, &std::cout);
+    const RenderReport report = renderSequence(scene, motion ? &*motion : nullptr, options, &std::cout);
     std::printf("rendered %d frame(s) %dx%d, %d samples, %zu triangles: %zu file(s) in %.2f s (%.1f fps)\n",
                 report.frames, report.width, report.height, report.samples, report.triangles,
                 report.files.size(), report.wall, report.fps());

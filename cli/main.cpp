@@ -3,17 +3,19 @@
 
 #include <cstdio>
 #include <exception>
+#include <string>
 #include <utility>
 #include <vector>
 
 #include "commands.h"
 #include "liondance/base/input_error.h"
+#include "liondance/base/version.h"
 
 int main(int argc, char** argv) {
   using namespace liondance::cli;
   CLI::App app{"liondance: plans, animates and renders a lion dance on plum-blossom poles"};
   app.require_subcommand(1, 1);
-  app.set_version_flag("--version", "liondance 0.1.0");
+  app.set_version_flag("--version", std::string("liondance ") + liondance::kVersion);
 
   std::vector<std::pair<CLI::App*, CommandRun>> commands;
   // Each add*Command registers at most one subcommand; pair it with its run.

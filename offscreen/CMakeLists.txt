@@ -50,9 +50,6 @@ target_include_directories(liondance_offscreen PUBLIC $<BUILD_INTERFACE:${CMAKE_
 target_link_libraries(liondance_offscreen
   PUBLIC liondance_planner glm::glm
   PRIVATE liondance_glad OpenImageIO::OpenImageIO Threads::Threads ${CMAKE_DL_LIBS} liondance_warnings)
-# Where the default meshes live (scenes/assets, written by liondance_assets).
-target_compile_definitions(liondance_offscreen PRIVATE
-  LIONDANCE_DEFAULT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/scenes/assets")
 # The motion types (the animator's contract) and the glTF layer (the loader
 # includes tiny_gltf.h with liondance_gltf's configuration).
 target_link_libraries(liondance_offscreen PUBLIC liondance::animator PRIVATE liondance::gltf)

@@ -5,9 +5,10 @@
 namespace liondance {
 namespace {
 
+/// "file: /pointer: reason"; a command-line option has no file: "--size: reason".
 std::string formatMessage(const std::string& file, const std::string& pointer, const std::string& reason) {
-  std::string out = file.empty() ? std::string("<input>") : file;
-  out += ": ";
+  std::string out;
+  if (!file.empty()) out += file + ": ";
   if (!pointer.empty()) out += pointer + ": ";
   out += reason;
   return out;
@@ -20,5 +21,9 @@ InputError::InputError(std::string file, std::string pointer, std::string reason
       file_(std::move(file)),
       pointer_(std::move(pointer)),
       reason_(std::move(reason)) {}
+
+InputError InputError::option(std::string name, std::string reason) {
+  return InputError("", std::move(name), std::move(reason));
+}
 
 }  // namespace liondance

@@ -45,7 +45,7 @@ Backend parseBackend(const std::string& text, const std::string& option) {
   if (text == "auto") return Backend::kAuto;
   if (text == "osmesa") return Backend::kOsmesa;
   if (text == "egl") return Backend::kEgl;
-  throw InputError("", option, "must be auto, osmesa or egl, not \"" + text + "\"");
+  throw InputError::option(option, "must be auto, osmesa or egl, not \"" + text + "\"");
 }
 
 void GlContext::loadGl() {
@@ -85,8 +85,8 @@ int deviceFromEnvironment() {
   char* end = nullptr;
   const long value = std::strtol(text, &end, 10);
   if (*end != '\0' || value < 0 || value > 1'000'000)
-    throw InputError("", "LIONDANCE_EGL_DEVICE",
-                     "must be a device index (0, 1, ...), not \"" + std::string(text) + "\"");
+    throw InputError::option("LIONDANCE_EGL_DEVICE",
+                             "must be a device index (0, 1, ...), not \"" + std::string(text) + "\"");
   return static_cast<int>(value);
 }
 

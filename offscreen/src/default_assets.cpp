@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <filesystem>
+#include <system_error>
 
 #include <glm/geometric.hpp>
 
@@ -133,7 +135,21 @@ const std::vector<DefaultAsset>& defaultAssets() {
 
 std::string defaultAssetsDir() {
   if (const char* dir = std::getenv("LIONDANCE_ASSETS_DIR"); dir && *dir) return dir;
-  return LIONDANCE_DEFAULT_ASSETS_DIR;
+  // Installed: <prefix>/bin/liondance beside <prefix>/share/liondance/assets.
+  // The build tree stages the same folder (<build>/share/liondance/assets)
+  // for its programs at <build>/cli/, <build>/tests/offscreen/... : the
+  // nearest of the executable's folder and its three parents that holds it.
+  const std::filesystem::path relative = std::filesystem::path("share") / "liondance" / "assets";
+  std::error_code error;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
+  if (error) return relative.string();
+  const std::filesystem::path installed = exe.parent_path().parent_path() / relative;
+  std::filesystem::path dir = exe.parent_path();
+  for (int level = 0; level < 4 && !dir.empty() && dir != dir.root_path(); ++level, dir = dir.parent_path()) {
+    const std::filesystem::path candidate = dir / relative;
+    if (std::filesystem::is_directory(candidate, error)) return candidate.string();
+  }
+  return installed.string();
 }
 
 }  // namespace liondance

@@ -11,13 +11,13 @@ std::vector<ImageFormat> parseFormats(const std::string& text, const std::string
   if (text == "png") return {ImageFormat::kPng};
   if (text == "exr") return {ImageFormat::kExr};
   if (text == "both") return {ImageFormat::kPng, ImageFormat::kExr};
-  throw InputError("", option, "must be png, exr or both, not \"" + text + "\"");
+  throw InputError::option(option, "must be png, exr or both, not \"" + text + "\"");
 }
 
 const char* extension(ImageFormat format) { return format == ImageFormat::kPng ? ".png" : ".exr"; }
 
 OutputNaming::OutputNaming(const std::string& output) {
-  if (output.empty()) throw InputError("", "--output", "must not be empty");
+  if (output.empty()) throw InputError::option("--output", "must not be empty");
   const std::size_t last_hash = output.rfind('#');
   if (last_hash == std::string::npos) {
     const std::filesystem::path p(output);
@@ -39,11 +39,11 @@ OutputNaming::OutputNaming(const std::string& output) {
   if (dot != std::string::npos && suffix_.find('/') == std::string::npos) {
     const std::string ext = suffix_.substr(dot);
     if (ext != ".png" && ext != ".exr")
-      throw InputError("", "--output", "pattern extension must be .png or .exr, not \"" + ext + "\"");
+      throw InputError::option("--output", "pattern extension must be .png or .exr, not \"" + ext + "\"");
     suffix_ = suffix_.substr(0, dot);
   }
   if (prefix_.find('#') != std::string::npos || suffix_.find('/') != std::string::npos)
-    throw InputError("", "--output", "use one run of # for the frame number, in the file name");
+    throw InputError::option("--output", "use one run of # for the frame number, in the file name");
   directory_ = std::filesystem::path(prefix_).parent_path().string();
 }
 

@@ -10,11 +10,11 @@
 #include <ostream>
 #include <thread>
 
+#include "liondance/base/input_error.h"
 #include "liondance/offscreen/encode_queue.h"
 #include "liondance/offscreen/frame_image.h"
 #include "liondance/offscreen/frame_renderer.h"
 #include "liondance/offscreen/scene_view.h"
-#include "liondance/base/input_error.h"
 
 namespace liondance {
 
@@ -38,12 +38,6 @@ double since(std::chrono::steady_clock::time_point start) {
 void RenderOptions::validate() const {
   if (formats.empty()) throw InputError("", "--format", "no format chosen");
   if (png_compression < 0 || png_compression > 9) throw InputError("", "--png-compression", "must be 0..9");
-  if (width && (*width < 16 || *width > 8192))
-    throw InputError("", "--size", "width must be 16..8192 pixels");
-  if (height && (*height < 16 || *height > 8192))
-    throw InputError("", "--size", "height must be 16..8192 pixels");
-  if (samples && *samples != 1 && *samples != 2 && *samples != 4 && *samples != 8 && *samples != 16)
-    throw InputError("", "--samples", "must be 1, 2, 4, 8 or 16");
   if (encode_threads < 0 || encode_threads > 256) throw InputError("", "--threads", "must be 0..256");
   if (first_frame < 0) throw InputError("", "--frames", "first frame must be >= 0");
   if (last_frame >= 0 && last_frame < first_frame)
@@ -54,9 +48,7 @@ RenderReport renderSequence(const Scene& scene, const Motion* motion, const Rend
                             std::ostream* log) {
   options.validate();
   RenderSettings settings = parseRenderSettings(scene);
-  if (options.width) settings.width = *options.width;
-  if (options.height) settings.height = *options.height;
-  if (options.samples) settings.samples = *options.samples;
+  applyRenderOverrides(options.render, settings);
   const OutputNaming naming(options.output);
 
   const int available = motion ? static_cast<int>(motion->frames.size()) : 1;

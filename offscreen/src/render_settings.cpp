@@ -2,13 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <sstream>
+#include <stdexcept>
 
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 
-#include "liondance/offscreen/default_assets.h"
 #include "liondance/base/json.h"
+#include "liondance/offscreen/default_assets.h"
 
 namespace liondance {
 
@@ -17,11 +20,101 @@ namespace {
 glm::dvec3 vec(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
 std::array<double, 3> arr(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
 
-/// A colour: three finite numbers >= 0.
-glm::dvec3 color(ObjectReader& reader, const std::string& key, const glm::dvec3& fallback) {
-  const glm::dvec3 c = vec(reader.numbers<3>(key, arr(fallback)));
-  if (c.x < 0.0 || c.y < 0.0 || c.z < 0.0) reader.fail(key, "colour components must be >= 0 (linear RGB)");
-  return c;
+// Every numeric setting of the section, described once: where it lives, its
+// range and unit. This one table drives reading the scene file, checking
+// command-line overrides, the --resolved output and the README's table.
+struct IntField {
+  const char* section;  ///< "" (the render section itself) or a sub-object
+  const char* key;
+  int& (*get)(RenderSettings&);
+  int min, max;  ///< inclusive
+  const char* unit;
+};
+struct NumberField {
+  const char* section;
+  const char* key;
+  double& (*get)(RenderSettings&);
+  double min, max;  ///< the range
+  bool open_min;    ///< min itself is not allowed
+  bool open_max;    ///< max itself is not allowed
+  const char* unit;
+};
+struct VectorField {
+  const char* section;
+  const char* key;
+  glm::dvec3& (*get)(RenderSettings&);
+  bool colour;  ///< components >= 0 (linear RGB)
+};
+
+constexpr double kHuge = 1e300;
+
+const IntField kIntFields[] = {
+    {"", "width", [](RenderSettings& s) -> int& { return s.width; }, 16, 8192, "pixels"},
+    {"", "height", [](RenderSettings& s) -> int& { return s.height; }, 16, 8192, "pixels"},
+    {"", "samples", [](RenderSettings& s) -> int& { return s.samples; }, 1, 16,
+     "MSAA samples (1, 2, 4, 8 or 16)"},
+};
+
+const NumberField kNumberFields[] = {
+    {"", "ground_margin", [](RenderSettings& s) -> double& { return s.ground_margin; }, 0.0, 1e4, false,
+     false, "m"},
+    {"camera", "fov_deg", [](RenderSettings& s) -> double& { return s.camera.fov_deg; }, 1.0, 170.0, true,
+     true, "degrees"},
+    {"camera", "near", [](RenderSettings& s) -> double& { return s.camera.near; }, 0.0, kHuge, true, false,
+     "m"},
+    {"camera", "far", [](RenderSettings& s) -> double& { return s.camera.far; }, 0.0, kHuge, true, false,
+     "m"},
+    {"camera", "radius", [](RenderSettings& s) -> double& { return s.camera.radius; }, 0.0, kHuge, true,
+     false, "m"},
+    {"camera", "height", [](RenderSettings& s) -> double& { return s.camera.height; }, -kHuge, kHuge, false,
+     false, "m"},
+    {"camera", "period", [](RenderSettings& s) -> double& { return s.camera.period; }, 0.0, kHuge, true,
+     false, "s"},
+    {"camera", "start_angle_deg", [](RenderSettings& s) -> double& { return s.camera.start_angle_deg; },
+     -kHuge, kHuge, false, false, "degrees"},
+};
+
+const VectorField kVectorFields[] = {
+    {"camera", "eye", [](RenderSettings& s) -> glm::dvec3& { return s.camera.eye; }, false},
+    {"camera", "target", [](RenderSettings& s) -> glm::dvec3& { return s.camera.target; }, false},
+    {"camera", "offset", [](RenderSettings& s) -> glm::dvec3& { return s.camera.offset; }, false},
+    {"light", "direction", [](RenderSettings& s) -> glm::dvec3& { return s.light.direction; }, false},
+    {"light", "color", [](RenderSettings& s) -> glm::dvec3& { return s.light.color; }, true},
+    {"light", "ambient", [](RenderSettings& s) -> glm::dvec3& { return s.light.ambient; }, true},
+    {"light", "background", [](RenderSettings& s) -> glm::dvec3& { return s.light.background; }, true},
+};
+
+std::string number(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+/// Why `value` is not allowed for `f`, or "".
+std::string rangeError(const IntField& f, std::int64_t value) {
+  if (std::string(f.key) == "samples") {
+    if (value != 1 && value != 2 && value != 4 && value != 8 && value != 16)
+      return "must be 1, 2, 4, 8 or 16";
+    return "";
+  }
+  if (value < f.min || value > f.max)
+    return "must be " + std::to_string(f.min) + ".." + std::to_string(f.max) + " " + f.unit;
+  return "";
+}
+
+std::string rangeError(const NumberField& f, double value) {
+  const bool low = f.open_min ? !(value > f.min) : !(value >= f.min);
+  const bool high = f.open_max ? !(value < f.max) : !(value <= f.max);
+  if (!low && !high) return "";
+  if (f.max >= kHuge) return std::string("must be ") + (f.open_min ? "> " : ">= ") + number(f.min);
+  return "must be in " + std::string(f.open_min ? "(" : "[") + number(f.min) + ", " + number(f.max) +
+         (f.open_max ? ")" : "]") + " " + f.unit;
+}
+
+const IntField& intField(const char* key) {
+  for (const IntField& f : kIntFields)
+    if (std::string(f.key) == key) return f;
+  throw std::logic_error("no render field " + std::string(key));
 }
 
 std::string assetPath(ObjectReader& reader, const std::string& key, const std::string& scene_dir,
@@ -33,35 +126,68 @@ std::string assetPath(ObjectReader& reader, const std::string& key, const std::s
   return p.string();
 }
 
-}  // namespace
-
-const char* toString(CameraMode mode) {
-  switch (mode) {
-    case CameraMode::kFixed:
-      return "fixed";
-    case CameraMode::kFollow:
-      return "follow";
-    case CameraMode::kOrbit:
-      return "orbit";
+/// Reads the table's fields that live in `section` from `reader`.
+void readFields(ObjectReader& reader, const std::string& section, RenderSettings& s) {
+  for (const IntField& f : kIntFields) {
+    if (section != f.section) continue;
+    int& v = f.get(s);
+    const std::int64_t read = reader.integer(f.key, v, INT32_MIN, INT32_MAX);
+    if (const std::string why = rangeError(f, read); !why.empty()) reader.fail(f.key, why);
+    v = static_cast<int>(read);
   }
-  return "?";
+  for (const NumberField& f : kNumberFields) {
+    if (section != f.section) continue;
+    double& v = f.get(s);
+    v = reader.number(f.key, v);
+    if (const std::string why = rangeError(f, v); !why.empty()) reader.fail(f.key, why);
+  }
+  for (const VectorField& f : kVectorFields) {
+    if (section != f.section) continue;
+    glm::dvec3& v = f.get(s);
+    v = vec(reader.numbers<3>(f.key, arr(v)));
+    if (f.colour && (v.x < 0.0 || v.y < 0.0 || v.z < 0.0))
+      reader.fail(f.key, "colour components must be >= 0 (linear RGB)");
+  }
 }
 
-void RenderSettings::validate(const std::string& file) const {
-  auto fail = [&](const std::string& field, const std::string& why) { throw InputError(file, field, why); };
-  if (width < 16 || width > 8192) fail("/render/width", "must be 16..8192 pixels");
-  if (height < 16 || height > 8192) fail("/render/height", "must be 16..8192 pixels");
-  if (samples != 1 && samples != 2 && samples != 4 && samples != 8 && samples != 16)
-    fail("/render/samples", "must be 1, 2, 4, 8 or 16");
-  if (!(camera.fov_deg > 1.0 && camera.fov_deg < 170.0))
-    fail("/render/camera/fov_deg", "must be in (1, 170) degrees");
-  if (!(camera.near > 0.0)) fail("/render/camera/near", "must be > 0");
-  if (!(camera.far > camera.near)) fail("/render/camera/far", "must be > near");
-  if (camera.mode == CameraMode::kFixed && glm::length(camera.eye - camera.target) < 1e-6)
-    fail("/render/camera/eye", "must differ from target");
-  if (camera.mode == CameraMode::kFollow && glm::length(camera.offset) < 1e-6)
-    fail("/render/camera/offset", "must not be zero");
-  if (glm::length(light.direction) < 1e-9) fail("/render/light/direction", "must not be zero");
+/// The table's fields that live in `section`, as JSON.
+void writeFields(const RenderSettings& settings, const std::string& section, nlohmann::json& out) {
+  RenderSettings& s = const_cast<RenderSettings&>(settings);  // the getters only read here
+  for (const IntField& f : kIntFields)
+    if (section == f.section) out[f.key] = f.get(s);
+  for (const NumberField& f : kNumberFields)
+    if (section == f.section) out[f.key] = f.get(s);
+  for (const VectorField& f : kVectorFields)
+    if (section == f.section) out[f.key] = arr(f.get(s));
+}
+
+}  // namespace
+
+const std::array<EnumName<CameraMode>, 3> kCameraModeNames{
+    {{CameraMode::kFixed, "fixed"}, {CameraMode::kFollow, "follow"}, {CameraMode::kOrbit, "orbit"}}};
+
+const char* toString(CameraMode mode) { return nameOf(kCameraModeNames, mode); }
+
+void checkRenderOverride(const char* key, int value, const std::string& option) {
+  if (const std::string why = rangeError(intField(key), value); !why.empty())
+    throw InputError::option(option,
+                             std::string(std::string(key) == "samples" ? "" : std::string(key) + " ") + why);
+}
+
+void applyRenderOverrides(const RenderOverrides& overrides, RenderSettings& settings) {
+  if (overrides.width) {
+    checkRenderOverride("width", *overrides.width, "--size");
+    settings.width = *overrides.width;
+  }
+  if (overrides.height) {
+    checkRenderOverride("height", *overrides.height, "--size");
+    settings.height = *overrides.height;
+  }
+  if (overrides.samples) {
+    checkRenderOverride("samples", *overrides.samples, "--samples");
+    settings.samples = *overrides.samples;
+  }
+  if (overrides.camera) settings.camera.mode = *overrides.camera;
 }
 
 RenderSettings parseRenderSettings(const Scene& scene) {
@@ -89,34 +215,23 @@ RenderSettings parseRenderSettings(const Scene& scene) {
   }
 
   ObjectReader r(scene.render, scene.file, "/render");
-  s.width = static_cast<int>(r.integer("width", s.width, 16, 8192));
-  s.height = static_cast<int>(r.integer("height", s.height, 16, 8192));
-  s.samples = static_cast<int>(r.integer("samples", s.samples, 1, 16));
-  s.ground_margin = r.number("ground_margin", s.ground_margin, 0.0, 1e4);
+  readFields(r, "", s);
   if (const nlohmann::json* camera = r.raw("camera")) {
     ObjectReader c(*camera, scene.file, r.pointerTo("camera"));
-    const std::string mode = c.string("mode", "fixed", {"fixed", "follow", "orbit"});
-    s.camera.mode = mode == "follow"  ? CameraMode::kFollow
-                    : mode == "orbit" ? CameraMode::kOrbit
-                                      : CameraMode::kFixed;
-    s.camera.fov_deg = c.number("fov_deg", s.camera.fov_deg, 1.0, 170.0);
-    s.camera.near = c.positive("near", s.camera.near);
-    s.camera.far = c.positive("far", s.camera.far);
-    s.camera.eye = vec(c.numbers<3>("eye", arr(s.camera.eye)));
-    s.camera.target = vec(c.numbers<3>("target", arr(s.camera.target)));
-    s.camera.offset = vec(c.numbers<3>("offset", arr(s.camera.offset)));
-    s.camera.radius = c.positive("radius", s.camera.radius);
-    s.camera.height = c.number("height", s.camera.height);
-    s.camera.period = c.positive("period", s.camera.period);
-    s.camera.start_angle_deg = c.number("start_angle_deg", s.camera.start_angle_deg);
+    s.camera.mode = c.name("mode", CameraMode::kFixed, kCameraModeNames);
+    readFields(c, "camera", s);
+    // Relations between fields, after all of them are read.
+    if (!(s.camera.far > s.camera.near)) c.fail("far", "must be > near");
+    if (s.camera.mode == CameraMode::kFixed && glm::length(s.camera.eye - s.camera.target) < 1e-6)
+      c.fail("eye", "must differ from target");
+    if (s.camera.mode == CameraMode::kFollow && glm::length(s.camera.offset) < 1e-6)
+      c.fail("offset", "must not be zero");
     c.finish();
   }
   if (const nlohmann::json* light = r.raw("light")) {
     ObjectReader l(*light, scene.file, r.pointerTo("light"));
-    s.light.direction = vec(l.numbers<3>("direction", arr(s.light.direction)));
-    s.light.color = color(l, "color", s.light.color);
-    s.light.ambient = color(l, "ambient", s.light.ambient);
-    s.light.background = color(l, "background", s.light.background);
+    readFields(l, "light", s);
+    if (glm::length(s.light.direction) < 1e-9) l.fail("direction", "must not be zero");
     l.finish();
   }
   const std::string scene_dir =
@@ -131,27 +246,38 @@ RenderSettings parseRenderSettings(const Scene& scene) {
   s.assets.lion_body = assetPath(a, "lion_body", scene_dir, "lion_body.glb");
   a.finish();
   r.finish();
-  s.validate(scene.file);
   if (glm::length(s.light.direction) > 0.0) s.light.direction = glm::normalize(s.light.direction);
   return s;
 }
 
+std::string renderSettingsTable() {
+  std::string out = "| field | range | unit |\n|---|---|---|\n";
+  auto name = [](const char* section, const char* key) {
+    return std::string("`") + (*section ? std::string(section) + "." : std::string()) + key + "`";
+  };
+  for (const IntField& f : kIntFields)
+    out += "| " + name(f.section, f.key) + " | " +
+           (std::string(f.key) == "samples" ? std::string("1, 2, 4, 8, 16")
+                                            : std::to_string(f.min) + "..." + std::to_string(f.max)) +
+           " | " + f.unit + " |\n";
+  for (const NumberField& f : kNumberFields) {
+    std::string range =
+        f.max >= kHuge ? (f.min <= -kHuge ? std::string("any") : (f.open_min ? "> " : ">= ") + number(f.min))
+                       : std::string(f.open_min ? "(" : "[") + number(f.min) + ", " + number(f.max) +
+                             (f.open_max ? ")" : "]");
+    out += "| " + name(f.section, f.key) + " | " + range + " | " + f.unit + " |\n";
+  }
+  for (const VectorField& f : kVectorFields)
+    out += "| " + name(f.section, f.key) + " | " + (f.colour ? "3 numbers >= 0" : "3 numbers") + " | " +
+           (f.colour ? "linear RGB" : "m, world space") + " |\n";
+  return out;
+}
+
 nlohmann::json renderSettingsToJson(const RenderSettings& s) {
-  nlohmann::json camera = {{"mode", toString(s.camera.mode)},
-                           {"fov_deg", s.camera.fov_deg},
-                           {"near", s.camera.near},
-                           {"far", s.camera.far},
-                           {"eye", arr(s.camera.eye)},
-                           {"target", arr(s.camera.target)},
-                           {"offset", arr(s.camera.offset)},
-                           {"radius", s.camera.radius},
-                           {"height", s.camera.height},
-                           {"period", s.camera.period},
-                           {"start_angle_deg", s.camera.start_angle_deg}};
-  nlohmann::json light = {{"direction", arr(s.light.direction)},
-                          {"color", arr(s.light.color)},
-                          {"ambient", arr(s.light.ambient)},
-                          {"background", arr(s.light.background)}};
+  nlohmann::json camera = {{"mode", toString(s.camera.mode)}};
+  writeFields(s, "camera", camera);
+  nlohmann::json light = nlohmann::json::object();
+  writeFields(s, "light", light);
   nlohmann::json assets = nlohmann::json::object();
   const std::pair<const char*, const std::string*> named[] = {{"ground", &s.assets.ground},
                                                               {"pole", &s.assets.pole},
@@ -163,9 +289,12 @@ nlohmann::json renderSettingsToJson(const RenderSettings& s) {
         (std::filesystem::path(defaultAssetsDir()) / (std::string(key) + ".glb")).string();
     if (*path != fallback) assets[key] = *path;
   }
-  return {
-      {"width", s.width}, {"height", s.height}, {"samples", s.samples}, {"ground_margin", s.ground_margin},
-      {"camera", camera}, {"light", light},     {"assets", assets}};
+  nlohmann::json out = nlohmann::json::object();
+  writeFields(s, "", out);
+  out["camera"] = camera;
+  out["light"] = light;
+  out["assets"] = assets;
+  return out;
 }
 
 }  // namespace liondance

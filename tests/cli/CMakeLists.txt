@@ -56,3 +56,8 @@ add_test(NAME cli.resolved_fixed_point
 # A file that cannot be written is a runtime failure (exit 3) naming it.
 cli_test(plan_unwritable 3 "cannot write /nonexistent/dir/p.json: No such file or directory"
          -- ${bin} plan ${scenes}/default.json -o /nonexistent/dir/p.json)
+# `cmake --install` gives a program that works with the build and source trees out of reach.
+add_test(NAME cli.installed_program_runs_alone
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(cli.installed_program_runs_alone PROPERTIES TIMEOUT 120)
+cli_test(version 0 "^liondance ${PROJECT_VERSION}" -- ${bin} --version)

@@ -73,10 +73,10 @@ int main(int argc, char** argv) {
         o.context.backend = parseBackend(backend, "--backends");
         o.formats = parseFormats(format, "--formats");
         o.output = out.string();
-        o.samples = 4;
+        o.render.samples = 4;
         const std::size_t x = size.find('x');
-        o.width = std::atoi(size.substr(0, x).c_str());
-        o.height = std::atoi(size.substr(x + 1).c_str());
+        o.render.width = std::atoi(size.substr(0, x).c_str());
+        o.render.height = std::atoi(size.substr(x + 1).c_str());
         o.encode_threads = threads;
         o.png_compression = png_compression;
         o.last_frame = frames - 1;

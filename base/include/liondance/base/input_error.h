@@ -1,7 +1,9 @@
 #pragma once
 // Errors in user input (scene, plan and motion files, command-line values).
-// Every message names the file, the field as a JSON pointer, and what is wrong;
-// the command-line program turns an InputError into exit code 2.
+// Every message names the file, the field as a JSON pointer, and what is wrong
+// ("scene.json: /render/width: must be 16..8192 pixels"); an error in a
+// command-line option names the option instead ("--size: ..."). The
+// command-line program turns an InputError into exit code 2.
 
 #include <stdexcept>
 #include <string>
@@ -13,9 +15,11 @@ class InputError : public std::runtime_error {
   /// `file`: the path as the user gave it; `pointer`: RFC 6901 JSON pointer of
   /// the offending field ("" for the whole document); `reason`: what is wrong.
   InputError(std::string file, std::string pointer, std::string reason);
+  /// An error in command-line option `name` ("--size"): no file.
+  static InputError option(std::string name, std::string reason);
 
-  const std::string& file() const { return file_; }
-  const std::string& pointer() const { return pointer_; }
+  const std::string& file() const { return file_; }        ///< "" for a command-line option
+  const std::string& pointer() const { return pointer_; }  ///< or the option's name
   const std::string& reason() const { return reason_; }
 
  private:

@@ -25,7 +25,10 @@ struct DefaultAsset {
 const std::vector<DefaultAsset>& defaultAssets();
 
 /// Where the renderer finds default assets: $LIONDANCE_ASSETS_DIR when set,
-/// else the source tree's scenes/assets.
+/// else share/liondance/assets in the nearest of the executable's folder and
+/// its three parents (<prefix>/share/... for an installed
+/// <prefix>/bin/liondance; the build tree stages <build>/share/...), else the
+/// installed location (where the error will then point). Never a source path.
 std::string defaultAssetsDir();
 
 }  // namespace liondance

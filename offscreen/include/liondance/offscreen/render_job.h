@@ -21,13 +21,14 @@ struct RenderOptions {
   std::vector<ImageFormat> formats{ImageFormat::kPng};
   std::string output = "out";  ///< directory or pattern (output_paths.h)
   ExrCompression exr_compression = ExrCompression::kZip;
-  int png_compression = 1;                    ///< zlib level 0..9; 1 is fast
-  std::optional<int> width, height, samples;  ///< override the scene's render section
-  int encode_threads = 0;                     ///< encoder threads; 0: one per hardware thread
-  int first_frame = 0;                        ///< first frame index to render
-  int last_frame = -1;                        ///< last frame index to render; -1: the motion's last
+  int png_compression = 1;  ///< zlib level 0..9; 1 is fast
+  RenderOverrides render;   ///< override the scene's render section (checked like it)
+  int encode_threads = 0;   ///< encoder threads; 0: one per hardware thread
+  int first_frame = 0;      ///< first frame index to render
+  int last_frame = -1;      ///< last frame index to render; -1: the motion's last
 
-  /// Throws InputError naming the option.
+  /// Checks the options that are not render-section overrides (those are
+  /// checked by applyRenderOverrides); InputError naming the option.
   void validate() const;
 };
 

@@ -3,17 +3,21 @@
 // samples, camera, light and which meshes to draw. Parsed once with the
 // scene's error conventions (file + JSON pointer, unknown keys rejected).
 
+#include <array>
+#include <optional>
 #include <string>
 
 #include <glm/vec3.hpp>
 #include <nlohmann/json.hpp>
 
+#include "liondance/base/enum_names.h"
 #include "liondance/planner/scene.h"
 
 namespace liondance {
 
 enum class CameraMode { kFixed, kFollow, kOrbit };
 /// "fixed", "follow", "orbit".
+extern const std::array<EnumName<CameraMode>, 3> kCameraModeNames;
 const char* toString(CameraMode mode);
 
 struct CameraSettings {
@@ -58,13 +62,26 @@ struct RenderSettings {
   LightSettings light;
   AssetSettings assets;        ///< absolute or scene-relative paths; defaults are the shipped .glb files
   double ground_margin = 3.0;  ///< metres the ground extends past the outermost poles
-
-  /// Throws InputError naming `file` and the field when a value is out of range.
-  void validate(const std::string& file) const;
 };
 
-/// Parses `scene.render`, filling defaults (some from the pole layout).
+/// What the command line may override; unset fields keep the scene's value.
+struct RenderOverrides {
+  std::optional<int> width, height, samples;
+  std::optional<CameraMode> camera;
+};
+
+/// Checks each override against the same table as the scene file's field
+/// (InputError naming the option: "--size: width must be 16..8192 pixels")
+/// and applies it.
+void applyRenderOverrides(const RenderOverrides& overrides, RenderSettings& settings);
+
+/// Parses `scene.render`, filling defaults (some from the pole layout). Every
+/// value is checked against one table of ranges (the README prints it);
+/// InputError names the scene file and the field's JSON pointer.
 RenderSettings parseRenderSettings(const Scene& scene);
+
+/// The table of numeric fields as Markdown (field, range, unit), for the docs.
+std::string renderSettingsTable();
 
 /// The section with every default filled in (for `liondance scene
 /// --resolved`); parsing it again gives the same settings. Asset paths are

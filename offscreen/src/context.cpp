@@ -29,23 +29,13 @@ std::string glString(GLenum which) {
 
 }  // namespace
 
-const char* toString(Backend backend) {
-  switch (backend) {
-    case Backend::kAuto:
-      return "auto";
-    case Backend::kOsmesa:
-      return "osmesa";
-    case Backend::kEgl:
-      return "egl";
-  }
-  return "?";
-}
+const std::array<EnumName<Backend>, 3> kBackendNames{
+    {{Backend::kAuto, "auto"}, {Backend::kOsmesa, "osmesa"}, {Backend::kEgl, "egl"}}};
+
+const char* toString(Backend backend) { return nameOf(kBackendNames, backend); }
 
 Backend parseBackend(const std::string& text, const std::string& option) {
-  if (text == "auto") return Backend::kAuto;
-  if (text == "osmesa") return Backend::kOsmesa;
-  if (text == "egl") return Backend::kEgl;
-  throw InputError::option(option, "must be auto, osmesa or egl, not \"" + text + "\"");
+  return parseName(kBackendNames, text, "", option);
 }
 
 void GlContext::loadGl() {

@@ -1,17 +1,33 @@
 #include "liondance/offscreen/output_paths.h"
 
+#include <array>
 #include <cstdio>
 #include <filesystem>
 
+#include "liondance/base/enum_names.h"
 #include "liondance/base/input_error.h"
 
 namespace liondance {
 
+namespace {
+
+/// The --format words: one format, or both.
+enum class FormatChoice { kPng, kExr, kBoth };
+const std::array<EnumName<FormatChoice>, 3> kFormatChoiceNames{
+    {{FormatChoice::kPng, "png"}, {FormatChoice::kExr, "exr"}, {FormatChoice::kBoth, "both"}}};
+
+}  // namespace
+
 std::vector<ImageFormat> parseFormats(const std::string& text, const std::string& option) {
-  if (text == "png") return {ImageFormat::kPng};
-  if (text == "exr") return {ImageFormat::kExr};
-  if (text == "both") return {ImageFormat::kPng, ImageFormat::kExr};
-  throw InputError::option(option, "must be png, exr or both, not \"" + text + "\"");
+  switch (parseName(kFormatChoiceNames, text, "", option)) {
+    case FormatChoice::kPng:
+      return {ImageFormat::kPng};
+    case FormatChoice::kExr:
+      return {ImageFormat::kExr};
+    case FormatChoice::kBoth:
+      break;
+  }
+  return {ImageFormat::kPng, ImageFormat::kExr};
 }
 
 const char* extension(ImageFormat format) { return format == ImageFormat::kPng ? ".png" : ".exr"; }
@@ -23,8 +39,8 @@ OutputNaming::OutputNaming(const std::string& output) {
     const std::filesystem::path p(output);
     const std::string ext = p.extension().string();
     if (ext == ".png" || ext == ".exr")
-      throw InputError(
-          "", "--output",
+      throw InputError::option(
+          "--output",
           "\"" + output + "\" names one file; use a directory or a pattern with #### for the frame number");
     directory_ = output;
     prefix_ = (p / "frame_").string();

@@ -4,14 +4,19 @@
 // library is opened at run time and GL entry points are resolved through it,
 // so one binary runs wherever either back end exists.
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
+
+#include "liondance/base/enum_names.h"
 
 namespace liondance {
 
 enum class Backend { kAuto, kOsmesa, kEgl };
 /// "auto", "osmesa", "egl".
+/// "auto", "osmesa", "egl".
+extern const std::array<EnumName<Backend>, 3> kBackendNames;
 const char* toString(Backend backend);
 /// Parses "auto" | "osmesa" | "egl"; throws InputError naming `option` otherwise.
 Backend parseBackend(const std::string& text, const std::string& option);

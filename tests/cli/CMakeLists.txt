@@ -61,3 +61,45 @@ add_test(NAME cli.installed_program_runs_alone
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(cli.installed_program_runs_alone PROPERTIES TIMEOUT 120)
 cli_test(version 0 "^liondance ${PROJECT_VERSION}" -- ${bin} --version)
+
+# `render` as a user runs it. Option errors name the option (no file): the
+# regexes start at "error: " so that a "<input>: " or file prefix fails them.
+set(tiny ${data}/tiny.json)
+set(r ${out}/render_bad)
+foreach(case
+        "size_too_small|error: --size: width must be 16\\.\\.8192 pixels|--size;10x10"
+        "size_malformed|error: --size: must be WIDTHxHEIGHT|--size;big"
+        "samples|error: --samples: must be 1, 2, 4, 8 or 16|--samples;3"
+        "format|error: --format: must be one of \"png\", \"exr\", \"both\" \\(got \"gif\"\\)|--format;gif"
+        "backend|error: --backend: must be one of \"auto\", \"osmesa\", \"egl\" \\(got \"vulkan\"\\)|--backend;vulkan"
+        "png_compression|error: --png-compression: must be 0\\.\\.9|--png-compression;12"
+        "exr_compression|error: --exr-compression: |--exr-compression;lzw"
+        "frames_backwards|error: --frames: |--frames;3:1"
+        "device_without_egl|error: --device: selects an EGL device|--backend;osmesa;--device;0")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts 1 regex)
+  list(SUBLIST parts 2 -1 arguments)
+  cli_test(render_bad_${name} 2 "${regex}" --absent ${r}/frame_0000.png
+           -- ${bin} render ${tiny} --still -o ${r} ${arguments})
+endforeach()
+cli_test(render_bad_field 2 "tiny_bad_fov.json: /render/camera/fov: unknown key" --absent ${r}/frame_0000.png
+         -- ${bin} render ${data}/tiny_bad_fov.json --still -o ${r})
+cli_test(render_missing_egl_device 3 "EGL device 99 does not exist"
+         -- ${bin} render ${tiny} --still --backend egl --device 99 -o ${out}/render_egl99)
+cli_test(render_plans_and_animates 0 "rendered 2 frame\\(s\\) 160x90" --present ${out}/render_pa/lion_0000.png
+         --present ${out}/render_pa/lion_0001.png --absent ${out}/render_pa/lion_0002.png
+         -- ${bin} render ${scenes}/default.json --size 160x90 --frames 0:1 -o "${out}/render_pa/lion_####.png")
+# A folder where the frame should go: exit 3, nothing partial, no temporaries.
+add_test(NAME cli.render_unwritable
+         COMMAND bash -c "rm -rf ${out}/render_unw && mkdir -p ${out}/render_unw/frame_0000.png/blocker && exec ${expect} 3 'cannot' --absent ${out}/render_unw/frame_0000.exr -- ${bin} render ${tiny} --still --format both -o ${out}/render_unw")
+# Each back end says which it is, and a rerun writes the same bytes.
+foreach(backend osmesa egl)
+  set(d ${out}/render_${backend})
+  add_test(NAME cli.render_still_${backend}_reruns_identically
+           COMMAND bash -c "set -e; rm -rf ${d}; ${bin} render ${tiny} --still --format both --backend ${backend} -o ${d}/a > ${d}.log; grep -q 'backend: ${backend}' ${d}.log; ${bin} render ${tiny} --still --format both --backend ${backend} -o ${d}/b > /dev/null; cmp ${d}/a/frame_0000.png ${d}/b/frame_0000.png; cmp ${d}/a/frame_0000.exr ${d}/b/frame_0000.exr; ! ls -a ${d}/a ${d}/b | grep -q tmp-")
+endforeach()
+# The lean process: neither GL nor a back end's library is linked (they are
+# opened at run time; libGL ahead of libOSMesa makes GL calls no-ops), and the
+# image stack (OpenImageIO and what it brings) is not loaded at all.
+add_test(NAME cli.program_links_no_gl_and_no_image_stack COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_links.sh ${bin})

@@ -1,5 +1,16 @@
 # The command-line program: one subcommand per stage, in data-flow order.
-add_executable(liondance main.cpp cmd_scene.cpp cmd_plan.cpp cmd_animate.cpp cmd_render.cpp)
+# The default scene, built in: scenes/default.json's bytes as a string.
+set(default_scene_cpp ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp)
+add_custom_command(
+  OUTPUT ${default_scene_cpp}
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${PROJECT_SOURCE_DIR}/scenes/default.json -DOUTPUT=${default_scene_cpp} -P
+          ${CMAKE_CURRENT_SOURCE_DIR}/embed_default_scene.cmake
+  DEPENDS ${PROJECT_SOURCE_DIR}/scenes/default.json ${CMAKE_CURRENT_SOURCE_DIR}/embed_default_scene.cmake
+  COMMENT "Building scenes/default.json into the program" VERBATIM)
+
+add_executable(liondance main.cpp scene_input.cpp ${default_scene_cpp} cmd_scene.cpp cmd_plan.cpp cmd_animate.cpp
+                         cmd_render.cpp)
+target_include_directories(liondance PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(liondance PRIVATE liondance::planner liondance::animator liondance::offscreen CLI11::CLI11
                                         liondance_warnings)
 

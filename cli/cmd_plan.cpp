@@ -1,4 +1,4 @@
-// liondance plan SCENE [-o plan.json] [--svg top.svg] [--timings]
+// liondance plan [SCENE] [--set POINTER=VALUE]... [-o plan.json] [--svg top.svg] [--timings]
 
 #include <cstdio>
 #include <memory>
@@ -10,6 +10,7 @@
 #include "liondance/planner/scene.h"
 #include "liondance/planner/search.h"
 #include "liondance/planner/svg.h"
+#include "scene_input.h"
 
 namespace liondance::cli {
 namespace {
@@ -46,24 +47,25 @@ void printSummary(const Scene& scene, const Plan& plan) {
 
 CommandRun addPlanCommand(CLI::App& app) {
   struct Options {
-    std::string scene, output, svg;
+    SceneInput input;
+    std::string output, svg;
     bool timings = false;
   };
   auto o = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand("plan", "Plan a legal footstep path for the lion's four feet");
-  sub->add_option("scene", o->scene, "Scene file (JSON)")->required();
-  sub->add_option("-o,--output", o->output, "Write the plan (liondance-plan/1 JSON) here");
+  addSceneInput(*sub, o->input, true, "Scene file (JSON); default: the built-in default scene");
+  sub->add_option("-o,--output", o->output, "Write the plan (liondance-plan/1.1 JSON) here");
   sub->add_option("--svg", o->svg, "Write a top view of the poles, potentials and footholds (SVG)");
   sub->add_flag("--timings", o->timings, "Record the search's wall time in the plan (makes the file vary)");
   sub->footer("Exit codes: 0 found, 1 no path or gave up (the plan is still written), 2 bad input.");
   return [o]() {
-    const Scene scene = loadScene(o->scene);
+    const Scene scene = loadSceneInput(o->input);
     const Plan plan = planScene(scene);
     if (!o->output.empty()) writeFileAtomically(o->output, formatJson(planToJson(plan, o->timings)));
     if (!o->svg.empty()) writeFileAtomically(o->svg, drawTopView(scene, plan));
     if (o->output.empty()) printSummary(scene, plan);
     if (plan.status != SearchStatus::kFound)
-      std::fprintf(stderr, "liondance: %s: %s after %llu expansions\n", o->scene.c_str(),
+      std::fprintf(stderr, "liondance: %s: %s after %llu expansions\n", sceneLabel(o->input).c_str(),
                    toString(plan.status), static_cast<unsigned long long>(plan.stats.expanded));
     return plan.status == SearchStatus::kFound ? kExitOk : kExitNegative;
   };

@@ -16,6 +16,7 @@
 #include "liondance/offscreen/render_job.h"
 #include "liondance/planner/scene.h"
 #include "liondance/planner/search.h"
+#include "scene_input.h"
 
 namespace liondance::cli {
 namespace {
@@ -42,8 +43,8 @@ void parseFrames(const std::string& text, RenderOptions& options) {
 
 CommandRun addRenderCommand(CLI::App& app) {
   struct Options {
-    std::string scene, motion, output, format = "png", size, backend = "auto", frames,
-                                       exr_compression = "zip";
+    SceneInput input;
+    std::string motion, output, format = "png", size, backend = "auto", frames, exr_compression = "zip";
     std::optional<int> samples;
     int device = -1;
     int png_compression = 1;
@@ -54,7 +55,7 @@ CommandRun addRenderCommand(CLI::App& app) {
   auto o = std::make_shared<Options>();
   CLI::App* sub =
       app.add_subcommand("render", "Render the dance offscreen to PNG/EXR frames (OSMesa or EGL)");
-  sub->add_option("scene", o->scene, "Scene file (JSON)")->required();
+  addSceneInput(*sub, o->input, true, "Scene file (JSON); default: the built-in default scene");
   auto* motion_option = sub->add_option(
       "--motion", o->motion, "Motion file (liondance-motion/1); default: plan and animate the scene");
   sub->add_flag("--still", o->still, "Render one frame of the poles only (no planning, no dancers)")
@@ -96,7 +97,7 @@ CommandRun addRenderCommand(CLI::App& app) {
     if (!o->frames.empty()) parseFrames(o->frames, options);
     options.validate();
 
-    const Scene scene = loadScene(o->scene);
+    const Scene scene = loadSceneInput(o->input);
     std::optional<Motion> motion;
     if (!o->motion.empty()) {
       motion = loadMotion(o->motion);
@@ -107,7 +108,7 @@ CommandRun addRenderCommand(CLI::App& app) {
       const Plan plan = planScene(scene);
       if (plan.status != SearchStatus::kFound) {
         std::fprintf(stderr, "liondance: %s: no plan to animate (%s); --still renders the poles alone\n",
-                     o->scene.c_str(), toString(plan.status));
+                     sceneLabel(o->input).c_str(), toString(plan.status));
         return kExitNegative;
       }
       motion = animate(scene, plan, parseAnimationSettings(scene));

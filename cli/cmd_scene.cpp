@@ -1,4 +1,4 @@
-// liondance scene FILE [--resolved]
+// liondance scene [FILE] [--resolved] [--default] [--set POINTER=VALUE]...
 
 #include <cstdio>
 #include <memory>
@@ -6,24 +6,36 @@
 
 #include "commands.h"
 #include "liondance/animator/animator.h"
-#include "liondance/offscreen/render_settings.h"
+#include "liondance/base/input_error.h"
 #include "liondance/base/json.h"
+#include "liondance/offscreen/render_settings.h"
 #include "liondance/planner/scene.h"
+#include "scene_input.h"
 
 namespace liondance::cli {
 
 CommandRun addSceneCommand(CLI::App& app) {
   struct Options {
-    std::string scene;
+    SceneInput input;
     bool resolved = false;
+    bool print_default = false;
   };
   auto o = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand("scene", "Check a scene file, every section of it; print it resolved");
-  sub->add_option("scene", o->scene, "Scene file (JSON)")->required();
+  addSceneInput(*sub, o->input, true, "Scene file (JSON); default: the built-in default scene");
   sub->add_flag("--resolved", o->resolved,
                 "Print the scene with generators expanded and every default filled in");
+  sub->add_flag("--default", o->print_default,
+                "Print the built-in default scene (scenes/default.json) as it is built into the program");
   return [o]() {
-    const Scene scene = loadScene(o->scene);
+    if (o->print_default) {
+      if (!o->input.path.empty() || o->resolved || !o->input.sets.empty())
+        throw InputError::option("--default",
+                                 "prints the built-in scene as it is; give no SCENE, --resolved or --set");
+      std::fputs(defaultSceneText().c_str(), stdout);
+      return kExitOk;
+    }
+    const Scene scene = loadSceneInput(o->input);
     // Each stage checks its own section, so a bad "render" field is caught
     // here and not only when rendering starts.
     const AnimationSettings animation = parseAnimationSettings(scene);
@@ -34,7 +46,7 @@ CommandRun addSceneCommand(CLI::App& app) {
       resolved["render"] = renderSettingsToJson(render);
       std::fputs(formatJson(resolved).c_str(), stdout);
     } else {
-      std::printf("%s: valid scene \"%s\" with %zu poles\n", o->scene.c_str(), scene.name.c_str(),
+      std::printf("%s: valid scene \"%s\" with %zu poles\n", sceneLabel(o->input).c_str(), scene.name.c_str(),
                   scene.poles.size());
     }
     return kExitOk;

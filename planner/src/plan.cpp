@@ -3,23 +3,28 @@
 #include "liondance/base/enum_names.h"
 #include "liondance/base/format_version.h"
 #include "liondance/base/json.h"
+#include "liondance/base/version.h"
 #include "liondance/planner/moves.h"
 #include "liondance/planner/scene.h"
 
 namespace liondance {
 
-const std::array<EnumName<SearchStatus>, 5> kSearchStatusNames{{{SearchStatus::kFound, "found"},
-                                                                  {SearchStatus::kNoPath, "no_path"},
-                                                                  {SearchStatus::kGaveUp, "gave_up"},
-                                                                  {SearchStatus::kInvalidStart, "invalid_start"},
-                                                                  {SearchStatus::kInvalidGoal, "invalid_goal"}}};
-const std::array<EnumName<MoveType>, 2> kMoveTypeNames{{{MoveType::kWalk, "walk"}, {MoveType::kJump, "jump"}}};
+const std::array<EnumName<SearchStatus>, 5> kSearchStatusNames{
+    {{SearchStatus::kFound, "found"},
+     {SearchStatus::kNoPath, "no_path"},
+     {SearchStatus::kGaveUp, "gave_up"},
+     {SearchStatus::kInvalidStart, "invalid_start"},
+     {SearchStatus::kInvalidGoal, "invalid_goal"}}};
+const std::array<EnumName<MoveType>, 2> kMoveTypeNames{
+    {{MoveType::kWalk, "walk"}, {MoveType::kJump, "jump"}}};
 const std::array<EnumName<WalkOrder>, 2> kWalkOrderNames{
     {{WalkOrder::kHeadLeftTailRightFirst, "HL+TR"}, {WalkOrder::kHeadRightTailLeftFirst, "HR+TL"}}};
 
 const char* toString(SearchStatus status) { return nameOf(kSearchStatusNames, status); }
 
-const char* toString(WalkOrder order) { return order == WalkOrder::kNone ? "" : nameOf(kWalkOrderNames, order); }
+const char* toString(WalkOrder order) {
+  return order == WalkOrder::kNone ? "" : nameOf(kWalkOrderNames, order);
+}
 
 namespace {
 
@@ -31,6 +36,8 @@ nlohmann::json planToJson(const Plan& plan, bool with_timing) {
   nlohmann::json j = nlohmann::json::object();
   j["format"] = formatString("plan", kPlanFormat);
   j["scene"] = plan.scene;
+  j["program"] = plan.program.empty() ? std::string("liondance ") + kVersion : plan.program;
+  j["overrides"] = plan.overrides;
   j["status"] = toString(plan.status);
   j["start"] = toJson(plan.start);
   j["goal"] = toJson(plan.goal);
@@ -58,9 +65,21 @@ nlohmann::json planToJson(const Plan& plan, bool with_timing) {
 
 Plan planFromJson(const nlohmann::json& document, const std::string& file, const Scene& scene) {
   ObjectReader root(document, file, "");
-  parseFormat(root.string("format", ""), "plan", {kPlanFormat}, file, "/format");
+  const FormatVersion version =
+      parseFormat(root.string("format", ""), "plan", {kPlanFormat10, kPlanFormat}, file, "/format");
   Plan plan;
   plan.scene = root.string("scene", scene.name);
+  if (kPlanFormat <= version) {  // 1.1: what wrote it, and with which overrides
+    plan.program = root.string("program", "");
+    if (const nlohmann::json* overrides = root.raw("overrides")) {
+      if (!overrides->is_array()) root.fail("overrides", "must be an array of strings");
+      for (std::size_t i = 0; i < overrides->size(); ++i) {
+        if (!(*overrides)[i].is_string())
+          throw InputError(file, childPointer("/overrides", i), "must be a string (\"/pointer=value\")");
+        plan.overrides.push_back((*overrides)[i].get<std::string>());
+      }
+    }
+  }
   plan.status = root.requiredName("status", kSearchStatusNames);
   plan.start = configurationFromJson(root.required("start"), file, "/start", scene.poles.size());
   plan.goal = configurationFromJson(root.required("goal"), file, "/goal", scene.poles.size());

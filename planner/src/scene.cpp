@@ -145,6 +145,74 @@ Scene parseScene(const nlohmann::json& document, const std::string& file) {
 
 Scene loadScene(const std::string& path) { return parseScene(readJsonFile(path), path); }
 
+std::string SceneOverride::text() const { return pointer + "=" + value.dump(); }
+
+SceneOverride parseSceneOverride(const std::string& text, const std::string& option) {
+  const std::size_t equals = text.find('=');
+  if (text.empty() || text[0] != '/' || equals == std::string::npos)
+    throw InputError::option(option,
+                             "must be /json/pointer=value (e.g. /moves/jumps=false), not \"" + text + "\"");
+  SceneOverride o;
+  o.pointer = text.substr(0, equals);
+  const std::string value = text.substr(equals + 1);
+  try {
+    o.value = nlohmann::json::parse(value);
+  } catch (const nlohmann::json::parse_error&) {
+    o.value = value;  // a bare string: --set /name=demo
+  }
+  try {
+    (void)nlohmann::json::json_pointer(o.pointer);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError::option(option, "\"" + text + "\": not a JSON pointer (" + std::string(e.what()) + ")");
+  }
+  return o;
+}
+
+void applySceneOverrides(nlohmann::json& document, const std::vector<SceneOverride>& overrides,
+                         const std::string& option) {
+  for (const SceneOverride& o : overrides) {
+    // Walk the pointer: objects are created where missing; arrays take an
+    // index inside them or "-"/their size to append; anything else cannot hold a field.
+    nlohmann::json* at = &document;
+    std::string walked;
+    const nlohmann::json::json_pointer pointer(o.pointer);
+    std::vector<std::string> tokens;
+    for (nlohmann::json::json_pointer p = pointer; !p.empty(); p.pop_back())
+      tokens.insert(tokens.begin(), p.back());
+    for (const std::string& token : tokens) {
+      walked += "/" + token;
+      if (at->is_null()) *at = nlohmann::json::object();
+      if (at->is_object()) {
+        at = &(*at)[token];
+      } else if (at->is_array()) {
+        const bool digits = !token.empty() && token.find_first_not_of("0123456789") == std::string::npos &&
+                            (token.size() == 1 || token[0] != '0') && token.size() <= 9;
+        if (token != "-" && !digits)
+          throw InputError::option(option,
+                                   o.text() + ": " + walked + " indexes an array with \"" + token + "\"");
+        const std::size_t index = token == "-" ? at->size() : std::stoul(token);
+        if (index > at->size())
+          throw InputError::option(option, o.text() + ": " + walked + " is past the end of an array of " +
+                                               std::to_string(at->size()));
+        if (index == at->size()) at->push_back(nullptr);
+        at = &(*at)[index];
+      } else {
+        throw InputError::option(option, o.text() + ": " + walked.substr(0, walked.rfind('/')) + " is " +
+                                             std::string(at->type_name()) + ", not an object or array");
+      }
+    }
+    *at = o.value;
+  }
+}
+
+Scene parseScene(nlohmann::json document, const std::string& file,
+                 const std::vector<SceneOverride>& overrides) {
+  applySceneOverrides(document, overrides);
+  Scene scene = parseScene(document, file);
+  for (const SceneOverride& o : overrides) scene.overrides.push_back(o.text());
+  return scene;
+}
+
 nlohmann::json sceneToJson(const Scene& scene) {
   nlohmann::json j = nlohmann::json::object();
   j["name"] = scene.name;

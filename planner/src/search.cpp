@@ -103,6 +103,7 @@ Plan planScene(const Scene& scene) {
   limits.max_expansions = scene.planner.max_expansions;
   Plan plan = bestFirstSearch(checker, moves, cost, scene.start, scene.goal, limits);
   plan.scene = scene.name;
+  plan.overrides = scene.overrides;
   plan.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
   return plan;
 }

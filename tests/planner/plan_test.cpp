@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "liondance/base/input_error.h"
+#include "liondance/base/json.h"
+#include "liondance/base/version.h"
 #include "liondance/planner/scene.h"
 #include "liondance/planner/search.h"
 #include "test_scenes.h"
@@ -28,8 +30,10 @@ std::string errorOf(const nlohmann::json& j, const Scene& scene) {
 TEST(PlanFile, ContractKeys) {
   Loaded l;
   const nlohmann::json& j = l.json;
-  EXPECT_EQ(j["format"], "liondance-plan/1");
+  EXPECT_EQ(j["format"], "liondance-plan/1.1");
   EXPECT_EQ(j["scene"], "default");
+  EXPECT_EQ(j["program"], std::string("liondance ") + kVersion);
+  EXPECT_EQ(j["overrides"], nlohmann::json::array());
   EXPECT_EQ(j["status"], "found");
   EXPECT_EQ(j["start"], nlohmann::json({4, 5, 0, 1}));
   EXPECT_EQ(j["configurations"].size(), j["moves"].size() + 1);
@@ -47,6 +51,35 @@ TEST(PlanFile, ContractKeys) {
   EXPECT_TRUE(planToJson(l.plan, true)["stats"]["seconds"].is_number());
 }
 
+TEST(PlanFile, ReadsVersionOneZeroWithItsOwnKeys) {
+  Loaded l;
+  nlohmann::json j = l.json;
+  j["format"] = "liondance-plan/1";
+  j.erase("program");
+  j.erase("overrides");
+  const Plan old = planFromJson(j, "p.json", l.scene);
+  EXPECT_EQ(old.configurations, l.plan.configurations);
+  EXPECT_TRUE(old.program.empty());
+  j["program"] = "liondance 0.1.0";  // a 1.1 key in a 1.0 file
+  EXPECT_NE(errorOf(j, l.scene).find("p.json: /program: unknown key"), std::string::npos)
+      << errorOf(j, l.scene);
+  j = l.json;
+  j["format"] = "liondance-plan/1.2";
+  EXPECT_NE(errorOf(j, l.scene).find("version 1.2 is newer than this program reads (1.1)"),
+            std::string::npos);
+}
+
+TEST(PlanFile, RecordsTheOverridesOfItsScene) {
+  nlohmann::json doc = readJsonFile(test::scenePath("default.json"));
+  const Scene scene =
+      parseScene(doc, "default.json",
+                 {parseSceneOverride("/moves/turn_threshold_deg=30"), parseSceneOverride("/name=demo")});
+  const nlohmann::json j = planToJson(planScene(scene), false);
+  EXPECT_EQ(j["overrides"], nlohmann::json({"/moves/turn_threshold_deg=30", "/name=\"demo\""}));
+  EXPECT_EQ(j["scene"], "demo");
+  EXPECT_EQ(planFromJson(j, "p.json", scene).overrides, scene.overrides);
+}
+
 TEST(PlanFile, RoundTrips) {
   Loaded l;
   const Plan back = planFromJson(l.json, "p.json", l.scene);
@@ -58,7 +91,8 @@ TEST(PlanFile, RejectsWhatDoesNotFitTheScene) {
   nlohmann::json j = l.json;
   j["format"] = "liondance-plan/0";
   EXPECT_EQ(errorOf(j, l.scene),
-            "p.json: /format: version 0.0 of \"liondance-plan/0\" is not one this program reads (it reads 1.0)");
+            "p.json: /format: version 0.0 of \"liondance-plan/0\" is not one this program reads (it reads "
+            "versions 1.0 to 1.1)");
   j = l.json;
   j["configurations"][1][0] = 99;
   EXPECT_EQ(errorOf(j, l.scene),

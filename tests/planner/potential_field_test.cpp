@@ -12,10 +12,10 @@ namespace {
 // Four poles on a line 0.5 m apart, the third 0.3 m taller, and one far away.
 Scene lineScene() {
   return test::sceneWith({{0.0, 0, 1.0, 0.15},
-                             {0.5, 0, 1.0, 0.15},
-                             {1.0, 0, 1.3, 0.15},
-                             {1.5, 0, 1.3, 0.15},
-                             {9.0, 0, 1.0, 0.15}});
+                          {0.5, 0, 1.0, 0.15},
+                          {1.0, 0, 1.3, 0.15},
+                          {1.5, 0, 1.3, 0.15},
+                          {9.0, 0, 1.0, 0.15}});
 }
 
 TEST(PotentialField, DistanceAlongStepLinks) {

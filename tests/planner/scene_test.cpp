@@ -288,5 +288,50 @@ TEST(Layout, Competition21MatchesTheStandard) {
   EXPECT_GE(max_gap, 1.7);
 }
 
+std::string overrideError(const std::vector<std::string>& sets) {
+  nlohmann::json doc = readJsonFile(test::scenePath("default.json"));
+  std::vector<SceneOverride> overrides;
+  try {
+    for (const std::string& t : sets) overrides.push_back(parseSceneOverride(t));
+    parseScene(doc, "default.json", overrides);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(SceneOverrideValidity, BadOverridesNameTheOptionOrTheField) {
+  EXPECT_NE(overrideError({"moves/jumps=false"}).find("--set: must be /json/pointer=value"),
+            std::string::npos);
+  EXPECT_NE(overrideError({"/moves/jumps"}).find("--set: must be /json/pointer=value"), std::string::npos);
+  EXPECT_NE(overrideError({"/name/x=1"}).find("--set: /name/x=1: /name is string, not an object or array"),
+            std::string::npos)
+      << overrideError({"/name/x=1"});
+  EXPECT_NE(overrideError({"/start/9=1"}).find("past the end of an array of 4"), std::string::npos);
+  EXPECT_NE(overrideError({"/start/x=1"}).find("indexes an array with \"x\""), std::string::npos);
+  // Checked exactly like the file: a typo is an unknown key, a bad value a range error.
+  EXPECT_EQ(overrideError({"/dancer/leg_lenght=1"}),
+            "default.json: /dancer/leg_lenght: unknown key \"leg_lenght\"; did you mean \"leg_length\"?");
+  EXPECT_NE(overrideError({"/dancer/leg_length=-1"}).find("default.json: /dancer/leg_length: "),
+            std::string::npos);
+  EXPECT_NE(overrideError({"/moves/jumps=yes"}).find("default.json: /moves/jumps: must be"),
+            std::string::npos);
+}
+
+TEST(SceneOverride, SetsFieldsInOrderAndRecordsThem) {
+  nlohmann::json doc = readJsonFile(test::scenePath("default.json"));
+  const Scene scene = parseScene(
+      doc, "default.json",
+      {parseSceneOverride("/moves/turn_threshold_deg=10"), parseSceneOverride("/moves/turn_threshold_deg=30"),
+       parseSceneOverride("/planner/weights=[1, 1, 1, 4]"), parseSceneOverride("/planner/weights/3=8"),
+       parseSceneOverride("/name=demo"), parseSceneOverride("/render/width=320")});
+  EXPECT_EQ(scene.moves.turn_threshold_deg, 30.0);
+  EXPECT_EQ(scene.planner.weights[3], 8.0);
+  EXPECT_EQ(scene.name, "demo");  // a bare string
+  EXPECT_EQ(scene.render["width"], 320);
+  EXPECT_EQ(scene.overrides.size(), 6u);
+  EXPECT_EQ(scene.overrides[4], "/name=\"demo\"");
+}
+
 }  // namespace
 }  // namespace liondance

@@ -16,8 +16,10 @@ namespace liondance {
 
 struct Scene;
 
-/// The newest plan format version this program reads and writes.
-constexpr FormatVersion kPlanFormat{1, 0};
+/// The plan format versions this program reads, oldest first; it writes the
+/// last. 1.1 adds "program" and "overrides".
+constexpr FormatVersion kPlanFormat10{1, 0};
+constexpr FormatVersion kPlanFormat{1, 1};
 
 enum class SearchStatus { kFound, kNoPath, kGaveUp, kInvalidStart, kInvalidGoal };
 /// "found", "no_path", "gave_up", "invalid_start", "invalid_goal".
@@ -52,6 +54,8 @@ struct SearchStats {
 
 struct Plan {
   std::string scene;
+  std::string program;                 ///< "liondance 0.2.0": what wrote it ("" in a 1.0 file)
+  std::vector<std::string> overrides;  ///< the scene's --set overrides (Scene::overrides)
   SearchStatus status = SearchStatus::kNoPath;
   Configuration start{};
   Configuration goal{};

@@ -64,6 +64,9 @@ struct PlannerSettings {
 struct Scene {
   std::string name = "scene";
   std::string file;  ///< path it was loaded from ("" when built in code)
+  /// The --set overrides applied to the file, in order ("/moves/jumps=false");
+  /// plans and motions record them.
+  std::vector<std::string> overrides;
   std::vector<Pole> poles;
   DancerLimits dancer;
   MoveLimits moves;
@@ -87,6 +90,25 @@ Configuration configurationFromJson(const nlohmann::json& value, const std::stri
 Scene parseScene(const nlohmann::json& document, const std::string& file);
 /// Reads, parses and validates a scene file. Throws InputError.
 Scene loadScene(const std::string& path);
+
+/// One command-line override of a scene field: `--set /json/pointer=value`.
+struct SceneOverride {
+  std::string pointer;   ///< RFC 6901, into the scene document as written
+  nlohmann::json value;  ///< the text after "=" parsed as JSON, or else the bare string
+  /// "pointer=value" with the value as compact JSON: what plans record.
+  std::string text() const;
+};
+/// Parses "POINTER=VALUE"; InputError naming `option` when it is not one.
+SceneOverride parseSceneOverride(const std::string& text, const std::string& option = "--set");
+/// Sets each override's field in `document` (creating missing objects on the
+/// way). InputError naming `option` and the override when its path cannot
+/// exist (through a number or a string, past an array's end).
+void applySceneOverrides(nlohmann::json& document, const std::vector<SceneOverride>& overrides,
+                         const std::string& option = "--set");
+/// Parses `document` with `overrides` applied, checked exactly like the file;
+/// the scene records the overrides.
+Scene parseScene(nlohmann::json document, const std::string& file,
+                 const std::vector<SceneOverride>& overrides);
 /// The scene with generators expanded and every default filled in; parsing
 /// it again gives the same scene.
 nlohmann::json sceneToJson(const Scene& scene);

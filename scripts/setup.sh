@@ -10,7 +10,7 @@ packages=(
   libopenimageio-dev openimageio-tools libopenexr-dev
   python3 python3-glad python3-jsonschema
   libgtest-dev libgmock-dev libbenchmark-dev
-  nodejs
+  nodejs ffmpeg parallel
 )
 # Debian ships npm apart from nodejs; NodeSource's nodejs bundles it and
 # conflicts with Debian's npm package, so ask for npm only where it is missing.

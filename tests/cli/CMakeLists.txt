@@ -103,3 +103,6 @@ endforeach()
 # opened at run time; libGL ahead of libOSMesa makes GL calls no-ops), and the
 # image stack (OpenImageIO and what it brings) is not loaded at all.
 add_test(NAME cli.program_links_no_gl_and_no_image_stack COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_links.sh ${bin})
+# scripts/clip: frames to a playable MP4 and a GIF preview (skipped without ffmpeg).
+add_test(NAME cli.clip COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/clip_test.sh ${bin} ${out}/clip)
+set_tests_properties(cli.clip PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)

@@ -7,6 +7,12 @@ add_library(liondance_animator
   src/skeleton.cpp
   src/two_bone_ik.cpp
   src/settings.cpp
+  src/rig.cpp
+  src/timeline.cpp
+  src/segment_drive.cpp
+  src/poser.cpp
+  src/lion_head.cpp
+  src/cloth.cpp
   src/animate.cpp
   src/gltf_export.cpp
   # The one tinygltf implementation in the program (the renderer loads glTF

@@ -1,38 +1,42 @@
 #pragma once
 // The dancers' skeleton: fixed proportions in the dancer's own frame
 // (x right, y forward along the facing, z up), metres, scaled with the leg
-// length R of the scene (values below are for R = 0.95 m).
+// length R of the scene (values below are for R = kReferenceLegLength, 0.95 m).
 
 #include <array>
 
 #include <glm/vec3.hpp>
 
+#include "liondance/animator/body_dimensions.h"
 #include "liondance/animator/motion.h"
 
 namespace liondance {
 
 struct SkeletonDimensions {
-  double hip_half_width = 0.12;       ///< pelvis to each hip joint, sideways
-  double spine_length = 0.2;          ///< pelvis to spine
-  double chest_length = 0.22;         ///< spine to chest
-  double neck_length = 0.16;          ///< chest to neck
-  double head_length = 0.14;          ///< neck to head
-  double shoulder_half_width = 0.18;  ///< chest to each shoulder, sideways
-  double shoulder_rise = 0.06;        ///< chest to each shoulder, up
-  double upper_arm_length = 0.31;     ///< shoulder to elbow
-  double forearm_length = 0.36;       ///< elbow to hand (palm centre)
-  double toe_forward = 0.13;          ///< ankle to toe, forward
-  double toe_drop = 0.05;             ///< ankle to toe, down
-  double thigh_length = 0.475;        ///< hip to knee
-  double shin_length = 0.475;         ///< knee to ankle
+  double hip_half_width = 0.12;       ///< m, pelvis to each hip joint, sideways
+  double spine_length = 0.2;          ///< m, pelvis to spine
+  double chest_length = 0.22;         ///< m, spine to chest
+  double neck_length = 0.16;          ///< m, chest to neck
+  double head_length = 0.14;          ///< m, neck to head
+  double shoulder_half_width = 0.18;  ///< m, chest to each shoulder, sideways
+  double shoulder_rise = 0.06;        ///< m, chest to each shoulder, up
+  double upper_arm_length = 0.31;     ///< m, shoulder to elbow
+  double forearm_length = 0.36;       ///< m, elbow to hand (palm centre)
+  double toe_forward = 0.13;          ///< m, ankle to toe, forward
+  double toe_drop = 0.05;             ///< m, ankle to toe, down
+  double thigh_length = 0.475;        ///< m, hip to knee
+  double shin_length = 0.475;         ///< m, knee to ankle
 };
 
-/// Proportions for leg length R, thigh and shin as given.
+/// Proportions for leg length R (every length but the legs scaled by
+/// R / kReferenceLegLength), thigh and shin as given.
 SkeletonDimensions skeletonFor(double leg_length, double thigh_length, double shin_length);
 
 /// Where the tail dancer's hands hold the head dancer's waist: the back of
 /// each side of the waist, half-way from each hip joint up towards the spine
-/// and 60% of the hip half-width behind it. [left, right].
-std::array<glm::dvec3, 2> waistGrips(const DancerPose& head_dancer);
+/// and 60% of the hip half-width behind it (BodyDimensions::waist_grip_rise,
+/// waist_grip_behind). [left, right].
+std::array<glm::dvec3, 2> waistGrips(const DancerPose& head_dancer,
+                                     const BodyDimensions& body = BodyDimensions{});
 
 }  // namespace liondance

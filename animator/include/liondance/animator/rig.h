@@ -1,0 +1,54 @@
+#pragma once
+// Stage 1 of the animator: the scene, the plan and the settings resolved into
+// the bodies that will dance it — every length of both skeletons (the legs
+// made long enough for every planted foot of the plan, the tail dancer's arms
+// long enough to hold the head dancer's waist throughout), and the postures,
+// the lion's head and the cloth scaled to the scene's leg length R.
+// Metres.
+
+#include "liondance/animator/animator.h"
+#include "liondance/animator/body_dimensions.h"
+#include "liondance/animator/skeleton.h"
+#include "liondance/planner/plan.h"
+#include "liondance/planner/scene.h"
+
+namespace liondance {
+
+struct Timeline;
+
+struct Rig {
+  double leg_length = kReferenceLegLength;  ///< m, R of the scene (eq. 4.10)
+  double scale = 1.0;                       ///< R / kReferenceLegLength: every length below is scaled by it
+  /// The head dancer: thigh and shin as given in the settings, or automatic.
+  SkeletonDimensions head;
+  /// The tail dancer: the head dancer's, with the arms lengthened by tail_arm_scale.
+  SkeletonDimensions tail;
+  /// m, the longest hip-to-ankle distance of a planted foot over every frame
+  /// of the plan (what automatic legs reach); 0 before fitting.
+  double planted_reach = 0.0;
+  /// m, the farthest the tail dancer's shoulder must be from its grip on the
+  /// head dancer's waist at its closest lean, over every frame; 0 before fitting.
+  double tail_reach_needed = 0.0;
+  /// ≥ 1: how much the tail dancer's arms were lengthened to hold the waist.
+  double tail_arm_scale = 1.0;
+  BodyDimensions body;           ///< postures (no lengths)
+  LionHeadDimensions lion_head;  ///< scaled
+  ClothDimensions cloth;         ///< scaled
+};
+
+/// The rig before the plan is known: proportions for R, thigh and shin as
+/// given in the settings (0 when automatic), tail arms as the head dancer's.
+/// Enough to build the timeline (which needs only hips and feet).
+Rig unfittedRig(const Scene& scene, const AnimationSettings& settings);
+
+/// Fits `rig` to the plan that `timeline` was built from: automatic legs
+/// (thigh and shin equal, together the longer of R and planted_reach + 1 mm;
+/// one of them automatic: the rest of that, at least 0.1 R) and the tail
+/// dancer's arms (never shortened).
+void fitRig(Rig& rig, const Timeline& timeline, const AnimationSettings& settings);
+
+/// The whole stage: unfittedRig, the plan's timeline, fitRig.
+/// Throws InputError when the plan has no path or does not fit the scene.
+Rig buildRig(const Scene& scene, const Plan& plan, const AnimationSettings& settings);
+
+}  // namespace liondance

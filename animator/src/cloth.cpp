@@ -1,0 +1,44 @@
+// The cloth body: control points evenly along a line from the back of the
+// lion's head over both dancers' backs to the tail, sagging within each span.
+
+#include <vector>
+
+#include <glm/geometric.hpp>
+
+#include "curves.h"
+#include "liondance/animator/poser.h"
+
+namespace liondance {
+
+std::vector<glm::dvec3> clothPoints(const Rig& rig, const MotionFrame& f, double tail_torso_yaw, int n,
+                                    double sag) {
+  const ClothDimensions& c = rig.cloth;
+  const auto& h = f.head.joints;
+  const auto& t = f.tail.joints;
+  const glm::dvec3 anchors[] = {
+      f.lion_head.position + f.lion_head.rotation * glm::dvec3(0.0, -c.head_back_behind, c.head_back_above),
+      h[kChest] + kUp * c.above_head_chest,
+      h[kPelvis] + kUp * c.above_head_pelvis,
+      t[kChest] + kUp * c.above_tail_chest,
+      t[kPelvis] + kUp * c.above_tail_pelvis,
+      t[kPelvis] - forwardOf(tail_torso_yaw) * c.tail_behind + kUp * c.tail_above,
+  };
+  constexpr int kAnchors = 6;
+  double lengths[kAnchors] = {0};
+  for (int i = 1; i < kAnchors; ++i) lengths[i] = lengths[i - 1] + glm::length(anchors[i] - anchors[i - 1]);
+  std::vector<glm::dvec3> points;
+  points.reserve(static_cast<std::size_t>(n));
+  int span = 1;
+  for (int i = 0; i < n; ++i) {
+    const double at = lengths[kAnchors - 1] * i / (n - 1);
+    while (span < kAnchors - 1 && at > lengths[span]) ++span;
+    const double span_length = lengths[span] - lengths[span - 1];
+    const double s = span_length > 1e-12 ? clamp01((at - lengths[span - 1]) / span_length) : 0.0;
+    glm::dvec3 p = anchors[span - 1] + (anchors[span] - anchors[span - 1]) * s;
+    p.z -= sag * span_length * std::sin(kPi * s);
+    points.push_back(p);
+  }
+  return points;
+}
+
+}  // namespace liondance

@@ -5,6 +5,9 @@ add_executable(liondance_animator_tests
   two_bone_ik_test.cpp
   settings_test.cpp
   motion_io_test.cpp
+  rig_test.cpp
+  timeline_test.cpp
+  poser_test.cpp
   animate_test.cpp
   scenes_test.cpp
   gltf_export_test.cpp)

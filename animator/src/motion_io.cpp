@@ -1,5 +1,9 @@
+// "liondance-motion/1" documents: one writer (motionToText, which saveMotion
+// writes) and one strict reader (motionFromJson, which loadMotion reads).
+
 #include "liondance/animator/motion_io.h"
 
+#include <array>
 #include <charconv>
 #include <climits>
 #include <cmath>
@@ -7,6 +11,7 @@
 #include <string>
 
 #include "liondance/base/atomic_file.h"
+#include "liondance/base/format_version.h"
 #include "liondance/base/input_error.h"
 #include "liondance/base/json.h"
 
@@ -14,7 +19,7 @@ namespace liondance {
 
 namespace {
 
-constexpr const char* kFormat = "liondance-motion/1";
+// --- writing -----------------------------------------------------------------
 
 // Positions are written to 0.01 mm, rotations to 1e-7: far below what any
 // check or picture can tell, and it keeps the file a third of the size.
@@ -23,201 +28,8 @@ double rounded(double v, double scale) {
   return r == 0.0 ? 0.0 : r;  // never "-0.0"
 }
 
-template <class Json>
-Json point(const glm::dvec3& p) {
-  return Json::array({rounded(p.x, 1e5), rounded(p.y, 1e5), rounded(p.z, 1e5)});
-}
-
-template <class Json>
-Json contact(PoleIndex pole) {
-  return pole == kNoPole ? Json(nullptr) : Json(pole);
-}
-
-template <class Json>
-Json dancerToJson(const DancerPose& pose) {
-  Json joints = Json::array();
-  for (const glm::dvec3& p : pose.joints) joints.push_back(point<Json>(p));
-  Json contacts = Json::object();
-  contacts["left"] = contact<Json>(pose.contact_left);
-  contacts["right"] = contact<Json>(pose.contact_right);
-  Json dancer = Json::object();
-  dancer["joints"] = std::move(joints);
-  dancer["contact"] = std::move(contacts);
-  return dancer;
-}
-
-/// The document, keys in the contract's order when Json keeps insertion order.
-template <class Json>
-Json buildDocument(const Motion& motion) {
-  Json joints = Json::array();
-  for (const char* name : kJointNames) joints.push_back(name);
-  Json bones = Json::array();
-  for (const Bone& b : kBones) bones.push_back(Json::array({kJointNames[b.parent], kJointNames[b.child]}));
-
-  Json events = Json::array();
-  for (const MotionEvent& e : motion.events) {
-    Json event = Json::object();
-    event["frame"] = e.frame;
-    event["move"] = e.move;
-    event["type"] = e.type;
-    event["phase"] = e.phase;
-    events.push_back(std::move(event));
-  }
-
-  Json frames = Json::array();
-  for (const MotionFrame& f : motion.frames) {
-    Json body = Json::array();
-    for (const glm::dvec3& p : f.body) body.push_back(point<Json>(p));
-    const glm::dquat& q = f.lion_head.rotation;
-    Json lion = Json::object();
-    lion["position"] = point<Json>(f.lion_head.position);
-    lion["rotation"] =
-        Json::array({rounded(q.x, 1e7), rounded(q.y, 1e7), rounded(q.z, 1e7), rounded(q.w, 1e7)});
-    Json frame = Json::object();
-    frame["time"] = rounded(f.time, 1e9);
-    frame["head"] = dancerToJson<Json>(f.head);
-    frame["tail"] = dancerToJson<Json>(f.tail);
-    frame["lion_head"] = std::move(lion);
-    frame["body"] = std::move(body);
-    frames.push_back(std::move(frame));
-  }
-  Json doc = Json::object();
-  doc["format"] = kFormat;
-  doc["scene"] = motion.scene;
-  doc["fps"] = motion.fps;
-  doc["frame_count"] = motion.frames.size();
-  doc["duration"] = motion.frames.empty() ? 0.0 : rounded(motion.frames.back().time, 1e9);
-  doc["joints"] = std::move(joints);
-  doc["bones"] = std::move(bones);
-  doc["events"] = std::move(events);
-  doc["frames"] = std::move(frames);
-  return doc;
-}
-
-// --- reading ---------------------------------------------------------------
-
-glm::dvec3 pointAt(const nlohmann::json& v, const std::string& file, const std::string& pointer) {
-  if (!v.is_array() || v.size() != 3)
-    throw InputError(file, pointer, "must be an array of 3 numbers [x, y, z]");
-  return {finiteNumberAt(v[0], file, childPointer(pointer, 0)),
-          finiteNumberAt(v[1], file, childPointer(pointer, 1)),
-          finiteNumberAt(v[2], file, childPointer(pointer, 2))};
-}
-
-const nlohmann::json& member(const nlohmann::json& object, const std::string& key, const std::string& file,
-                             const std::string& pointer) {
-  if (!object.is_object()) throw InputError(file, pointer, "must be an object");
-  auto it = object.find(key);
-  if (it == object.end()) throw InputError(file, childPointer(pointer, key), "is missing");
-  return *it;
-}
-
-PoleIndex contactAt(const nlohmann::json& v, const std::string& file, const std::string& pointer) {
-  if (v.is_null()) return kNoPole;
-  if (!v.is_number_integer() || v.get<std::int64_t>() < 0 || v.get<std::int64_t>() > INT32_MAX)
-    throw InputError(file, pointer, "must be a pole index (an integer >= 0) or null");
-  return static_cast<PoleIndex>(v.get<std::int64_t>());
-}
-
-DancerPose dancerFromJson(const nlohmann::json& v, const std::string& file, const std::string& pointer) {
-  DancerPose pose;
-  const std::string jp = childPointer(pointer, "joints");
-  const nlohmann::json& joints = member(v, "joints", file, pointer);
-  if (!joints.is_array() || joints.size() != kJointCount)
-    throw InputError(file, jp, "must list " + std::to_string(kJointCount) + " joint positions");
-  for (std::size_t i = 0; i < kJointCount; ++i)
-    pose.joints[i] = pointAt(joints[i], file, childPointer(jp, i));
-  const std::string cp = childPointer(pointer, "contact");
-  const nlohmann::json& c = member(v, "contact", file, pointer);
-  pose.contact_left = contactAt(member(c, "left", file, cp), file, childPointer(cp, "left"));
-  pose.contact_right = contactAt(member(c, "right", file, cp), file, childPointer(cp, "right"));
-  return pose;
-}
-
-}  // namespace
-
-nlohmann::json motionToJson(const Motion& motion) { return buildDocument<nlohmann::json>(motion); }
-
-Motion motionFromJson(const nlohmann::json& document, const std::string& file) {
-  if (!document.is_object()) throw InputError(file, "", "a motion document must be a JSON object");
-  const nlohmann::json& format = member(document, "format", file, "");
-  if (format != kFormat)
-    throw InputError(file, "/format", std::string("must be \"") + kFormat + "\", found " + format.dump());
-
-  Motion m;
-  const nlohmann::json& scene = member(document, "scene", file, "");
-  if (!scene.is_string()) throw InputError(file, "/scene", "must be a string");
-  m.scene = scene.get<std::string>();
-  m.fps = finiteNumberAt(member(document, "fps", file, ""), file, "/fps");
-  if (!(m.fps > 0.0)) throw InputError(file, "/fps", "must be > 0");
-
-  const nlohmann::json& joints = member(document, "joints", file, "");
-  if (!joints.is_array() || joints.size() != kJointCount)
-    throw InputError(file, "/joints", "must list the " + std::to_string(kJointCount) + " joint names");
-  for (std::size_t i = 0; i < kJointCount; ++i)
-    if (joints[i] != kJointNames[i])
-      throw InputError(file, childPointer("/joints", i), std::string("must be \"") + kJointNames[i] + "\"");
-
-  const nlohmann::json& events = member(document, "events", file, "");
-  if (!events.is_array()) throw InputError(file, "/events", "must be an array");
-  for (std::size_t i = 0; i < events.size(); ++i) {
-    const std::string p = childPointer("/events", i);
-    MotionEvent e;
-    const auto integer = [&](const char* key) {
-      const nlohmann::json& v = member(events[i], key, file, p);
-      if (!v.is_number_integer()) throw InputError(file, childPointer(p, key), "must be an integer");
-      return static_cast<int>(v.get<std::int64_t>());
-    };
-    e.frame = integer("frame");
-    e.move = integer("move");
-    e.phase = integer("phase");
-    const nlohmann::json& type = member(events[i], "type", file, p);
-    if (!type.is_string()) throw InputError(file, childPointer(p, "type"), "must be a string");
-    e.type = type.get<std::string>();
-    m.events.push_back(e);
-  }
-
-  const nlohmann::json& frames = member(document, "frames", file, "");
-  if (!frames.is_array()) throw InputError(file, "/frames", "must be an array");
-  const nlohmann::json& count = member(document, "frame_count", file, "");
-  if (!count.is_number_integer() || count.get<std::int64_t>() != static_cast<std::int64_t>(frames.size()))
-    throw InputError(
-        file, "/frame_count",
-        "must be an integer equal to the number of frames (" + std::to_string(frames.size()) + ")");
-  m.frames.reserve(frames.size());
-  for (std::size_t i = 0; i < frames.size(); ++i) {
-    const std::string p = childPointer("/frames", i);
-    const nlohmann::json& f = frames[i];
-    MotionFrame frame;
-    frame.time = finiteNumberAt(member(f, "time", file, p), file, childPointer(p, "time"));
-    frame.head = dancerFromJson(member(f, "head", file, p), file, childPointer(p, "head"));
-    frame.tail = dancerFromJson(member(f, "tail", file, p), file, childPointer(p, "tail"));
-    const std::string lp = childPointer(p, "lion_head");
-    const nlohmann::json& lion = member(f, "lion_head", file, p);
-    frame.lion_head.position =
-        pointAt(member(lion, "position", file, lp), file, childPointer(lp, "position"));
-    const std::string rp = childPointer(lp, "rotation");
-    const nlohmann::json& r = member(lion, "rotation", file, lp);
-    if (!r.is_array() || r.size() != 4) throw InputError(file, rp, "must be a quaternion [x, y, z, w]");
-    frame.lion_head.rotation = glm::dquat(
-        finiteNumberAt(r[3], file, childPointer(rp, 3)), finiteNumberAt(r[0], file, childPointer(rp, 0)),
-        finiteNumberAt(r[1], file, childPointer(rp, 1)), finiteNumberAt(r[2], file, childPointer(rp, 2)));
-    const std::string bp = childPointer(p, "body");
-    const nlohmann::json& body = member(f, "body", file, p);
-    if (!body.is_array()) throw InputError(file, bp, "must be an array of points");
-    for (std::size_t k = 0; k < body.size(); ++k)
-      frame.body.push_back(pointAt(body[k], file, childPointer(bp, k)));
-    m.frames.push_back(std::move(frame));
-  }
-  return m;
-}
-
-Motion loadMotion(const std::string& path) { return motionFromJson(readJsonFile(path), path); }
-
-namespace {
-
-// The frames are most of the file: they are written directly, with the same
-// rounding as motionToJson, rather than through a JSON tree.
+// The frames are most of the file: they are written directly rather than
+// through a JSON tree.
 class FrameWriter {
  public:
   explicit FrameWriter(std::string& out) : out_(out) {}
@@ -284,26 +96,201 @@ class FrameWriter {
   std::string& out_;
 };
 
+// --- reading -----------------------------------------------------------------
+
+/// Reads one motion document. Every object is read with an ObjectReader, so
+/// a key the version does not define is refused with the nearest known key.
+/// The reader knows the version it parsed (version_): a key added in a later
+/// minor version is read only when version_ has it, e.g.
+/// `if (FormatVersion{1, 1} <= version_) frame.x = r.number("x", ...);`, so
+/// an older file that has it is refused like any unknown key.
+class MotionReader {
+ public:
+  explicit MotionReader(const std::string& file) : file_(file) {}
+
+  Motion read(const nlohmann::json& document) {
+    if (!document.is_object()) throw InputError(file_, "", "a motion document must be a JSON object");
+    ObjectReader root(document, file_, "");
+    root.required("format");
+    version_ = parseFormat(root.string("format", ""), "motion", {kMotionFormat}, file_, "/format");
+
+    Motion m;
+    root.required("scene");
+    m.scene = root.string("scene", "");
+    root.required("fps");
+    m.fps = root.positive("fps", 0.0);
+    root.number("duration", 0.0, 0.0);
+    readJoints(root.required("joints"));
+    if (const nlohmann::json* bones = root.raw("bones")) readBones(*bones);
+
+    const nlohmann::json& events = root.required("events");
+    if (!events.is_array()) root.fail("events", "must be an array");
+    m.events.reserve(events.size());
+    for (std::size_t i = 0; i < events.size(); ++i) m.events.push_back(readEvent(events[i], i));
+
+    const nlohmann::json& frames = root.required("frames");
+    if (!frames.is_array()) root.fail("frames", "must be an array");
+    const nlohmann::json& count = root.required("frame_count");
+    if (!count.is_number_integer() || count.get<std::int64_t>() != static_cast<std::int64_t>(frames.size()))
+      root.fail("frame_count",
+                "must be an integer equal to the number of frames (" + std::to_string(frames.size()) + ")");
+    m.frames.reserve(frames.size());
+    for (std::size_t i = 0; i < frames.size(); ++i) m.frames.push_back(readFrame(frames[i], i));
+    root.finish();
+    return m;
+  }
+
+ private:
+  /// N finite numbers at `parent`/`child` (a key or an index); the pointers
+  /// are built only for an error, as the frames hold thousands of numbers.
+  template <std::size_t N, typename Child>
+  std::array<double, N> numbers(const nlohmann::json& v, const std::string& parent, const Child& child,
+                                const char* what) const {
+    std::array<double, N> out{};
+    if (v.is_array() && v.size() == N) {
+      bool fine = true;
+      for (std::size_t k = 0; k < N && fine; ++k) {
+        const nlohmann::json& e = v[k];
+        fine = e.is_number() && std::isfinite(out[k] = e.get<double>());
+      }
+      if (fine) return out;
+    }
+    const std::string pointer = childPointer(parent, child);
+    if (!v.is_array() || v.size() != N) throw InputError(file_, pointer, std::string("must be ") + what);
+    for (std::size_t k = 0; k < N; ++k) finiteNumberAt(v[k], file_, childPointer(pointer, k));
+    return out;  // not reached: some element failed above
+  }
+
+  template <typename Child>
+  glm::dvec3 point(const nlohmann::json& v, const std::string& parent, const Child& child) const {
+    const auto p = numbers<3>(v, parent, child, "an array of 3 numbers [x, y, z]");
+    return {p[0], p[1], p[2]};
+  }
+
+  void readJoints(const nlohmann::json& joints) const {
+    if (!joints.is_array() || joints.size() != kJointCount)
+      throw InputError(file_, "/joints", "must list the " + std::to_string(kJointCount) + " joint names");
+    for (std::size_t i = 0; i < kJointCount; ++i)
+      if (joints[i] != kJointNames[i])
+        throw InputError(file_, childPointer("/joints", i),
+                         std::string("must be \"") + kJointNames[i] + "\"");
+  }
+
+  void readBones(const nlohmann::json& bones) const {
+    if (!bones.is_array() || bones.size() != kBones.size())
+      throw InputError(file_, "/bones",
+                       "must list the skeleton's " + std::to_string(kBones.size()) + " bones");
+    for (std::size_t i = 0; i < kBones.size(); ++i) {
+      const nlohmann::json expected =
+          nlohmann::json::array({kJointNames[kBones[i].parent], kJointNames[kBones[i].child]});
+      if (bones[i] != expected)
+        throw InputError(file_, childPointer("/bones", i), "must be " + expected.dump());
+    }
+  }
+
+  MotionEvent readEvent(const nlohmann::json& v, std::size_t index) const {
+    ObjectReader r(v, file_, childPointer("/events", index));
+    MotionEvent e;
+    for (const char* key : {"frame", "move", "type", "phase"}) r.required(key);
+    e.frame = static_cast<int>(r.integer("frame", 0, 0, INT_MAX));
+    e.move = static_cast<int>(r.integer("move", 0, -1, INT_MAX));
+    e.type = r.string("type", "", {"hold", "walk", "jump", "turn"});
+    e.phase = static_cast<int>(r.integer("phase", 0, 0, 2));
+    r.finish();
+    return e;
+  }
+
+  PoleIndex contact(ObjectReader& r, const char* key) const {
+    const nlohmann::json& v = r.required(key);
+    if (v.is_null()) return kNoPole;
+    if (!v.is_number_integer() || v.get<std::int64_t>() < 0 || v.get<std::int64_t>() > INT32_MAX)
+      r.fail(key, "must be a pole index (an integer >= 0) or null");
+    return static_cast<PoleIndex>(v.get<std::int64_t>());
+  }
+
+  DancerPose readDancer(const nlohmann::json& v, const std::string& pointer) const {
+    ObjectReader r(v, file_, pointer);
+    DancerPose pose;
+    const nlohmann::json& joints = r.required("joints");
+    const std::string jp = r.pointerTo("joints");
+    if (!joints.is_array() || joints.size() != kJointCount)
+      throw InputError(file_, jp, "must list " + std::to_string(kJointCount) + " joint positions");
+    for (std::size_t i = 0; i < kJointCount; ++i) pose.joints[i] = point(joints[i], jp, i);
+    ObjectReader c(r.required("contact"), file_, r.pointerTo("contact"));
+    pose.contact_left = contact(c, "left");
+    pose.contact_right = contact(c, "right");
+    c.finish();
+    r.finish();
+    return pose;
+  }
+
+  MotionFrame readFrame(const nlohmann::json& v, std::size_t index) const {
+    const std::string p = childPointer("/frames", index);
+    ObjectReader r(v, file_, p);
+    MotionFrame frame;
+    r.required("time");
+    frame.time = r.number("time", 0.0);
+    frame.head = readDancer(r.required("head"), r.pointerTo("head"));
+    frame.tail = readDancer(r.required("tail"), r.pointerTo("tail"));
+
+    ObjectReader lion(r.required("lion_head"), file_, r.pointerTo("lion_head"));
+    frame.lion_head.position = point(lion.required("position"), lion.pointer(), std::string("position"));
+    const auto q = numbers<4>(lion.required("rotation"), lion.pointer(), std::string("rotation"),
+                              "a quaternion [x, y, z, w]");
+    frame.lion_head.rotation = glm::dquat(q[3], q[0], q[1], q[2]);
+    lion.finish();
+
+    const nlohmann::json& body = r.required("body");
+    const std::string bp = r.pointerTo("body");
+    if (!body.is_array()) throw InputError(file_, bp, "must be an array of points");
+    frame.body.reserve(body.size());
+    for (std::size_t k = 0; k < body.size(); ++k) frame.body.push_back(point(body[k], bp, k));
+    r.finish();
+    return frame;
+  }
+
+  const std::string& file_;
+  FormatVersion version_;
+};
+
 }  // namespace
+
+Motion motionFromJson(const nlohmann::json& document, const std::string& file) {
+  return MotionReader(file).read(document);
+}
+
+Motion loadMotion(const std::string& path) { return motionFromJson(readJsonFile(path), path); }
 
 std::string motionToText(const Motion& motion) {
   // Keys in the contract's order, one frame per line: the file stays
   // readable and diffs stay small.
-  Motion header;
-  header.scene = motion.scene;
-  header.fps = motion.fps;
-  header.events = motion.events;
-  const nlohmann::ordered_json doc = buildDocument<nlohmann::ordered_json>(header);
   std::string text = "{\n";
-  for (const auto& [key, value] : doc.items()) {
-    if (key == "frames") continue;
-    const nlohmann::ordered_json& v =
-        key == "frame_count" ? nlohmann::ordered_json(motion.frames.size())
-        : key == "duration"
-            ? nlohmann::ordered_json(motion.frames.empty() ? 0.0 : rounded(motion.frames.back().time, 1e9))
-            : value;
-    text += "  \"" + key + "\": " + v.dump() + ",\n";
+  const auto line = [&text](const char* key, const nlohmann::ordered_json& value) {
+    text += std::string("  \"") + key + "\": " + value.dump() + ",\n";
+  };
+  line("format", formatString("motion", kMotionFormat));
+  line("scene", motion.scene);
+  line("fps", motion.fps);
+  line("frame_count", motion.frames.size());
+  line("duration", motion.frames.empty() ? 0.0 : rounded(motion.frames.back().time, 1e9));
+  nlohmann::ordered_json joints = nlohmann::ordered_json::array();
+  for (const char* name : kJointNames) joints.push_back(name);
+  line("joints", joints);
+  nlohmann::ordered_json bones = nlohmann::ordered_json::array();
+  for (const Bone& b : kBones)
+    bones.push_back(nlohmann::ordered_json::array({kJointNames[b.parent], kJointNames[b.child]}));
+  line("bones", bones);
+  nlohmann::ordered_json events = nlohmann::ordered_json::array();
+  for (const MotionEvent& e : motion.events) {
+    nlohmann::ordered_json event = nlohmann::ordered_json::object();
+    event["frame"] = e.frame;
+    event["move"] = e.move;
+    event["type"] = e.type;
+    event["phase"] = e.phase;
+    events.push_back(std::move(event));
   }
+  line("events", events);
+
   text.reserve(text.size() + motion.frames.size() * 2000);
   text += "  \"frames\": [";
   FrameWriter writer(text);

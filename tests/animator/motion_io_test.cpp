@@ -2,10 +2,13 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
 #include "liondance/animator/animator.h"
+#include "liondance/base/format_version.h"
 #include "liondance/base/input_error.h"
 #include "test_scenes.h"
 
@@ -17,6 +20,9 @@ Motion smallMotion() {
   return animate(scene, test::lanePlan(scene), AnimationSettings{});
 }
 
+/// The document as the one writer writes it, parsed.
+nlohmann::json documentOf(const Motion& m) { return nlohmann::json::parse(motionToText(m)); }
+
 std::string errorOf(const nlohmann::json& doc) {
   try {
     motionFromJson(doc, "m.json");
@@ -27,7 +33,7 @@ std::string errorOf(const nlohmann::json& doc) {
 }
 
 TEST(MotionIoValidity, RejectsWrongFormatJointsAndCounts) {
-  const nlohmann::json good = motionToJson(smallMotion());
+  const nlohmann::json good = documentOf(smallMotion());
   EXPECT_EQ(errorOf(good), "");
   nlohmann::json j = good;
   j["format"] = "liondance-motion/2";
@@ -46,12 +52,90 @@ TEST(MotionIoValidity, RejectsWrongFormatJointsAndCounts) {
   EXPECT_NE(errorOf(j).find("/frames/0/tail/contact/left"), std::string::npos);
   j = good;
   j["frames"][1].erase("lion_head");
-  EXPECT_NE(errorOf(j).find("/frames/1/lion_head"), std::string::npos);
+  EXPECT_EQ(errorOf(j), "m.json: /frames/1: missing required key \"lion_head\"");
+  j = good;
+  j["bones"][2] = {"neck", "chest"};
+  EXPECT_NE(errorOf(j).find("m.json: /bones/2: must be [\"chest\",\"neck\"]"), std::string::npos);
+  j = good;
+  j["events"][0]["type"] = "hop";
+  EXPECT_NE(errorOf(j).find("m.json: /events/0/type: must be one of"), std::string::npos);
+  j = good;
+  j["frames"][4]["lion_head"]["rotation"] = {0.0, 0.0, 1.0};
+  EXPECT_EQ(errorOf(j), "m.json: /frames/4/lion_head/rotation: must be a quaternion [x, y, z, w]");
+  j = good;
+  j["frames"][4]["lion_head"]["position"][2] = "up";
+  EXPECT_NE(errorOf(j).find("m.json: /frames/4/lion_head/position/2: must be a number"), std::string::npos);
+  j = good;
+  j["frames"][3]["body"][8] = {1.0, 2.0};
+  EXPECT_EQ(errorOf(j), "m.json: /frames/3/body/8: must be an array of 3 numbers [x, y, z]");
+}
+
+TEST(MotionIoValidity, RejectsUnknownKeysAtEveryLevelSuggestingTheNearest) {
+  const nlohmann::json good = documentOf(smallMotion());
+  struct Case {
+    nlohmann::json::json_pointer parent;
+    const char* key;
+    const char* expected;
+  };
+  const Case cases[] = {
+      {nlohmann::json::json_pointer(""), "frame_cont",
+       "m.json: /frame_cont: unknown key \"frame_cont\"; did you mean \"frame_count\"?"},
+      {nlohmann::json::json_pointer("/events/1"), "phse",
+       "m.json: /events/1/phse: unknown key \"phse\"; did you mean \"phase\"?"},
+      {nlohmann::json::json_pointer("/frames/5"), "tme",
+       "m.json: /frames/5/tme: unknown key \"tme\"; did you mean \"time\"?"},
+      {nlohmann::json::json_pointer("/frames/2/head"), "joint",
+       "m.json: /frames/2/head/joint: unknown key \"joint\"; did you mean \"joints\"?"},
+      {nlohmann::json::json_pointer("/frames/0/tail/contact"), "lefft",
+       "m.json: /frames/0/tail/contact/lefft: unknown key \"lefft\"; did you mean \"left\"?"},
+      {nlohmann::json::json_pointer("/frames/7/lion_head"), "positon",
+       "m.json: /frames/7/lion_head/positon: unknown key \"positon\"; did you mean \"position\"?"},
+      // Nothing close: no suggestion.
+      {nlohmann::json::json_pointer("/frames/1"), "colour",
+       "m.json: /frames/1/colour: unknown key \"colour\""},
+  };
+  for (const Case& c : cases) {
+    nlohmann::json j = good;
+    j[c.parent][c.key] = 1;
+    EXPECT_EQ(errorOf(j), c.expected) << c.parent.to_string() << "/" << c.key;
+  }
+}
+
+TEST(MotionIoValidity, RefusesANewerVersionNamingBoth) {
+  nlohmann::json j = documentOf(smallMotion());
+  j["format"] = "liondance-motion/1.1";
+  EXPECT_EQ(errorOf(j),
+            "m.json: /format: version 1.1 is newer than this program reads (1.0): upgrade liondance to read "
+            "\"liondance-motion/1.1\"");
+  j["format"] = "liondance-motion/2";
+  EXPECT_EQ(errorOf(j),
+            "m.json: /format: version 2.0 is newer than this program reads (1.0): upgrade liondance to read "
+            "\"liondance-motion/2\"");
+  j["format"] = "liondance-plan/1";
+  EXPECT_NE(errorOf(j).find("m.json: /format: must be \"liondance-motion/1\""), std::string::npos);
+  j.erase("format");
+  EXPECT_EQ(errorOf(j), "m.json: missing required key \"format\"");
+}
+
+TEST(MotionIo, ReadsVersionOneWrittenEitherWay) {
+  const Motion m = smallMotion();
+  nlohmann::json j = documentOf(m);
+  for (const char* format : {"liondance-motion/1", "liondance-motion/1.0"}) {
+    j["format"] = format;
+    EXPECT_EQ(errorOf(j), "") << format;
+    EXPECT_EQ(motionFromJson(j, "m.json").frames.size(), m.frames.size()) << format;
+  }
+}
+
+TEST(MotionIo, WritesTheFormatWithTheVersioningRule) {
+  const std::string text = motionToText(smallMotion());
+  EXPECT_EQ(text.rfind("{\n  \"format\": \"" + formatString("motion", kMotionFormat) + "\",\n", 0), 0u);
+  EXPECT_EQ(formatString("motion", kMotionFormat), "liondance-motion/1");
 }
 
 TEST(MotionIo, DocumentFollowsTheContract) {
   const Motion m = smallMotion();
-  const nlohmann::json j = motionToJson(m);
+  const nlohmann::json j = documentOf(m);
   EXPECT_EQ(j["format"], "liondance-motion/1");
   EXPECT_EQ(j["scene"], "test_lane");
   EXPECT_EQ(j["fps"], 30.0);
@@ -84,6 +168,23 @@ TEST(MotionIo, RoundTripsWithinWritingPrecision) {
   }
   // Written once more, the rounded motion gives the same text.
   EXPECT_EQ(motionToText(back), motionToText(m));
+}
+
+TEST(MotionIo, FileRoundTripIsByteIdentical) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "liondance_motion_io_round_trip";
+  std::filesystem::create_directories(dir);
+  const std::string a = (dir / "a.json").string(), b = (dir / "b.json").string();
+  saveMotion(a, smallMotion());
+  saveMotion(b, loadMotion(a));
+  const auto bytes = [](const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream out;
+    out << in.rdbuf();
+    return out.str();
+  };
+  EXPECT_FALSE(bytes(a).empty());
+  EXPECT_EQ(bytes(a), bytes(b));
+  std::filesystem::remove_all(dir);
 }
 
 TEST(MotionIo, SaveWritesTheWholeFileAtomically) {

@@ -1,11 +1,13 @@
 // Animating a 100-move plan at 60 fps: 90 walks of one row and 10 jumps of
-// two rows down a long lane (goal: under 50 ms per animation).
+// two rows down a long lane (goal: under 50 ms per animation), writing its
+// motion file and reading it back with the strict reader.
 
 #include <benchmark/benchmark.h>
 
 #include "liondance/animator/animator.h"
 #include "liondance/animator/gltf_export.h"
 #include "liondance/animator/motion_io.h"
+#include "liondance/base/json.h"
 #include "test_scenes.h"
 
 namespace liondance {
@@ -76,6 +78,20 @@ void BM_MotionToText100Moves(benchmark::State& state) {
   state.counters["bytes"] = static_cast<double>(bytes);
 }
 BENCHMARK(BM_MotionToText100Moves)->Unit(benchmark::kMillisecond);
+
+// Parsing the text and checking every key and number, as loadMotion does.
+void BM_MotionFromText100Moves(benchmark::State& state) {
+  const Fixture f;
+  const std::string text = motionToText(animate(f.scene, f.plan, f.settings));
+  std::size_t frames = 0;
+  for (auto _ : state) {
+    const Motion m = motionFromJson(parseJsonText(text, "bench.json"), "bench.json");
+    frames = m.frames.size();
+    benchmark::DoNotOptimize(m.frames.data());
+  }
+  state.counters["frames"] = static_cast<double>(frames);
+}
+BENCHMARK(BM_MotionFromText100Moves)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace liondance

@@ -11,9 +11,14 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
 
+#include "liondance/base/format_version.h"
 #include "liondance/planner/configuration.h"
 
 namespace liondance {
+
+/// The motion file format this program writes, and the newest it reads:
+/// "liondance-motion/1" (format_version.h has the versioning rule).
+constexpr FormatVersion kMotionFormat{1, 0};
 
 /// Joints of one dancer, in the order of the file's "joints" list.
 enum Joint : int {

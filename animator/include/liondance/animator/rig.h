@@ -18,7 +18,9 @@ struct Timeline;
 
 struct Rig {
   double leg_length = kReferenceLegLength;  ///< m, R of the scene (eq. 4.10)
-  double scale = 1.0;                       ///< R / kReferenceLegLength: every length below is scaled by it
+  /// R / kReferenceLegLength: every length of the skeletons (but the legs),
+  /// the lion's head and the cloth is the reference one scaled by it.
+  double scale = 1.0;
   /// The head dancer: thigh and shin as given in the settings, or automatic.
   SkeletonDimensions head;
   /// The tail dancer: the head dancer's, with the arms lengthened by tail_arm_scale.

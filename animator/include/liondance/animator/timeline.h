@@ -63,8 +63,9 @@ struct Segment {
   double start = 0.0;     ///< s, first_frame / fps
   double duration = 0.0;  ///< s, frame_count / fps
   Configuration from{}, to{};
-  Rest rest_from[2], rest_to[2];            ///< per dancer [head, tail]
-  double foot_yaw_from[4], foot_yaw_to[4];  ///< rad, per foot (Foot order)
+  Rest rest_from[2], rest_to[2];           ///< per dancer [head, tail]
+  double foot_yaw_from[4] = {0, 0, 0, 0};  ///< rad, each foot's toe at the start (Foot order)
+  double foot_yaw_to[4] = {0, 0, 0, 0};    ///< rad, each foot's toe at the end
   // walk phase: the swing of each foot that changes pole
   double swing_apex[4] = {0, 0, 0, 0};  ///< m, ankle z at the top of the arc
   // jump

@@ -1,7 +1,11 @@
 #pragma once
 // Outputs appear whole or not at all: write to a temporary name beside the
 // target, then rename over it (rename is atomic within one file system).
+// Every write is checked: a short write (a full disk), a failed fsync or a
+// failed close removes the temporary and throws, so a failed write never
+// leaves a partial or empty file under either name.
 
+#include <cstddef>
 #include <string>
 
 namespace liondance {
@@ -15,7 +19,14 @@ std::string temporaryPathFor(const std::string& path);
 /// std::runtime_error naming both.
 void commitTemporary(const std::string& temporary, const std::string& path);
 
-/// Writes `contents` to `path` through a temporary file.
+/// Writes `size` bytes at `data` to `path` through a temporary file: every
+/// write() checked (retried on EINTR and short writes), the file fsync'ed
+/// before the rename, close() checked. On any failure the temporary is
+/// removed and std::runtime_error names `path` and the system's error
+/// (strerror), e.g. "cannot write out/a.png: No space left on device".
+void writeFileAtomically(const std::string& path, const void* data, std::size_t size);
+
+/// The same for text or bytes held in a string.
 void writeFileAtomically(const std::string& path, const std::string& contents);
 
 }  // namespace liondance

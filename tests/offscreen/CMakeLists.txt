@@ -1,26 +1,45 @@
-# Tests of the offscreen stage, mirroring offscreen/src. Images are tiny
-# (160x90) so the suite stays cheap on 2 cores and under ASan.
-add_executable(liondance_offscreen_tests
-  test_support.cpp
-  context_test.cpp
-  render_settings_test.cpp
-  gltf_model_test.cpp
-  default_assets_test.cpp
-  frame_renderer_test.cpp
-  frame_image_test.cpp
-  output_paths_test.cpp
-  encode_queue_test.cpp
-  render_job_test.cpp
-  reference_image_test.cpp
-  cli_render_test.cpp)
-target_link_libraries(liondance_offscreen_tests PRIVATE liondance_offscreen GTest::gtest_main liondance_warnings)
-target_compile_definitions(liondance_offscreen_tests PRIVATE
+# Tests of the offscreen stage, mirroring offscreen/src, in two programs
+# (Magnum's FooTest / FooGLTest):
+# - liondance_offscreen_tests needs no GL context (settings, meshes, files,
+#   paths, the encode queue) and runs anywhere;
+# - liondance_offscreen_gltests creates contexts on the CPU back ends (and a
+#   GPU where one is listed): the back ends, the renderer, reference images,
+#   render jobs and the command line.
+# Images are tiny (160x90) so the suites stay cheap on 2 cores and under ASan.
+add_library(liondance_offscreen_test_support STATIC test_support.cpp)
+target_link_libraries(liondance_offscreen_test_support
+  PUBLIC liondance_offscreen GTest::gtest
+  PRIVATE liondance_warnings)
+
+set(offscreen_test_definitions
   LIONDANCE_SCENES_DIR="${LIONDANCE_SCENES_DIR}"
   LIONDANCE_CLI="$<TARGET_FILE:liondance>"
   LIONDANCE_ASSETS_TOOL="$<TARGET_FILE:liondance_assets>"
   LIONDANCE_OFFSCREEN_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference"
   LIONDANCE_OFFSCREEN_FAILURE_DIR="${CMAKE_CURRENT_BINARY_DIR}/offscreen_reference_failures")
-add_dependencies(liondance_offscreen_tests liondance liondance_assets)
-# Each test runs in its own process (llvmpipe starts its threads per context);
-# under ASan a rendering test takes a few seconds.
-gtest_discover_tests(liondance_offscreen_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+add_executable(liondance_offscreen_tests
+  render_settings_test.cpp
+  gltf_model_test.cpp
+  default_assets_test.cpp
+  frame_image_test.cpp
+  output_paths_test.cpp
+  encode_queue_test.cpp)
+add_dependencies(liondance_offscreen_tests liondance_assets)
+
+add_executable(liondance_offscreen_gltests
+  context_test.cpp
+  frame_renderer_test.cpp
+  frame_image_gltest.cpp
+  render_job_test.cpp
+  reference_image_test.cpp
+  cli_render_test.cpp)
+add_dependencies(liondance_offscreen_gltests liondance liondance_assets)
+
+foreach(suite liondance_offscreen_tests liondance_offscreen_gltests)
+  target_link_libraries(${suite} PRIVATE liondance_offscreen_test_support GTest::gtest_main liondance_warnings)
+  target_compile_definitions(${suite} PRIVATE ${offscreen_test_definitions})
+  # Each test runs in its own process (llvmpipe starts its threads per
+  # context); under ASan a rendering test takes a few seconds.
+  gtest_discover_tests(${suite} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endforeach()

@@ -6,5 +6,5 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 build=${1:-$root/build/release}
-LIONDANCE_ACCEPT_REFERENCES=1 "$build/tests/offscreen/liondance_offscreen_tests" --gtest_filter='*Reference*'
+LIONDANCE_ACCEPT_REFERENCES=1 "$build/tests/offscreen/liondance_offscreen_gltests" --gtest_filter='*Reference*'
 git -C "$root" status --short tests/offscreen/reference

@@ -1,4 +1,5 @@
-// Files: sRGB PNG, EXR half RGBA + float Z, atomic writes, identical bytes.
+// Files: sRGB PNG, EXR half RGBA + float Z, atomic writes; on made-up
+// frames, no GL context (frames from the renderer: frame_image_gltest.cpp).
 
 #include "liondance/offscreen/frame_image.h"
 
@@ -8,8 +9,6 @@
 #include <filesystem>
 #include <limits>
 
-#include "liondance/offscreen/render_settings.h"
-#include "liondance/offscreen/scene_view.h"
 #include "liondance/base/input_error.h"
 #include "test_support.h"
 
@@ -37,75 +36,6 @@ TEST(FrameImageValidity, HalfDecoding) {
   EXPECT_TRUE(std::isinf(halfToFloat(0x7C00)));
   EXPECT_TRUE(std::isnan(halfToFloat(0x7E00)));
 }
-
-/// The tiny scene drawn once on `backend`.
-FramePixels tinyFrame(Backend backend) {
-  ContextRequest request;
-  request.backend = backend;
-  std::unique_ptr<GlContext> context = createContext(request);
-  const Scene scene = test::tinyScene();
-  const RenderSettings settings = parseRenderSettings(scene);
-  FramePixels pixels;
-  FrameRenderer renderer(*context, settings.width, settings.height, settings.samples);
-  const SceneModels models = loadSceneModels(renderer, settings.assets);
-  renderer.render(buildFrame(scene, settings, models, nullptr, 0.0), true, pixels);
-  return pixels;
-}
-
-class FilesOnBackend : public ::testing::TestWithParam<Backend> {};
-
-TEST_P(FilesOnBackend, ExrHasHalfRgbaAndFloatCameraDistance) {
-  const FramePixels frame = tinyFrame(GetParam());
-  const auto dir = test::scratchDir();
-  const std::string path = (dir / "f.exr").string();
-  writeExr(frame, path);
-  const ImageData image = readImage(path);
-  ASSERT_EQ(image.width, 160);
-  ASSERT_EQ(image.height, 90);
-  ASSERT_EQ(image.channels, (std::vector<std::string>{"R", "G", "B", "A", "Z"}));
-  const std::vector<float> distance = cameraDistance(frame);
-  // Top-left in the file is the last GL row; compare a few pixels exactly.
-  for (int y : {0, 45, 89})
-    for (int x : {0, 80, 159}) {
-      const std::size_t gl = static_cast<std::size_t>(89 - y) * 160 + static_cast<std::size_t>(x);
-      EXPECT_EQ(image.at(x, y, 0), halfToFloat(frame.rgba[4 * gl]));
-      EXPECT_EQ(image.at(x, y, 3), 1.0f);
-      EXPECT_EQ(image.at(x, y, 4), distance[gl]);
-    }
-  EXPECT_TRUE(std::isinf(image.at(80, 0, 4)));  // sky
-  EXPECT_TRUE(test::leftoverTemporaries(dir).empty());
-}
-
-TEST_P(FilesOnBackend, PngIsEightBitSrgbOfTheLinearFrame) {
-  const FramePixels frame = tinyFrame(GetParam());
-  const auto dir = test::scratchDir();
-  const std::string path = (dir / "f.png").string();
-  writePng(frame, path, 1);
-  const ImageData image = readImage(path);
-  ASSERT_EQ(image.channels.size(), 3u);
-  for (int y : {0, 45, 89})
-    for (int x : {0, 80, 159}) {
-      const std::size_t gl = static_cast<std::size_t>(89 - y) * 160 + static_cast<std::size_t>(x);
-      for (int c = 0; c < 3; ++c)
-        EXPECT_EQ(std::lround(image.at(x, y, c) * 255.0f),
-                  linearToSrgb8(halfToFloat(frame.rgba[4 * gl + static_cast<std::size_t>(c)])));
-    }
-}
-
-TEST_P(FilesOnBackend, SameFrameSameBytes) {
-  const auto dir = test::scratchDir();
-  const FramePixels a = tinyFrame(GetParam());
-  const FramePixels b = tinyFrame(GetParam());
-  writePng(a, (dir / "a.png").string(), 1);
-  writePng(b, (dir / "b.png").string(), 1);
-  writeExr(a, (dir / "a.exr").string());
-  writeExr(b, (dir / "b.exr").string());
-  EXPECT_EQ(test::readBytes(dir / "a.png"), test::readBytes(dir / "b.png"));
-  EXPECT_EQ(test::readBytes(dir / "a.exr"), test::readBytes(dir / "b.exr"));
-}
-
-INSTANTIATE_TEST_SUITE_P(Offscreen, FilesOnBackend, ::testing::ValuesIn(test::cpuBackends()),
-                         test::backendName);
 
 TEST(FrameImage, CompressionLevelChangesSizeNotPixels) {
   FramePixels frame;

@@ -1,13 +1,27 @@
 #include "liondance/offscreen/frame_image.h"
 
-#include <OpenImageIO/imageio.h>
+#include <Imath/ImathBox.h>
+#include <Imath/half.h>
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfCompression.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfIO.h>
+#include <OpenEXR/ImfInputFile.h>
+#include <OpenEXR/ImfOutputFile.h>
+#include <png.h>
 
 #include <array>
+#include <cerrno>
 #include <cmath>
+#include <csetjmp>
+#include <cstddef>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 #include <limits>
-#include <memory>
+#include <new>
 #include <stdexcept>
 
 #include <glm/geometric.hpp>
@@ -31,53 +45,238 @@ const std::array<std::uint8_t, 65536>& srgbTable() {
   return table;
 }
 
-/// Opens `path` for writing or throws naming it and OIIO's error.
-std::unique_ptr<OIIO::ImageOutput> openOutput(const std::string& path, const OIIO::ImageSpec& spec) {
-  auto out = OIIO::ImageOutput::create(path);
-  if (!out) throw std::runtime_error("cannot write " + path + ": " + OIIO::geterror());
-  if (!out->open(path, spec)) throw std::runtime_error("cannot write " + path + ": " + out->geterror());
-  return out;
+// --- libpng -----------------------------------------------------------------
+// libpng reports errors by longjmp. The calls that may fail run in small
+// functions of their own (pngEncodeRows, pngReadHeader, pngReadRows) whose
+// locals have no destructors, so a longjmp out of libpng skips no C++
+// clean-up; everything owned lives in the callers.
+
+/// libpng's error message, kept for the exception thrown after the longjmp.
+struct PngError {
+  char message[256] = "";
+};
+
+void pngOnError(png_structp png, png_const_charp message) {
+  auto* error = static_cast<PngError*>(png_get_error_ptr(png));
+  std::snprintf(error->message, sizeof error->message, "%s", message);
+  png_longjmp(png, 1);
 }
 
-/// Writes through a temporary file; the temporary is removed on failure.
-template <typename Write>
-void writeAtomically(const std::string& path, Write&& write) {
-  const std::string temporary = temporaryPathFor(path);
+void pngOnWarning(png_structp, png_const_charp) {}
+
+void pngWriteToVector(png_structp png, png_bytep data, png_size_t size) {
+  auto* bytes = static_cast<std::vector<std::uint8_t>*>(png_get_io_ptr(png));
+  bool grown = true;
   try {
-    write(temporary);
-  } catch (...) {
-    std::remove(temporary.c_str());
-    throw;
+    bytes->insert(bytes->end(), data, data + size);
+  } catch (const std::bad_alloc&) {
+    grown = false;
   }
-  commitTemporary(temporary, path);
+  if (!grown) png_error(png, "out of memory");  // outside the catch: it longjmps
+}
+
+void pngFlush(png_structp) {}
+
+/// Where pngReadFromMemory reads from.
+struct PngSource {
+  const std::uint8_t* data;
+  std::size_t size;
+  std::size_t offset;
+};
+
+void pngReadFromMemory(png_structp png, png_bytep out, png_size_t size) {
+  auto* source = static_cast<PngSource*>(png_get_io_ptr(png));
+  if (size > source->size - source->offset) png_error(png, "the file is truncated");
+  std::memcpy(out, source->data + source->offset, size);
+  source->offset += size;
+}
+
+/// Owns a libpng write or read struct and its info struct.
+struct PngWriteStruct {
+  png_structp png = nullptr;
+  png_infop info = nullptr;
+  ~PngWriteStruct() { png_destroy_write_struct(&png, &info); }
+};
+struct PngReadStruct {
+  png_structp png = nullptr;
+  png_infop info = nullptr;
+  ~PngReadStruct() { png_destroy_read_struct(&png, &info, nullptr); }
+};
+
+/// Writes the header and `height` rows of `width` 8-bit RGB pixels, top row
+/// first. False after a libpng error (the message is in the error struct).
+bool pngEncodeRows(png_structp png, png_infop info, const std::uint8_t* rgb, png_uint_32 width,
+                   png_uint_32 height, int compression_level) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_set_IHDR(png, info, width, height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  // The sRGB chunk (with the gAMA and cHRM that stand for it in older
+  // readers) says how the values are encoded; no tIME chunk.
+  png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
+  png_set_compression_level(png, compression_level);
+  // libpng's adaptive filtering tries five filters per row; "up" alone gives
+  // the same size on rendered frames (smooth vertical gradients) in a third
+  // of the time (1280x720: 9 ms instead of 28 ms at level 1).
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
+  png_write_info(png, info);
+  const std::size_t stride = static_cast<std::size_t>(width) * 3;
+  for (png_uint_32 y = 0; y < height; ++y) png_write_row(png, rgb + y * stride);
+  png_write_end(png, info);
+  return true;
+}
+
+/// The image's layout after expanding palettes, low bit depths and tRNS.
+struct PngLayout {
+  png_uint_32 width;
+  png_uint_32 height;
+  int channels;
+  int bit_depth;
+};
+
+bool pngReadHeader(png_structp png, png_infop info, PngLayout* layout) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_read_info(png, info);
+  png_set_expand(png);  // palette -> RGB, grey < 8 bits -> 8, tRNS -> alpha
+  png_set_interlace_handling(png);
+  png_read_update_info(png, info);
+  layout->width = png_get_image_width(png, info);
+  layout->height = png_get_image_height(png, info);
+  layout->channels = png_get_channels(png, info);
+  layout->bit_depth = png_get_bit_depth(png, info);
+  return true;
+}
+
+bool pngReadRows(png_structp png, png_infop info, png_bytepp rows) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_read_image(png, rows);
+  png_read_end(png, info);
+  return true;
+}
+
+ImageData decodePng(const std::vector<std::uint8_t>& bytes, const std::string& path) {
+  PngError error;
+  PngReadStruct s;
+  s.png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &error, pngOnError, pngOnWarning);
+  if (s.png) s.info = png_create_info_struct(s.png);
+  if (!s.png || !s.info) throw std::runtime_error("cannot read " + path + ": out of memory");
+  PngSource source{bytes.data(), bytes.size(), 0};
+  png_set_read_fn(s.png, &source, pngReadFromMemory);
+  PngLayout layout{};
+  if (!pngReadHeader(s.png, s.info, &layout))
+    throw std::runtime_error("cannot read " + path + ": " + error.message);
+  const std::size_t w = layout.width, h = layout.height, channels = static_cast<std::size_t>(layout.channels);
+  const std::size_t bytes_per_value = layout.bit_depth == 16 ? 2 : 1;
+  const std::size_t stride = w * channels * bytes_per_value;
+  std::vector<std::uint8_t> raw(stride * h);
+  std::vector<png_bytep> rows(h);
+  for (std::size_t y = 0; y < h; ++y) rows[y] = raw.data() + y * stride;
+  if (!pngReadRows(s.png, s.info, rows.data()))
+    throw std::runtime_error("cannot read " + path + ": " + error.message);
+
+  ImageData image;
+  image.width = static_cast<int>(w);
+  image.height = static_cast<int>(h);
+  static const std::vector<std::string> kNames[] = {{"Y"}, {"Y", "A"}, {"R", "G", "B"}, {"R", "G", "B", "A"}};
+  image.channels = kNames[channels - 1];
+  image.pixels.resize(w * h * channels);
+  if (bytes_per_value == 1) {
+    for (std::size_t i = 0; i < image.pixels.size(); ++i)
+      image.pixels[i] = static_cast<float>(raw[i]) / 255.0f;
+  } else {  // big-endian
+    for (std::size_t i = 0; i < image.pixels.size(); ++i)
+      image.pixels[i] = static_cast<float>(raw[2 * i] << 8 | raw[2 * i + 1]) / 65535.0f;
+  }
+  return image;
+}
+
+// --- OpenEXR ----------------------------------------------------------------
+
+/// An OpenEXR output stream into memory (OutputFile seeks back to write the
+/// line offset table, so this is a buffer with a position, not an append).
+class MemoryOStream : public Imf::OStream {
+ public:
+  explicit MemoryOStream(std::size_t expected) : Imf::OStream("memory") { bytes_.reserve(expected); }
+
+  void write(const char c[], int n) override {
+    const std::size_t end = position_ + static_cast<std::size_t>(n);
+    if (end > bytes_.size()) bytes_.resize(end);
+    std::memcpy(bytes_.data() + position_, c, static_cast<std::size_t>(n));
+    position_ = end;
+  }
+  std::uint64_t tellp() override { return position_; }
+  void seekp(std::uint64_t position) override { position_ = static_cast<std::size_t>(position); }
+
+  std::vector<std::uint8_t> take() { return std::move(bytes_); }
+
+ private:
+  std::vector<std::uint8_t> bytes_;
+  std::size_t position_ = 0;
+};
+
+/// An OpenEXR input stream over bytes already read.
+class MemoryIStream : public Imf::IStream {
+ public:
+  MemoryIStream(const std::vector<std::uint8_t>& bytes, const std::string& name)
+      : Imf::IStream(name.c_str()), bytes_(bytes) {}
+
+  bool read(char c[], int n) override {
+    if (n < 0 || position_ > bytes_.size() || static_cast<std::size_t>(n) > bytes_.size() - position_)
+      throw std::runtime_error("the file is truncated");
+    std::memcpy(c, bytes_.data() + position_, static_cast<std::size_t>(n));
+    position_ += static_cast<std::size_t>(n);
+    return position_ < bytes_.size();
+  }
+  std::uint64_t tellg() override { return position_; }
+  void seekg(std::uint64_t position) override { position_ = static_cast<std::size_t>(position); }
+
+ private:
+  const std::vector<std::uint8_t>& bytes_;
+  std::size_t position_ = 0;
+};
+
+ImageData decodeExr(const std::vector<std::uint8_t>& bytes, const std::string& path) {
+  try {
+    MemoryIStream stream(bytes, path);
+    Imf::InputFile file(stream, 0);  // no threads: callers run their own
+    const Imath::Box2i window = file.header().dataWindow();
+    ImageData image;
+    image.width = window.max.x - window.min.x + 1;
+    image.height = window.max.y - window.min.y + 1;
+    for (const char* name : {"R", "G", "B", "A"})
+      if (file.header().channels().findChannel(name)) image.channels.emplace_back(name);
+    for (auto c = file.header().channels().begin(); c != file.header().channels().end(); ++c) {
+      const std::string name = c.name();
+      if (name != "R" && name != "G" && name != "B" && name != "A") image.channels.push_back(name);
+    }
+    const std::size_t n = image.channels.size();
+    image.pixels.resize(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * n);
+    Imf::FrameBuffer buffer;
+    for (std::size_t i = 0; i < n; ++i)
+      buffer.insert(image.channels[i],
+                    Imf::Slice::Make(Imf::FLOAT, image.pixels.data() + i, window, n * sizeof(float),
+                                     n * sizeof(float) * static_cast<std::size_t>(image.width)));
+    file.setFrameBuffer(buffer);
+    file.readPixels(window.min.y, window.max.y);
+    return image;
+  } catch (const std::exception& e) {
+    throw std::runtime_error("cannot read " + path + ": " + e.what());
+  }
+}
+
+std::vector<std::uint8_t> readBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path + ": " + std::strerror(errno));
+  std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw std::runtime_error("cannot read " + path + ": read error");
+  return bytes;
 }
 
 }  // namespace
 
 float halfToFloat(std::uint16_t half) {
-  const std::uint32_t sign = (half & 0x8000u) << 16;
-  const std::uint32_t exponent = (half >> 10) & 0x1Fu;
-  std::uint32_t mantissa = half & 0x3FFu;
-  std::uint32_t bits;
-  if (exponent == 0) {
-    if (mantissa == 0) {
-      bits = sign;
-    } else {  // subnormal: normalise
-      int e = -1;
-      do {
-        ++e;
-        mantissa <<= 1;
-      } while ((mantissa & 0x400u) == 0);
-      bits = sign | static_cast<std::uint32_t>(127 - 15 - e) << 23 | (mantissa & 0x3FFu) << 13;
-    }
-  } else if (exponent == 31) {
-    bits = sign | 0x7F800000u | mantissa << 13;
-  } else {
-    bits = sign | (exponent + 127 - 15) << 23 | mantissa << 13;
-  }
-  float f;
-  std::memcpy(&f, &bits, 4);
-  return f;
+  Imath::half value;
+  value.setBits(half);
+  return static_cast<float>(value);
 }
 
 std::uint8_t linearToSrgb8(float linear) {
@@ -108,7 +307,10 @@ std::vector<float> cameraDistance(const FramePixels& frame) {
   return out;
 }
 
-void writePng(const FramePixels& frame, const std::string& path, int compression_level) {
+std::vector<std::uint8_t> encodePng(const FramePixels& frame, int compression_level) {
+  if (compression_level < 0 || compression_level > 9)
+    throw std::invalid_argument("PNG compression level must be 0..9, not " +
+                                std::to_string(compression_level));
   const std::size_t w = static_cast<std::size_t>(frame.width), h = static_cast<std::size_t>(frame.height);
   const auto& table = srgbTable();
   std::vector<std::uint8_t> rgb(w * h * 3);
@@ -121,19 +323,28 @@ void writePng(const FramePixels& frame, const std::string& path, int compression
       dst[3 * x + 2] = table[src[4 * x + 2]];
     }
   }
-  OIIO::ImageSpec spec(frame.width, frame.height, 3, OIIO::TypeDesc::UINT8);
-  spec.attribute("oiio:ColorSpace", "sRGB");
-  spec.attribute("png:compressionLevel", compression_level);
-  // libpng's adaptive filtering tries five filters per row; "up" alone gives
-  // the same size on rendered frames (smooth vertical gradients) in a third
-  // of the time (1280x720: 9 ms instead of 28 ms at level 1).
-  constexpr int kPngFilterUp = 0x20;  // PNG_FILTER_UP
-  spec.attribute("png:filter", kPngFilterUp);
-  writeAtomically(path, [&](const std::string& temporary) {
-    auto out = openOutput(temporary, spec);
-    if (!out->write_image(OIIO::TypeDesc::UINT8, rgb.data()) || !out->close())
-      throw std::runtime_error("cannot write " + path + ": " + out->geterror());
-  });
+  std::vector<std::uint8_t> bytes;
+  bytes.reserve(w * h / 8);  // rendered frames compress to about 1/16 of their RGB bytes
+  PngError error;
+  PngWriteStruct s;
+  s.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &error, pngOnError, pngOnWarning);
+  if (s.png) s.info = png_create_info_struct(s.png);
+  if (!s.png || !s.info) throw std::runtime_error("cannot encode PNG: out of memory");
+  png_set_write_fn(s.png, &bytes, pngWriteToVector, pngFlush);
+  if (!pngEncodeRows(s.png, s.info, rgb.data(), static_cast<png_uint_32>(w), static_cast<png_uint_32>(h),
+                     compression_level))
+    throw std::runtime_error(std::string("cannot encode PNG: ") + error.message);
+  return bytes;
+}
+
+void writePng(const FramePixels& frame, const std::string& path, int compression_level) {
+  std::vector<std::uint8_t> bytes;
+  try {
+    bytes = encodePng(frame, compression_level);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error("cannot write " + path + ": " + e.what());
+  }
+  writeFileAtomically(path, bytes.data(), bytes.size());
 }
 
 ExrCompression parseExrCompression(const std::string& text, const std::string& option) {
@@ -144,10 +355,10 @@ ExrCompression parseExrCompression(const std::string& text, const std::string& o
   throw InputError("", option, "must be zip, none, rle or piz, not \"" + text + "\"");
 }
 
-void writeExr(const FramePixels& frame, const std::string& path, ExrCompression compression) {
+std::vector<std::uint8_t> encodeExr(const FramePixels& frame, ExrCompression compression) {
   const std::size_t w = static_cast<std::size_t>(frame.width), h = static_cast<std::size_t>(frame.height);
   const std::vector<float> distance = cameraDistance(frame);
-  // Native layout of the file's channels: R, G, B, A half, Z float.
+  // The file's channels interleaved, rows top first: R, G, B, A half, Z float.
   struct Pixel {
     std::uint16_t rgba[4];
     float z;
@@ -162,25 +373,46 @@ void writeExr(const FramePixels& frame, const std::string& path, ExrCompression 
       p.z = distance[src_row * w + x];
     }
   }
-  OIIO::ImageSpec spec(frame.width, frame.height, 5, OIIO::TypeDesc::HALF);
-  spec.channelnames = {"R", "G", "B", "A", "Z"};
-  spec.channelformats = {OIIO::TypeDesc::HALF, OIIO::TypeDesc::HALF, OIIO::TypeDesc::HALF,
-                         OIIO::TypeDesc::HALF, OIIO::TypeDesc::FLOAT};
-  spec.alpha_channel = 3;
-  spec.z_channel = 4;
-  // zip at level 1 costs about 100 ms at 1280x720 against 130+ at the
-  // default level, for 4 % more bytes.
-  const char* const names[] = {"zip:1", "none", "rle", "piz"};
-  spec.attribute("compression", names[static_cast<int>(compression)]);
-  spec.attribute("oiio:ColorSpace", "Linear");
-  // OpenImageIO stamps EXR files with the current time unless DateTime is
-  // set; a fixed value keeps reruns byte-identical.
-  spec.attribute("DateTime", "1970:01:01 00:00:00");
-  writeAtomically(path, [&](const std::string& temporary) {
-    auto out = openOutput(temporary, spec);
-    if (!out->write_image(OIIO::TypeDesc::UNKNOWN, pixels.data(), sizeof(Pixel)) || !out->close())
-      throw std::runtime_error("cannot write " + path + ": " + out->geterror());
-  });
+  try {
+    // The default header: no time stamp or software name, so the same pixels
+    // give the same bytes.
+    Imf::Header header(frame.width, frame.height);
+    const Imf::Compression kinds[] = {Imf::ZIP_COMPRESSION, Imf::NO_COMPRESSION, Imf::RLE_COMPRESSION,
+                                      Imf::PIZ_COMPRESSION};
+    header.compression() = kinds[static_cast<int>(compression)];
+    // zip at level 1 costs about 100 ms at 1280x720 against 130+ at the
+    // default level, for 4 % more bytes. (Not stored in the file.)
+    header.zipCompressionLevel() = 1;
+    Imf::FrameBuffer buffer;
+    char* base = reinterpret_cast<char*>(pixels.data());
+    const char* const names[] = {"R", "G", "B", "A"};
+    for (std::size_t c = 0; c < 4; ++c) {
+      header.channels().insert(names[c], Imf::Channel(Imf::HALF));
+      buffer.insert(names[c], Imf::Slice(Imf::HALF, base + c * sizeof(std::uint16_t), sizeof(Pixel),
+                                         sizeof(Pixel) * w));
+    }
+    header.channels().insert("Z", Imf::Channel(Imf::FLOAT));
+    buffer.insert("Z", Imf::Slice(Imf::FLOAT, base + offsetof(Pixel, z), sizeof(Pixel), sizeof(Pixel) * w));
+    MemoryOStream stream(w * h * sizeof(Pixel) / 4);
+    {
+      Imf::OutputFile file(stream, header, 0);  // no threads: the encode queue runs ours
+      file.setFrameBuffer(buffer);
+      file.writePixels(frame.height);
+    }  // the destructor writes the line offset table
+    return stream.take();
+  } catch (const std::exception& e) {
+    throw std::runtime_error(std::string("cannot encode EXR: ") + e.what());
+  }
+}
+
+void writeExr(const FramePixels& frame, const std::string& path, ExrCompression compression) {
+  std::vector<std::uint8_t> bytes;
+  try {
+    bytes = encodeExr(frame, compression);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error("cannot write " + path + ": " + e.what());
+  }
+  writeFileAtomically(path, bytes.data(), bytes.size());
 }
 
 int ImageData::channel(const std::string& name) const {
@@ -190,19 +422,12 @@ int ImageData::channel(const std::string& name) const {
 }
 
 ImageData readImage(const std::string& path) {
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) throw std::runtime_error("cannot read " + path + ": " + OIIO::geterror());
-  const OIIO::ImageSpec& spec = in->spec();
-  ImageData image;
-  image.width = spec.width;
-  image.height = spec.height;
-  image.channels.assign(spec.channelnames.begin(), spec.channelnames.end());
-  image.pixels.resize(static_cast<std::size_t>(spec.width) * static_cast<std::size_t>(spec.height) *
-                      static_cast<std::size_t>(spec.nchannels));
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.pixels.data()))
-    throw std::runtime_error("cannot read " + path + ": " + in->geterror());
-  in->close();
-  return image;
+  const std::vector<std::uint8_t> bytes = readBytes(path);
+  static const std::uint8_t kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+  static const std::uint8_t kExr[4] = {0x76, 0x2F, 0x31, 0x01};
+  if (bytes.size() >= 8 && std::memcmp(bytes.data(), kPng, 8) == 0) return decodePng(bytes, path);
+  if (bytes.size() >= 4 && std::memcmp(bytes.data(), kExr, 4) == 0) return decodeExr(bytes, path);
+  throw std::runtime_error("cannot read " + path + ": not a PNG or EXR file");
 }
 
 }  // namespace liondance

@@ -2,19 +2,17 @@
 
 #include <sys/resource.h>
 
-#include <OpenImageIO/imageio.h>
-
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <ostream>
 #include <thread>
 
+#include "liondance/base/input_error.h"
 #include "liondance/offscreen/encode_queue.h"
 #include "liondance/offscreen/frame_image.h"
 #include "liondance/offscreen/frame_renderer.h"
 #include "liondance/offscreen/scene_view.h"
-#include "liondance/base/input_error.h"
 
 namespace liondance {
 
@@ -75,10 +73,6 @@ RenderReport renderSequence(const Scene& scene, const Motion* motion, const Rend
   if (log)
     *log << attempts << "backend: " << report.backend << " (" << report.renderer << ", OpenGL "
          << context->version() << ")\n";
-
-  // OIIO and OpenEXR must not add threads of their own: the encoders are ours.
-  OIIO::attribute("threads", 1);
-  OIIO::attribute("exr_threads", 1);
 
   if (!naming.directory().empty()) std::filesystem::create_directories(naming.directory());
   const bool with_depth =

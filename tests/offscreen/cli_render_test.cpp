@@ -4,6 +4,7 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -70,22 +71,44 @@ TEST(CliRenderValidity, MissingEglDeviceIsExitThree) {
   EXPECT_NE(run.output.find("EGL device 99 does not exist"), std::string::npos) << run.output;
 }
 
-TEST(CliRender, BinaryLinksNeitherGlNorABackEnd) {
-  // libGL or libOpenGL ahead of libOSMesa turns every GL call into a no-op;
-  // the back ends' libraries are opened at run time instead. (libGL may
-  // still arrive indirectly, through OpenImageIO's OpenCV: harmless, since
-  // every entry point comes from the back end's GetProcAddress, which the
-  // OSMesa pixel tests check.)
-  FILE* pipe = popen(("readelf -d " + std::string(LIONDANCE_CLI) + " 2>&1").c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
+/// A command's stdout and stderr; `ok` false when it did not exit 0.
+std::string commandOutput(const std::string& command, bool* ok) {
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
   std::string out;
+  if (!pipe) {
+    *ok = false;
+    return out;
+  }
   std::array<char, 4096> buffer{};
   std::size_t n;
   while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) out.append(buffer.data(), n);
-  if (pclose(pipe) != 0) GTEST_SKIP() << "readelf is not available";
+  *ok = pclose(pipe) == 0;
+  return out;
+}
+
+TEST(CliRender, BinaryLinksNeitherGlNorABackEnd) {
+  // libGL or libOpenGL ahead of libOSMesa turns every GL call into a no-op;
+  // the back ends' libraries are opened at run time instead.
+  bool ok = false;
+  const std::string out = commandOutput("readelf -d " + std::string(LIONDANCE_CLI), &ok);
+  if (!ok) GTEST_SKIP() << "readelf is not available";
   ASSERT_NE(out.find("NEEDED"), std::string::npos) << out;
   for (const char* library : {"[libGL.so", "[libOpenGL.so", "[libOSMesa.so", "[libEGL.so", "[libGLX.so"})
     EXPECT_EQ(out.find(library), std::string::npos) << library << " is linked:\n" << out;
+}
+
+TEST(CliRender, BinaryIsLean) {
+  // Every library the program loads, directly or not (ldd): PNG and EXR come
+  // from libpng and OpenEXR, not OpenImageIO, which brought ~260 (OpenCV,
+  // ffmpeg, libGL among them) into every run, even a 0.3 ms plan.
+  bool ok = false;
+  const std::string out = commandOutput("ldd " + std::string(LIONDANCE_CLI), &ok);
+  if (!ok) GTEST_SKIP() << "ldd is not available";
+  for (const char* library :
+       {"libOpenImageIO", "libopencv", "libavcodec", "libGL.so", "libOpenGL.so", "libGLX"})
+    EXPECT_EQ(out.find(library), std::string::npos) << library << " is loaded:\n" << out;
+  const auto lines = std::count(out.begin(), out.end(), '\n');
+  EXPECT_LE(lines, 20) << out;  // 12 on Debian 12: libpng, OpenEXR + Imath, zlib, the C/C++ runtime
 }
 
 TEST(CliRender, StillOnEachBackendSaysWhichAndRerunsIdentically) {

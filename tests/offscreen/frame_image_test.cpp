@@ -1,14 +1,22 @@
-// Files: sRGB PNG, EXR half RGBA + float Z, atomic writes; on made-up
-// frames, no GL context (frames from the renderer: frame_image_gltest.cpp).
+// Files: sRGB PNG, EXR half RGBA + float Z, atomic and checked writes,
+// identical bytes, reading back; on made-up frames, no GL context (frames
+// from the renderer: frame_image_gltest.cpp).
 
 #include "liondance/offscreen/frame_image.h"
 
+#include <sys/mount.h>
+
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 
+#include "liondance/base/atomic_file.h"
 #include "liondance/base/input_error.h"
 #include "test_support.h"
 
@@ -35,6 +43,87 @@ TEST(FrameImageValidity, HalfDecoding) {
   EXPECT_EQ(halfToFloat(0x0001), std::ldexp(1.0f, -24));
   EXPECT_TRUE(std::isinf(halfToFloat(0x7C00)));
   EXPECT_TRUE(std::isnan(halfToFloat(0x7E00)));
+}
+
+/// A frame of smooth made-up colours, with depth.
+FramePixels madeUpFrame(int width, int height) {
+  FramePixels frame;
+  frame.width = width;
+  frame.height = height;
+  frame.rgba.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
+  for (std::size_t i = 0; i < frame.rgba.size(); ++i)
+    frame.rgba[i] = static_cast<std::uint16_t>(0x3000 + (i * 13) % 4096);
+  frame.depth.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 0.25f);
+  return frame;
+}
+
+/// The PNG's chunk types in order.
+std::vector<std::string> pngChunks(const std::vector<std::uint8_t>& png) {
+  std::vector<std::string> chunks;
+  for (std::size_t at = 8; at + 8 <= png.size();) {
+    const std::size_t length = static_cast<std::size_t>(png[at]) << 24 |
+                               static_cast<std::size_t>(png[at + 1]) << 16 |
+                               static_cast<std::size_t>(png[at + 2]) << 8 | png[at + 3];
+    chunks.emplace_back(reinterpret_cast<const char*>(&png[at + 4]), 4);
+    at += 12 + length;
+  }
+  return chunks;
+}
+
+TEST(FrameImageValidity, UnreadableFilesNameThemselves) {
+  const auto dir = test::scratchDir();
+  auto message = [](const std::string& path) {
+    try {
+      readImage(path);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string missing = (dir / "missing.png").string();
+  EXPECT_NE(message(missing).find("cannot read " + missing), std::string::npos) << message(missing);
+  const std::string text = (dir / "text.png").string();
+  std::ofstream(text) << "not an image";
+  EXPECT_NE(message(text).find("not a PNG or EXR file"), std::string::npos) << message(text);
+  // Cut short: libpng's and OpenEXR's own errors, still naming the file.
+  const FramePixels frame = madeUpFrame(32, 16);
+  for (const auto& [name, bytes] :
+       {std::pair<std::string, std::vector<std::uint8_t>>{"cut.png", encodePng(frame, 1)},
+        {"cut.exr", encodeExr(frame)}}) {
+    const std::string path = (dir / name).string();
+    std::ofstream(path, std::ios::binary)
+        .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size() / 2));
+    EXPECT_EQ(message(path).rfind("cannot read " + path + ": ", 0), 0u) << message(path);
+  }
+}
+
+TEST(FrameImage, PngIsRgbEightBitWithAnSrgbChunkAndNoTime) {
+  const std::vector<std::uint8_t> png = encodePng(madeUpFrame(32, 16), 1);
+  ASSERT_GT(png.size(), 33u);
+  EXPECT_EQ(png[24], 8);  // IHDR bit depth
+  EXPECT_EQ(png[25], 2);  // IHDR colour type: RGB
+  const std::vector<std::string> chunks = pngChunks(png);
+  EXPECT_EQ(chunks.front(), "IHDR");
+  EXPECT_EQ(chunks.back(), "IEND");
+  EXPECT_NE(std::find(chunks.begin(), chunks.end(), "sRGB"), chunks.end());
+  EXPECT_EQ(std::find(chunks.begin(), chunks.end(), "tIME"), chunks.end());
+}
+
+TEST(FrameImage, ExrBytesDependOnThePixelsAlone) {
+  const FramePixels frame = madeUpFrame(40, 24);
+  const std::vector<std::uint8_t> a = encodeExr(frame), b = encodeExr(frame);
+  EXPECT_EQ(a, b);
+  const std::string bytes(a.begin(), a.end());
+  for (const char* stamp : {"capDate", "utcOffset", "DateTime", "software"})
+    EXPECT_EQ(bytes.find(stamp), std::string::npos) << stamp;
+  const auto dir = test::scratchDir();
+  writeExr(frame, (dir / "f.exr").string());
+  EXPECT_EQ(test::readBytes(dir / "f.exr"), bytes);
+  const ImageData image = readImage((dir / "f.exr").string());
+  ASSERT_EQ(image.channels, (std::vector<std::string>{"R", "G", "B", "A", "Z"}));
+  // Top-left in the file is the last GL row.
+  EXPECT_EQ(image.at(3, 0, 1), halfToFloat(frame.rgba[4 * (23 * 40 + 3) + 1]));
+  EXPECT_EQ(image.at(3, 0, 4), cameraDistance(frame)[23 * 40 + 3]);
 }
 
 TEST(FrameImage, CompressionLevelChangesSizeNotPixels) {
@@ -86,6 +175,52 @@ TEST(FrameImage, FailedWriteLeavesNoFile) {
   EXPECT_THROW(writePng(frame, (dir / "taken.png").string(), 1), std::runtime_error);
   EXPECT_THROW(writeExr(frame, (dir / "taken.exr").string()), std::runtime_error);
   EXPECT_THROW(writePng(frame, (dir / "no" / "such" / "dir.png").string(), 1), std::runtime_error);
+  EXPECT_TRUE(test::leftoverTemporaries(dir).empty());
+}
+
+/// A 200 KiB tmpfs mounted for one test (needs root); empty() when mounting
+/// is not allowed here.
+class TinyFileSystem {
+ public:
+  explicit TinyFileSystem(const std::filesystem::path& dir) : dir_(dir) {
+    std::filesystem::create_directories(dir);
+    if (::mount("tmpfs", dir.c_str(), "tmpfs", 0, "size=200k") == 0)
+      mounted_ = true;
+    else
+      error_ = std::strerror(errno);
+  }
+  ~TinyFileSystem() {
+    if (mounted_) ::umount(dir_.c_str());
+  }
+  TinyFileSystem(const TinyFileSystem&) = delete;
+  TinyFileSystem& operator=(const TinyFileSystem&) = delete;
+  bool mounted() const { return mounted_; }
+  const std::string& error() const { return error_; }
+
+ private:
+  std::filesystem::path dir_;
+  bool mounted_ = false;
+  std::string error_;
+};
+
+TEST(FrameImage, FullDiskFailsNamingTheFileAndLeavesNothing) {
+  const auto dir = test::scratchDir() / "full";
+  const TinyFileSystem disk(dir);
+  if (!disk.mounted()) GTEST_SKIP() << "cannot mount a 200 KiB tmpfs here (needs root): " << disk.error();
+  // 256x256 uncompressed is 768 KiB of pixels: the write runs out of space
+  // part-way.
+  const FramePixels frame = madeUpFrame(256, 256);
+  const std::string path = (dir / "big.exr").string();
+  try {
+    writeExr(frame, path, ExrCompression::kNone);
+    FAIL() << "a 768 KiB file fit in 200 KiB";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), "cannot write " + path + ": " + std::strerror(ENOSPC));
+  }
+  EXPECT_TRUE(std::filesystem::is_empty(dir)) << "a partial or empty file was left";
+  // The space was given back: a small file still fits.
+  writePng(madeUpFrame(16, 16), (dir / "small.png").string(), 1);
+  EXPECT_TRUE(std::filesystem::exists(dir / "small.png"));
   EXPECT_TRUE(test::leftoverTemporaries(dir).empty());
 }
 

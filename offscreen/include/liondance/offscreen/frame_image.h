@@ -1,9 +1,11 @@
 #pragma once
-// Frames to files, through OpenImageIO (which no other file includes):
-// PNG 8-bit sRGB RGB, EXR half RGBA (linear) + float Z (camera distance,
-// metres; +infinity where nothing was drawn). Every file is written to a
-// temporary name and renamed when complete (atomic_file.h). No timestamps or
-// software versions go into the files, so the same pixels give the same bytes.
+// Frames to files, through libpng and OpenEXR (which no other file
+// includes): PNG 8-bit sRGB RGB, EXR half RGBA (linear) + float Z (camera
+// distance, metres; +infinity where nothing was drawn). A frame is encoded in
+// memory, then written with one checked, atomic write (atomic_file.h): the
+// file appears whole or not at all, and a failed write (a full disk) throws
+// naming the file. No timestamps or software versions go into the files, so
+// the same pixels give the same bytes.
 
 #include <cstdint>
 #include <string>
@@ -15,25 +17,35 @@ namespace liondance {
 
 /// Linear value -> 8-bit sRGB (IEC 61966-2-1), clamped to [0, 1], rounded.
 std::uint8_t linearToSrgb8(float linear);
-/// IEEE half -> float.
+/// IEEE half (its bit pattern) -> float, through Imath's half.
 float halfToFloat(std::uint16_t half);
 
 /// Camera distance per pixel (rows bottom-up, like `frame.depth`), metres;
 /// +infinity where the depth is 1 (background). Needs `frame.depth`.
 std::vector<float> cameraDistance(const FramePixels& frame);
 
-/// PNG zlib level 0..9 (1: fast, the default; 6: libpng's default).
+/// The PNG file's bytes: 8-bit sRGB RGB, rows top first, the "up" filter,
+/// zlib level `compression_level` 0..9 (1: fast, the default; 6: libpng's
+/// default). Throws std::runtime_error with libpng's message.
+std::vector<std::uint8_t> encodePng(const FramePixels& frame, int compression_level);
+/// encodePng, then written atomically; std::runtime_error naming `path`.
 void writePng(const FramePixels& frame, const std::string& path, int compression_level);
 /// EXR compression: "zip" (level 1, fast; the default), "none", "rle",
 /// "piz" (smaller, slower). All lossless.
 enum class ExrCompression { kZip, kNone, kRle, kPiz };
 /// Parses the names above; InputError naming `option` otherwise.
 ExrCompression parseExrCompression(const std::string& text, const std::string& option);
-/// Needs `frame.depth`.
+/// The EXR file's bytes (scan lines, increasing y). Needs `frame.depth`.
+std::vector<std::uint8_t> encodeExr(const FramePixels& frame,
+                                    ExrCompression compression = ExrCompression::kZip);
+/// encodeExr, then written atomically; std::runtime_error naming `path`.
 void writeExr(const FramePixels& frame, const std::string& path,
               ExrCompression compression = ExrCompression::kZip);
 
 /// An image read back for tests and comparisons: float pixels, top row first.
+/// PNG: 8- or 16-bit values scaled to [0, 1] (no colour conversion), channels
+/// R G B [A] or Y [A]. EXR: every channel as float, R G B A first (those
+/// present), then the others in the file's (alphabetical) order.
 struct ImageData {
   int width = 0;
   int height = 0;
@@ -48,7 +60,8 @@ struct ImageData {
   }
   int channel(const std::string& name) const;  ///< index, or -1
 };
-/// Throws std::runtime_error when the file cannot be read.
+/// PNG or EXR, told apart by the file's signature. Throws std::runtime_error
+/// naming `path` when the file cannot be read.
 ImageData readImage(const std::string& path);
 
 }  // namespace liondance

@@ -11,6 +11,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "gl_objects.h"
 #include "liondance/base/input_error.h"
 
 namespace liondance {
@@ -72,36 +73,36 @@ void checkGl(const char* what) {
   }
 }
 
-GLuint compile(GLenum type, const char* source) {
-  const GLuint shader = glCreateShader(type);
-  glShaderSource(shader, 1, &source, nullptr);
-  glCompileShader(shader);
+GlShader compile(GLenum type, const char* source) {
+  GlShader shader = GlShader::create(type);
+  glShaderSource(shader.id(), 1, &source, nullptr);
+  glCompileShader(shader.id());
   GLint ok = 0;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  glGetShaderiv(shader.id(), GL_COMPILE_STATUS, &ok);
   if (!ok) {
     char log[2048];
-    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-    glDeleteShader(shader);
+    glGetShaderInfoLog(shader.id(), sizeof log, nullptr, log);
     throw std::runtime_error(std::string("shader does not compile: ") + log);
   }
   return shader;
 }
 
-GLuint link(const char* vertex, const char* fragment) {
-  const GLuint vs = compile(GL_VERTEX_SHADER, vertex);
-  const GLuint fs = compile(GL_FRAGMENT_SHADER, fragment);
-  const GLuint program = glCreateProgram();
-  glAttachShader(program, vs);
-  glAttachShader(program, fs);
-  glLinkProgram(program);
-  glDeleteShader(vs);
-  glDeleteShader(fs);
+GlProgram link(const char* vertex, const char* fragment) {
+  const GlShader vs = compile(GL_VERTEX_SHADER, vertex);
+  const GlShader fs = compile(GL_FRAGMENT_SHADER, fragment);
+  GlProgram program = GlProgram::create();
+  glAttachShader(program.id(), vs.id());
+  glAttachShader(program.id(), fs.id());
+  glLinkProgram(program.id());
+  // Detached, the shaders are deleted with their owners below, not kept
+  // alive by the program.
+  glDetachShader(program.id(), vs.id());
+  glDetachShader(program.id(), fs.id());
   GLint linked = 0;
-  glGetProgramiv(program, GL_LINK_STATUS, &linked);
+  glGetProgramiv(program.id(), GL_LINK_STATUS, &linked);
   if (!linked) {
     char log[2048];
-    glGetProgramInfoLog(program, sizeof log, nullptr, log);
-    glDeleteProgram(program);
+    glGetProgramInfoLog(program.id(), sizeof log, nullptr, log);
     throw std::runtime_error(std::string("shader program does not link: ") + log);
   }
   return program;
@@ -114,40 +115,31 @@ std::string hex(GLenum value) {
 }
 
 struct GpuPart {
-  GLuint vao = 0;
-  GLuint buffers[2] = {0, 0};
+  GlVertexArray vao;
+  GlBuffer vertices;
+  GlBuffer indices;
   GLsizei index_count = 0;
   glm::vec4 base_color{1.0f};
 };
 
 }  // namespace
 
+// Every GL name is owned by one of these members (gl_objects.h): when the
+// constructor or an upload throws part-way, what was created is deleted.
 struct FrameRenderer::Gpu {
-  GLuint program = 0;
+  GlProgram program;
   GLint u_model = -1, u_normal_matrix = -1, u_view_projection = -1, u_color = -1, u_light_direction = -1,
         u_light_color = -1, u_ambient = -1;
-  GLuint depth_program = 0;
+  GlProgram depth_program;
   GLint depth_u_model = -1, depth_u_view_projection = -1;
-  // Multisampled target: textures, so the resolve shader can read samples.
-  GLuint msaa_fbo = 0, msaa_textures[2] = {0, 0};
+  // Multisampled target: colour and depth textures.
+  GlFramebuffer msaa_fbo;
+  GlTexture msaa_color, msaa_depth;
   // Single-sampled target: what is read back (and drawn into directly with one sample).
-  GLuint resolve_fbo = 0, resolve_buffers[2] = {0, 0};
+  GlFramebuffer resolve_fbo;
+  GlRenderbuffer resolve_color, resolve_depth;
   std::vector<std::vector<GpuPart>> models;
   std::vector<std::size_t> triangles;
-
-  ~Gpu() {
-    for (auto& model : models)
-      for (GpuPart& part : model) {
-        glDeleteVertexArrays(1, &part.vao);
-        glDeleteBuffers(2, part.buffers);
-      }
-    const GLuint fbos[] = {msaa_fbo, resolve_fbo};
-    glDeleteFramebuffers(2, fbos);
-    glDeleteTextures(2, msaa_textures);
-    glDeleteRenderbuffers(2, resolve_buffers);
-    glDeleteProgram(program);
-    glDeleteProgram(depth_program);
-  }
 };
 
 glm::dmat4 projectionMatrix(const Camera& camera, double aspect) {
@@ -178,52 +170,60 @@ FrameRenderer::FrameRenderer(GlContext& context, int width, int height, int samp
   Gpu& g = *gpu_;
 
   g.program = link(kVertexShader, kFragmentShader);
-  g.u_model = glGetUniformLocation(g.program, "u_model");
-  g.u_normal_matrix = glGetUniformLocation(g.program, "u_normal_matrix");
-  g.u_view_projection = glGetUniformLocation(g.program, "u_view_projection");
-  g.u_color = glGetUniformLocation(g.program, "u_color");
-  g.u_light_direction = glGetUniformLocation(g.program, "u_light_direction");
-  g.u_light_color = glGetUniformLocation(g.program, "u_light_color");
-  g.u_ambient = glGetUniformLocation(g.program, "u_ambient");
+  const GLuint program = g.program.id();
+  g.u_model = glGetUniformLocation(program, "u_model");
+  g.u_normal_matrix = glGetUniformLocation(program, "u_normal_matrix");
+  g.u_view_projection = glGetUniformLocation(program, "u_view_projection");
+  g.u_color = glGetUniformLocation(program, "u_color");
+  g.u_light_direction = glGetUniformLocation(program, "u_light_direction");
+  g.u_light_color = glGetUniformLocation(program, "u_light_color");
+  g.u_ambient = glGetUniformLocation(program, "u_ambient");
 
   auto complete = [](const char* what) {
     const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE)
       throw std::runtime_error(std::string(what) + " framebuffer incomplete: " + hex(status));
   };
-  glGenFramebuffers(1, &g.resolve_fbo);
-  glBindFramebuffer(GL_FRAMEBUFFER, g.resolve_fbo);
-  glGenRenderbuffers(2, g.resolve_buffers);
-  glBindRenderbuffer(GL_RENDERBUFFER, g.resolve_buffers[0]);
+  g.resolve_fbo = GlFramebuffer::create();
+  glBindFramebuffer(GL_FRAMEBUFFER, g.resolve_fbo.id());
+  g.resolve_color = GlRenderbuffer::create();
+  glBindRenderbuffer(GL_RENDERBUFFER, g.resolve_color.id());
   glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA16F, width, height);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, g.resolve_buffers[0]);
-  glBindRenderbuffer(GL_RENDERBUFFER, g.resolve_buffers[1]);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, g.resolve_color.id());
+  g.resolve_depth = GlRenderbuffer::create();
+  glBindRenderbuffer(GL_RENDERBUFFER, g.resolve_depth.id());
   glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, width, height);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, g.resolve_buffers[1]);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, g.resolve_depth.id());
+  glBindRenderbuffer(GL_RENDERBUFFER, 0);
   complete("resolve");
   if (samples > 1) {
-    glGenFramebuffers(1, &g.msaa_fbo);
-    glBindFramebuffer(GL_FRAMEBUFFER, g.msaa_fbo);
-    glGenTextures(2, g.msaa_textures);
-    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, g.msaa_textures[0]);
+    g.msaa_fbo = GlFramebuffer::create();
+    glBindFramebuffer(GL_FRAMEBUFFER, g.msaa_fbo.id());
+    g.msaa_color = GlTexture::create();
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, g.msaa_color.id());
     glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, samples, GL_RGBA16F, width, height, GL_TRUE);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D_MULTISAMPLE,
-                           g.msaa_textures[0], 0);
-    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, g.msaa_textures[1]);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D_MULTISAMPLE, g.msaa_color.id(),
+                           0);
+    g.msaa_depth = GlTexture::create();
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, g.msaa_depth.id());
     glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, samples, GL_DEPTH_COMPONENT32F, width, height,
                             GL_TRUE);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D_MULTISAMPLE, g.msaa_textures[1],
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D_MULTISAMPLE, g.msaa_depth.id(),
                            0);
     glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
     complete("multisampled");
     g.depth_program = link(kVertexShader, kDepthFragmentShader);
-    g.depth_u_model = glGetUniformLocation(g.depth_program, "u_model");
-    g.depth_u_view_projection = glGetUniformLocation(g.depth_program, "u_view_projection");
+    g.depth_u_model = glGetUniformLocation(g.depth_program.id(), "u_model");
+    g.depth_u_view_projection = glGetUniformLocation(g.depth_program.id(), "u_view_projection");
   }
   checkGl("framebuffer setup");
 }
 
-FrameRenderer::~FrameRenderer() = default;
+FrameRenderer::~FrameRenderer() {
+  // A program still in use is only flagged for deletion: stop using it so
+  // that deleting it (with the rest of gpu_) frees it.
+  glUseProgram(0);
+}
 
 int FrameRenderer::addModel(const Model& model) {
   std::vector<GpuPart> parts;
@@ -239,13 +239,14 @@ int FrameRenderer::addModel(const Model& model) {
       vertices.insert(vertices.end(),
                       {part.positions[i].x, part.positions[i].y, part.positions[i].z, n.x, n.y, n.z});
     }
-    glGenVertexArrays(1, &g.vao);
-    glBindVertexArray(g.vao);
-    glGenBuffers(2, g.buffers);
-    glBindBuffer(GL_ARRAY_BUFFER, g.buffers[0]);
+    g.vao = GlVertexArray::create();
+    glBindVertexArray(g.vao.id());
+    g.vertices = GlBuffer::create();
+    glBindBuffer(GL_ARRAY_BUFFER, g.vertices.id());
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)), vertices.data(),
                  GL_STATIC_DRAW);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.buffers[1]);
+    g.indices = GlBuffer::create();
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.indices.id());
     glBufferData(GL_ELEMENT_ARRAY_BUFFER,
                  static_cast<GLsizeiptr>(part.indices.size() * sizeof(std::uint32_t)), part.indices.data(),
                  GL_STATIC_DRAW);
@@ -255,10 +256,11 @@ int FrameRenderer::addModel(const Model& model) {
     glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
                           reinterpret_cast<const void*>(3 * sizeof(float)));
     glBindVertexArray(0);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
     triangles += part.triangleCount();
-    parts.push_back(g);
+    parts.push_back(std::move(g));
   }
-  checkGl("mesh upload");
+  checkGl("mesh upload");  // on failure `parts` deletes what was uploaded
   gpu_->models.push_back(std::move(parts));
   gpu_->triangles.push_back(triangles);
   return static_cast<int>(gpu_->models.size() - 1);
@@ -275,7 +277,7 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
   const glm::dmat4 projection = projectionMatrix(scene.camera, static_cast<double>(width_) / height_);
   const glm::mat4 view_projection(projection * viewMatrix(scene.camera));
 
-  glBindFramebuffer(GL_FRAMEBUFFER, samples_ > 1 ? g.msaa_fbo : g.resolve_fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, samples_ > 1 ? g.msaa_fbo.id() : g.resolve_fbo.id());
   glViewport(0, 0, width_, height_);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
@@ -283,7 +285,7 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
   glClearColor(scene.lighting.background.r, scene.lighting.background.g, scene.lighting.background.b, 1.0f);
   glClearDepth(1.0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glUseProgram(g.program);
+  glUseProgram(g.program.id());
   glUniformMatrix4fv(g.u_view_projection, 1, GL_FALSE, glm::value_ptr(view_projection));
   glUniform3fv(g.u_light_direction, 1, glm::value_ptr(scene.lighting.direction));
   glUniform3fv(g.u_light_color, 1, glm::value_ptr(scene.lighting.color));
@@ -296,7 +298,7 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
     for (const GpuPart& part : parts) {
       const glm::vec4 c = part.base_color * item.tint;
       glUniform4fv(g.u_color, 1, glm::value_ptr(c));
-      glBindVertexArray(part.vao);
+      glBindVertexArray(part.vao.id());
       glDrawElements(GL_TRIANGLES, part.index_count, GL_UNSIGNED_INT, nullptr);
     }
   }
@@ -308,20 +310,20 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
   }
 
   if (samples_ > 1) {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, g.msaa_fbo);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, g.resolve_fbo);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, g.msaa_fbo.id());
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, g.resolve_fbo.id());
     glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     if (with_depth) {
-      glBindFramebuffer(GL_FRAMEBUFFER, g.resolve_fbo);
+      glBindFramebuffer(GL_FRAMEBUFFER, g.resolve_fbo.id());
       glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
       glDepthFunc(GL_LESS);
       glClear(GL_DEPTH_BUFFER_BIT);
-      glUseProgram(g.depth_program);
+      glUseProgram(g.depth_program.id());
       glUniformMatrix4fv(g.depth_u_view_projection, 1, GL_FALSE, glm::value_ptr(view_projection));
       for (const DrawItem& item : scene.items) {
         glUniformMatrix4fv(g.depth_u_model, 1, GL_FALSE, glm::value_ptr(item.transform));
         for (const GpuPart& part : g.models.at(static_cast<std::size_t>(item.model))) {
-          glBindVertexArray(part.vao);
+          glBindVertexArray(part.vao.id());
           glDrawElements(GL_TRIANGLES, part.index_count, GL_UNSIGNED_INT, nullptr);
         }
       }
@@ -335,7 +337,7 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
     start = std::chrono::steady_clock::now();
   }
 
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, g.resolve_fbo);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, g.resolve_fbo.id());
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   out.width = width_;
   out.height = height_;

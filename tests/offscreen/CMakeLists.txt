@@ -1,7 +1,7 @@
 # Tests of the offscreen stage, mirroring offscreen/src, in two programs
 # (Magnum's FooTest / FooGLTest):
 # - liondance_offscreen_tests needs no GL context (settings, meshes, files,
-#   paths, the encode queue) and runs anywhere;
+#   paths, the encode queue, the GL owner types' rules) and runs anywhere;
 # - liondance_offscreen_gltests creates contexts on the CPU back ends (and a
 #   GPU where one is listed): the back ends, the renderer, reference images,
 #   render jobs and the command line.
@@ -24,11 +24,13 @@ add_executable(liondance_offscreen_tests
   default_assets_test.cpp
   frame_image_test.cpp
   output_paths_test.cpp
-  encode_queue_test.cpp)
+  encode_queue_test.cpp
+  gl_objects_test.cpp)
 add_dependencies(liondance_offscreen_tests liondance_assets)
 
 add_executable(liondance_offscreen_gltests
   context_test.cpp
+  gl_objects_gltest.cpp
   frame_renderer_test.cpp
   frame_image_gltest.cpp
   render_job_test.cpp
@@ -37,7 +39,11 @@ add_executable(liondance_offscreen_gltests
 add_dependencies(liondance_offscreen_gltests liondance liondance_assets)
 
 foreach(suite liondance_offscreen_tests liondance_offscreen_gltests)
-  target_link_libraries(${suite} PRIVATE liondance_offscreen_test_support GTest::gtest_main liondance_warnings)
+  # gl_objects.h is private to the library; its tests include it directly,
+  # with the GL loader it calls through.
+  target_include_directories(${suite} PRIVATE ${PROJECT_SOURCE_DIR}/offscreen/src)
+  target_link_libraries(${suite} PRIVATE liondance_offscreen_test_support liondance_glad GTest::gtest_main
+                                         liondance_warnings)
   target_compile_definitions(${suite} PRIVATE ${offscreen_test_definitions})
   # Each test runs in its own process (llvmpipe starts its threads per
   # context); under ASan a rendering test takes a few seconds.

@@ -393,7 +393,9 @@ std::vector<std::uint8_t> encodeExr(const FramePixels& frame, ExrCompression com
     }
     header.channels().insert("Z", Imf::Channel(Imf::FLOAT));
     buffer.insert("Z", Imf::Slice(Imf::FLOAT, base + offsetof(Pixel, z), sizeof(Pixel), sizeof(Pixel) * w));
-    MemoryOStream stream(w * h * sizeof(Pixel) / 4);
+    // Rendered frames compress to about a tenth; uncompressed is the pixels.
+    MemoryOStream stream(compression == ExrCompression::kNone ? w * h * sizeof(Pixel) + 4096
+                                                              : w * h * sizeof(Pixel) / 4);
     {
       Imf::OutputFile file(stream, header, 0);  // no threads: the encode queue runs ours
       file.setFrameBuffer(buffer);

@@ -5,7 +5,13 @@
 //
 //   bench_offscreen [--frames N] [--threads N] [--sizes 640x360,1280x720]
 //                   [--formats png,exr] [--backends osmesa,egl] [--png-compression N]
+//
+// `bench_offscreen --encoders 1280x720` times the encoders alone instead, on
+// one thread: frame 150 of the default scene drawn once, then each PNG level
+// and EXR compression encoded in memory (median of 5) with the file's size.
 
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -15,7 +21,11 @@
 #include <vector>
 
 #include "liondance/animator/animator.h"
+#include "liondance/offscreen/frame_image.h"
+#include "liondance/offscreen/frame_renderer.h"
 #include "liondance/offscreen/render_job.h"
+#include "liondance/offscreen/render_settings.h"
+#include "liondance/offscreen/scene_view.h"
 #include "liondance/planner/scene.h"
 #include "liondance/planner/search.h"
 
@@ -28,6 +38,47 @@ std::vector<std::string> split(const std::string& text) {
   return out;
 }
 
+/// Milliseconds of `encode` (median of 5) and the bytes it gave.
+template <typename Encode>
+std::pair<double, std::size_t> timeEncoder(Encode&& encode) {
+  std::vector<double> ms;
+  std::size_t bytes = 0;
+  for (int i = 0; i < 5; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    bytes = encode().size();
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  }
+  std::sort(ms.begin(), ms.end());
+  return {ms[2], bytes};
+}
+
+void benchEncoders(const liondance::Scene& scene, const liondance::Motion& motion, const std::string& size) {
+  using namespace liondance;
+  RenderSettings settings = parseRenderSettings(scene);
+  const std::size_t x = size.find('x');
+  settings.width = std::atoi(size.substr(0, x).c_str());
+  settings.height = std::atoi(size.substr(x + 1).c_str());
+  std::unique_ptr<GlContext> context = createContext(ContextRequest{});
+  FramePixels frame;
+  {
+    FrameRenderer renderer(*context, settings.width, settings.height, settings.samples);
+    const SceneModels models = loadSceneModels(renderer, settings.assets);
+    const MotionFrame& f = motion.frames[std::min<std::size_t>(150, motion.frames.size() - 1)];
+    renderer.render(buildFrame(scene, settings, models, &f, f.time), true, frame);
+  }
+  std::printf("encoders on one %s frame of the default scene, one thread, median of 5\n", size.c_str());
+  std::printf("| encoder | ms | bytes |\n|---|---|---|\n");
+  for (int level : {0, 1, 6, 9}) {
+    const auto [ms, bytes] = timeEncoder([&] { return encodePng(frame, level); });
+    std::printf("| PNG level %d, up filter | %.1f | %zu |\n", level, ms, bytes);
+  }
+  for (const char* name : {"none", "rle", "zip", "piz"}) {
+    const ExrCompression compression = parseExrCompression(name, "compression");
+    const auto [ms, bytes] = timeEncoder([&] { return encodeExr(frame, compression); });
+    std::printf("| EXR %s | %.1f | %zu |\n", name, ms, bytes);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -35,6 +86,7 @@ int main(int argc, char** argv) {
   int frames = 60, threads = 0, png_compression = 1;
   std::vector<std::string> sizes = {"640x360", "1280x720"}, formats = {"png", "exr"},
                            backends = {"osmesa", "egl"};
+  std::string encoders;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = argv[i], value = argv[i + 1];
     if (key == "--frames")
@@ -49,6 +101,8 @@ int main(int argc, char** argv) {
       formats = split(value);
     else if (key == "--backends")
       backends = split(value);
+    else if (key == "--encoders")
+      encoders = value;
     else {
       std::fprintf(stderr, "unknown option %s\n", key.c_str());
       return 2;
@@ -57,6 +111,10 @@ int main(int argc, char** argv) {
   const Scene scene = loadScene(std::string(LIONDANCE_SCENES_DIR) + "/default.json");
   const Plan plan = planScene(scene);
   const Motion motion = animate(scene, plan, parseAnimationSettings(scene));
+  if (!encoders.empty()) {
+    benchEncoders(scene, motion, encoders);
+    return 0;
+  }
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   const std::filesystem::path out = std::filesystem::temp_directory_path() / "liondance_bench_offscreen";
   std::printf("default scene, %d of %zu frames, 4x MSAA, %u hardware threads, PNG zlib level %d\n", frames,

@@ -21,7 +21,9 @@
 # scenes/competition21.json), BENCH_RENDER_ARGS (extra render options, e.g.
 # "--frames 0:89 --backend osmesa").
 set -euo pipefail
+# shellcheck disable=SC2034 # old and new are read as ${!side}
 old=$(realpath "${1:?usage: bench_ab.sh OLD NEW [RUNS]}")
+# shellcheck disable=SC2034
 new=$(realpath "${2:?usage: bench_ab.sh OLD NEW [RUNS]}")
 runs=${3:-3}
 root=$(cd "$(dirname "$0")/.." && pwd)

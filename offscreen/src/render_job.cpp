@@ -2,8 +2,6 @@
 
 #include <sys/resource.h>
 
-#include <OpenImageIO/imageio.h>
-
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
@@ -67,10 +65,6 @@ RenderReport renderSequence(const Scene& scene, const Motion* motion, const Rend
   if (log)
     *log << attempts << "backend: " << report.backend << " (" << report.renderer << ", OpenGL "
          << context->version() << ")\n";
-
-  // OIIO and OpenEXR must not add threads of their own: the encoders are ours.
-  OIIO::attribute("threads", 1);
-  OIIO::attribute("exr_threads", 1);
 
   if (!naming.directory().empty()) std::filesystem::create_directories(naming.directory());
   const bool with_depth =

@@ -17,6 +17,10 @@ if grep -E 'libOpenImageIO|libopencv|libavcodec|libavformat' <<<"$all"; then
   echo "the image stack is linked"
   exit 1
 fi
+if grep -E 'lib(GL|OpenGL|GLX)\.so' <<<"$all"; then
+  echo "libGL, libOpenGL or libGLX comes in indirectly"
+  exit 1
+fi
 count=$(wc -l <<<"$all")
 echo "$count libraries"
 [ "$count" -lt 40 ] || { echo "$all"; echo "too many libraries: $count"; exit 1; }

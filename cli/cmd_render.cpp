@@ -1,8 +1,13 @@
-// liondance render SCENE [--motion motion.json | --still] -o OUT [--format png|exr|both]
-//   [--size WxH] [--samples N] [--backend auto|osmesa|egl] [--device N]
-//   [--png-compression 0..9] [--threads N] [--frames A[:B]] [--timings]
+// liondance render [SCENE] [--set POINTER=VALUE]... [--motion motion.json | --still] -o OUT
+//   [--format png|exr|both] [--size WxH] [--samples N] [--camera fixed|follow|orbit]
+//   [--backend auto|osmesa|egl] [--device N] [--png-compression 0..9] [--threads N]
+//   [--frames SPEC] [--shard I/N|auto] [--skip-existing] [--quiet] [--timings]
 
+#include <unistd.h>
+
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -12,8 +17,10 @@
 #include "commands.h"
 #include "liondance/animator/animator.h"
 #include "liondance/animator/motion_io.h"
+#include "liondance/base/enum_names.h"
 #include "liondance/base/input_error.h"
 #include "liondance/offscreen/render_job.h"
+#include "liondance/offscreen/render_settings.h"
 #include "liondance/planner/scene.h"
 #include "liondance/planner/search.h"
 #include "scene_input.h"
@@ -30,14 +37,53 @@ void parseSize(const std::string& text, RenderOptions& options) {
   options.render.height = std::stoi(m[2]);
 }
 
-void parseFrames(const std::string& text, RenderOptions& options) {
-  std::smatch m;
-  if (!std::regex_match(text, m, std::regex(R"((\d{1,9})(:(\d{1,9}))?)")))
-    throw InputError::option("--frames",
-                             "must be FIRST or FIRST:LAST (frame indices from 0), not \"" + text + "\"");
-  options.first_frame = std::stoi(m[1]);
-  options.last_frame = m[3].matched ? std::stoi(m[3]) : options.first_frame;
-}
+/// Progress on stderr: a bar redrawn in place on a terminal; otherwise one
+/// plain line every `every` seconds (CI logs stay readable), and the last.
+class ProgressReport {
+ public:
+  ProgressReport(bool terminal, double every) : terminal_(terminal), every_(every) {}
+
+  void operator()(const RenderProgress& p) {
+    const double fps = p.elapsed > 0.0 ? (p.done - p.skipped) / p.elapsed : 0.0;
+    const double eta = fps > 0.0 ? (p.total - p.done) / fps : 0.0;
+    if (terminal_) {
+      constexpr int kWidth = 30;
+      const int filled = p.total > 0 ? kWidth * p.done / p.total : kWidth;
+      std::fprintf(stderr, "\r[%s%s] %d/%d frames  %.1f fps  ETA %s ",
+                   std::string(static_cast<std::size_t>(filled), '#').c_str(),
+                   std::string(static_cast<std::size_t>(kWidth - filled), '.').c_str(), p.done, p.total, fps,
+                   duration(eta).c_str());
+      if (p.done == p.total) std::fputc('\n', stderr);
+      std::fflush(stderr);
+      return;
+    }
+    const bool last = p.done == p.total;
+    if (p.done == 0 || (!last && p.elapsed < next_)) return;
+    next_ = p.elapsed + every_;
+    std::fprintf(stderr, "liondance: render: %d/%d frames (%d%%), %.1f fps, %s elapsed, ETA %s%s\n", p.done,
+                 p.total, p.total > 0 ? 100 * p.done / p.total : 100, fps, duration(p.elapsed).c_str(),
+                 duration(eta).c_str(),
+                 p.skipped ? (", " + std::to_string(p.skipped) + " kept from an earlier run").c_str() : "");
+    std::fflush(stderr);
+  }
+
+ private:
+  static std::string duration(double seconds) {
+    const long s = std::lround(seconds);
+    char buffer[32];
+    if (s >= 3600)
+      std::snprintf(buffer, sizeof buffer, "%ldh%02ldm", s / 3600, s / 60 % 60);
+    else if (s >= 60)
+      std::snprintf(buffer, sizeof buffer, "%ldm%02lds", s / 60, s % 60);
+    else
+      std::snprintf(buffer, sizeof buffer, "%lds", s);
+    return buffer;
+  }
+
+  bool terminal_;
+  double every_;
+  double next_ = 0.0;
+};
 
 }  // namespace
 
@@ -46,6 +92,10 @@ CommandRun addRenderCommand(CLI::App& app) {
     SceneInput input;
     std::string motion, output, format = "png", size, backend = "auto", frames, exr_compression = "zip";
     std::optional<int> samples;
+    std::string shard, camera;
+    bool skip_existing = false;
+    bool quiet = false;
+    double progress_every = 5.0;
     int device = -1;
     int png_compression = 1;
     int threads = 0;
@@ -74,7 +124,22 @@ CommandRun addRenderCommand(CLI::App& app) {
   sub->add_option("--exr-compression", o->exr_compression,
                   "EXR: zip (default, fast level), none, rle or piz");
   sub->add_option("--threads", o->threads, "Encoder threads (default: one per hardware thread)");
-  sub->add_option("--frames", o->frames, "Render frames FIRST[:LAST] only (indices from 0)");
+  sub->add_option(
+      "--frames", o->frames,
+      "Frames to render, indices from 0: 0-239, 0-239x2 (every 2nd), 0,5,9, 0-10,20-30x5; A:B clamps B "
+      "to the last frame");
+  sub->add_option(
+      "--shard", o->shard,
+      "I/N: render shard I (from 0) of N, a deterministic share of the frames; auto: from a Slurm job "
+      "array or a Kubernetes Indexed Job (JOB_COMPLETION_INDEX of LIONDANCE_SHARD_COUNT)");
+  sub->add_flag("--skip-existing", o->skip_existing,
+                "Keep frames whose files exist and decode; remove temporaries of runs that are gone");
+  sub->add_option("--camera", o->camera,
+                  "Camera mode: fixed, follow or orbit (default: the scene's render section)");
+  sub->add_flag("-q,--quiet", o->quiet, "No progress on stderr (the summary line stays)");
+  sub->add_option("--progress-every", o->progress_every,
+                  "Seconds between progress lines when stderr is not a terminal (default 5)")
+      ->check(CLI::Range(0.0, 86400.0));
   sub->add_flag("--timings", o->timings, "Print the draw / resolve / read-back / encode split");
   sub->footer(
       "Exit codes: 0 rendered, 1 the scene has no plan, 2 bad input, 3 no back end could start or a write "
@@ -94,7 +159,15 @@ CommandRun addRenderCommand(CLI::App& app) {
     options.render.samples = o->samples;
     options.encode_threads = o->threads;
     if (!o->size.empty()) parseSize(o->size, options);
-    if (!o->frames.empty()) parseFrames(o->frames, options);
+    options.frames = o->frames;
+    if (!o->shard.empty()) {
+      options.shard = parseShard(o->shard, [](const char* name) -> const char* { return std::getenv(name); });
+      std::fprintf(stderr, "liondance: render: shard %d of %d (%s)\n", options.shard.index,
+                   options.shard.count, options.shard.source.c_str());
+    }
+    options.skip_existing = o->skip_existing;
+    if (!o->camera.empty()) options.render.camera = parseName(kCameraModeNames, o->camera, "", "--camera");
+    if (!o->quiet) options.progress = ProgressReport(isatty(STDERR_FILENO) != 0, o->progress_every);
     options.validate();
 
     const Scene scene = loadSceneInput(o->input);
@@ -114,9 +187,13 @@ CommandRun addRenderCommand(CLI::App& app) {
       motion = animate(scene, plan, parseAnimationSettings(scene));
     }
     const RenderReport report = renderSequence(scene, motion ? &*motion : nullptr, options, &std::cout);
-    std::printf("rendered %d frame(s) %dx%d, %d samples, %zu triangles: %zu file(s) in %.2f s (%.1f fps)\n",
-                report.frames, report.width, report.height, report.samples, report.triangles,
-                report.files.size(), report.wall, report.fps());
+    for (const std::string& removed : report.stale_temporaries)
+      std::fprintf(stderr, "liondance: render: removed %s, left by a run that is gone\n", removed.c_str());
+    std::printf(
+        "rendered %d frame(s) %dx%d, %d samples, %zu triangles: %zu file(s) in %.2f s (%.1f fps)%s\n",
+        report.frames, report.width, report.height, report.samples, report.triangles, report.files.size(),
+        report.wall, report.fps(),
+        report.skipped ? ("; " + std::to_string(report.skipped) + " kept from an earlier run").c_str() : "");
     if (o->timings) {
       const double n = report.frames > 0 ? report.frames : 1;
       std::printf(

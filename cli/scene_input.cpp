@@ -19,8 +19,10 @@ void addSceneInput(CLI::App& sub, SceneInput& input, bool optional, const std::s
 Scene loadSceneInput(const SceneInput& input) {
   std::vector<SceneOverride> overrides;
   for (const std::string& text : input.sets) overrides.push_back(parseSceneOverride(text));
+  // The built-in scene's errors name it as their file; its asset paths (it
+  // names none) would be relative to the working directory.
   if (input.path.empty())
-    return parseScene(parseJsonText(defaultSceneText(), kDefaultSceneLabel), "", overrides);
+    return parseScene(parseJsonText(defaultSceneText(), kDefaultSceneLabel), kDefaultSceneLabel, overrides);
   return parseScene(readJsonFile(input.path), input.path, overrides);
 }
 

@@ -64,6 +64,9 @@ echo "== old: $old"
 run_build "$old" "$work/old"
 echo "== new: $new"
 run_build "$new" "$work/new"
+# render.json (the sequence's fps and size, written beside frames since the
+# pipeline issue) has no counterpart in older builds.
+rm -f "$work/old/render.json" "$work/new/render.json"
 
 status=0
 for a in "$work"/old/*; do

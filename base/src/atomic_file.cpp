@@ -1,12 +1,16 @@
 #include "liondance/base/atomic_file.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <stdexcept>
 
 namespace liondance {
@@ -22,6 +26,18 @@ namespace {
 
 }  // namespace
 
+const std::string& hostName() {
+  static const std::string name = [] {
+    char buffer[256] = {};
+    if (::gethostname(buffer, sizeof buffer - 1) != 0 || !buffer[0]) return std::string("localhost");
+    std::string host = buffer;
+    for (char& c : host)  // keep the name one path component of plain characters
+      if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '.' || c == '_')) c = '_';
+    return host;
+  }();
+  return name;
+}
+
 std::string temporaryPathFor(const std::string& path) {
   static std::atomic<unsigned> counter{0};
   const std::size_t slash = path.find_last_of('/');
@@ -29,8 +45,57 @@ std::string temporaryPathFor(const std::string& path) {
   const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
   const std::size_t dot = base.find_last_of('.');
   const std::string extension = dot == std::string::npos || dot == 0 ? std::string() : base.substr(dot);
-  return dir + "." + base + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) +
-         extension;
+  return dir + "." + base + ".tmp-" + hostName() + "-" + std::to_string(::getpid()) + "-" +
+         std::to_string(counter++) + extension;
+}
+
+bool parseTemporaryName(const std::string& name, TemporaryOwner& owner) {
+  // ".<base>.tmp-<host>-<pid>-<n><extension>"
+  if (name.size() < 2 || name[0] != '.') return false;
+  const std::size_t tag = name.rfind(".tmp-");
+  if (tag == std::string::npos || tag == 0) return false;
+  const std::string target = name.substr(1, tag - 1);
+  const std::size_t dot = target.find_last_of('.');
+  const std::string extension = dot == std::string::npos || dot == 0 ? std::string() : target.substr(dot);
+  std::string rest = name.substr(tag + 5);
+  if (rest.size() < extension.size() ||
+      rest.compare(rest.size() - extension.size(), extension.size(), extension) != 0)
+    return false;
+  rest.resize(rest.size() - extension.size());
+  const std::size_t n_dash = rest.rfind('-');
+  if (n_dash == std::string::npos || n_dash == 0) return false;
+  const std::size_t pid_dash = rest.rfind('-', n_dash - 1);
+  if (pid_dash == std::string::npos || pid_dash == 0) return false;
+  const std::string pid = rest.substr(pid_dash + 1, n_dash - pid_dash - 1);
+  const std::string n = rest.substr(n_dash + 1);
+  auto digits = [](const std::string& s) {
+    return !s.empty() && s.size() <= 10 && s.find_first_not_of("0123456789") == std::string::npos;
+  };
+  if (!digits(pid) || !digits(n)) return false;
+  owner.host = rest.substr(0, pid_dash);
+  owner.pid = std::stol(pid);
+  owner.target = target;
+  return true;
+}
+
+std::vector<std::string> removeStaleTemporaries(const std::string& directory) {
+  std::vector<std::string> removed;
+  std::error_code error;
+  const std::filesystem::path dir =
+      directory.empty() ? std::filesystem::path(".") : std::filesystem::path(directory);
+  for (const auto& entry : std::filesystem::directory_iterator(dir, error)) {
+    TemporaryOwner owner;
+    const std::string name = entry.path().filename().string();
+    if (!parseTemporaryName(name, owner) || owner.host != hostName()) continue;
+    // Gone: no such process. A live pid (even another program's that took
+    // the number) keeps its file: never remove what a running render owns.
+    if (owner.pid <= 0 || owner.pid == ::getpid() ||
+        !(::kill(static_cast<pid_t>(owner.pid), 0) != 0 && errno == ESRCH))
+      continue;
+    if (std::filesystem::remove(entry.path(), error)) removed.push_back(entry.path().string());
+  }
+  std::sort(removed.begin(), removed.end());
+  return removed;
 }
 
 void commitTemporary(const std::string& temporary, const std::string& path) {

@@ -8,7 +8,10 @@
 #include <ostream>
 #include <thread>
 
+#include "liondance/base/atomic_file.h"
 #include "liondance/base/input_error.h"
+#include "liondance/base/json.h"
+#include "liondance/base/version.h"
 #include "liondance/offscreen/encode_queue.h"
 #include "liondance/offscreen/frame_image.h"
 #include "liondance/offscreen/frame_renderer.h"
@@ -31,15 +34,49 @@ double since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+/// Every file of frame `f` exists and decodes to the render's size.
+bool frameIsComplete(const OutputNaming& naming, const std::vector<ImageFormat>& formats, int f,
+                     const RenderSettings& settings) {
+  for (ImageFormat format : formats) {
+    const std::string path = naming.path(f, format);
+    std::error_code error;
+    if (!std::filesystem::is_regular_file(path, error)) return false;
+    try {
+      const ImageData image = readImage(path);
+      if (image.width != settings.width || image.height != settings.height) return false;
+    } catch (const std::exception&) {
+      return false;
+    }
+  }
+  return true;
+}
+
+void writeRenderInfo(const Scene& scene, const Motion* motion, const RenderSettings& settings,
+                     int frame_count, const std::string& directory) {
+  nlohmann::json info = nlohmann::json::object();
+  info["format"] = "liondance-render/1";
+  info["scene"] = scene.name;
+  info["program"] = std::string("liondance ") + kVersion;
+  info["overrides"] = scene.overrides;
+  info["fps"] = motion ? motion->fps : 0.0;
+  info["frame_count"] = frame_count;
+  info["width"] = settings.width;
+  info["height"] = settings.height;
+  info["samples"] = settings.samples;
+  const std::filesystem::path dir =
+      directory.empty() ? std::filesystem::path(".") : std::filesystem::path(directory);
+  writeFileAtomically((dir / kRenderInfoFile).string(), formatJson(info));
+}
+
 }  // namespace
 
 void RenderOptions::validate() const {
   if (formats.empty()) throw InputError("", "--format", "no format chosen");
   if (png_compression < 0 || png_compression > 9) throw InputError("", "--png-compression", "must be 0..9");
   if (encode_threads < 0 || encode_threads > 256) throw InputError("", "--threads", "must be 0..256");
-  if (first_frame < 0) throw InputError("", "--frames", "first frame must be >= 0");
-  if (last_frame >= 0 && last_frame < first_frame)
-    throw InputError("", "--frames", "last frame is before the first");
+  if (shard.count < 1 || shard.index < 0 || shard.index >= shard.count)
+    throw InputError::option("--shard", "shard " + std::to_string(shard.index) + " of " +
+                                            std::to_string(shard.count) + " does not exist");
 }
 
 RenderReport renderSequence(const Scene& scene, const Motion* motion, const RenderOptions& options,
@@ -50,12 +87,13 @@ RenderReport renderSequence(const Scene& scene, const Motion* motion, const Rend
   const OutputNaming naming(options.output);
 
   const int available = motion ? static_cast<int>(motion->frames.size()) : 1;
-  const int first = options.first_frame;
-  const int last = options.last_frame < 0 ? available - 1 : std::min(options.last_frame, available - 1);
-  if (first > last)
-    throw InputError(
-        "", "--frames",
-        "first frame " + std::to_string(first) + " is past the last (" + std::to_string(available - 1) + ")");
+  std::vector<int> selected;
+  if (options.frames.empty()) {
+    for (int f = 0; f < available; ++f) selected.push_back(f);
+  } else {
+    selected = parseFrameSpec(options.frames, available);
+  }
+  const std::vector<int> frames = shardFrames(selected, options.shard);
 
   std::string attempts;
   std::unique_ptr<GlContext> context = createContext(options.context, &attempts);
@@ -67,6 +105,8 @@ RenderReport renderSequence(const Scene& scene, const Motion* motion, const Rend
          << context->version() << ")\n";
 
   if (!naming.directory().empty()) std::filesystem::create_directories(naming.directory());
+  writeRenderInfo(scene, motion, settings, available, naming.directory());
+  if (options.skip_existing) report.stale_temporaries = removeStaleTemporaries(naming.directory());
   const bool with_depth =
       std::find(options.formats.begin(), options.formats.end(), ImageFormat::kExr) != options.formats.end();
   {
@@ -82,9 +122,20 @@ RenderReport renderSequence(const Scene& scene, const Motion* motion, const Rend
     std::mutex encode_mutex;
     const double cpu_start = processCpuSeconds();
     const auto wall_start = std::chrono::steady_clock::now();
+    RenderProgress progress;
+    progress.total = static_cast<int>(frames.size());
+    if (options.progress) options.progress(progress);
     {
       EncodeQueue queue(threads, threads + 1);
-      for (int f = first; f <= last; ++f) {
+      for (int f : frames) {
+        if (options.skip_existing && frameIsComplete(naming, options.formats, f, settings)) {
+          ++report.skipped;
+          ++progress.skipped;
+          ++progress.done;
+          progress.elapsed = since(wall_start);
+          if (options.progress) options.progress(progress);
+          continue;
+        }
         const MotionFrame* frame = motion ? &motion->frames[static_cast<std::size_t>(f)] : nullptr;
         const double time = frame ? frame->time : 0.0;
         const FrameScene view = buildFrame(scene, settings, models, frame, time);
@@ -112,6 +163,9 @@ RenderReport renderSequence(const Scene& scene, const Motion* motion, const Rend
           report.encode += spent;
         });
         ++report.frames;
+        ++progress.done;
+        progress.elapsed = since(wall_start);
+        if (options.progress) options.progress(progress);
       }
       queue.finish();
     }

@@ -106,3 +106,31 @@ add_test(NAME cli.program_links_no_gl_and_no_image_stack COMMAND bash ${CMAKE_CU
 # scripts/clip: frames to a playable MP4 and a GIF preview (skipped without ffmpeg).
 add_test(NAME cli.clip COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/clip_test.sh ${bin} ${out}/clip)
 set_tests_properties(cli.clip PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+
+# The pipeline: frame specs, shards, resume, progress, camera presets, --set, the built-in scene.
+cli_test(render_frames_bad_step 2 "error: --frames: \"5-1x0\": the step must be at least 1"
+         -- ${bin} render --frames 5-1x0 -o ${out}/frames_bad)
+cli_test(render_frames_past_the_end 2 "error: --frames: \"0-400\": frame 400 is past the last frame \\(305\\)"
+         -- ${bin} render --frames 0-400 -o ${out}/frames_bad)
+cli_test(render_frames_interleave 2 "OpenCue's interleave A-B:N is not supported"
+         -- ${bin} render --frames 0-10:2 -o ${out}/frames_bad)
+cli_test(render_frames_grammar 0 "rendered 3 frame" --present ${out}/frames_good/frame_0000.png
+         --present ${out}/frames_good/frame_0010.png --present ${out}/frames_good/frame_0020.png
+         --absent ${out}/frames_good/frame_0001.png
+         -- ${bin} render --frames 0-20x10 --size 32x18 --samples 1 -q -o ${out}/frames_good)
+cli_test(render_camera_bad 2 "error: --camera: must be one of \"fixed\", \"follow\", \"orbit\" \\(got \"crane\"\\)"
+         -- ${bin} render --camera crane -o ${out}/camera_bad)
+cli_test(render_shard_bad 2 "error: --shard: shard 3 does not exist among 3"
+         -- ${bin} render --shard 3/3 -o ${out}/shard_bad)
+cli_test(render_set_bad 2 "error: \\(built-in\\) default.json: /render/widht: unknown key \"widht\". did you mean \"width\""
+         -- ${bin} render --set /render/widht=64 -o ${out}/set_bad)
+foreach(case shards shard_auto resume progress camera)
+  add_test(NAME cli.render_${case}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_pipeline_test.sh ${bin} ${out}/pipeline ${case})
+  set_tests_properties(cli.render_${case} PROPERTIES TIMEOUT 300)
+endforeach()
+add_test(NAME cli.scene_default_is_the_file
+         COMMAND bash -c "set -e; ${bin} scene --default > ${out}/default_printed.json; cmp ${out}/default_printed.json ${scenes}/default.json")
+cli_test(scene_without_file 0 "\\(built-in\\) default.json: valid scene \"default\" with 21 poles" -- ${bin} scene)
+add_test(NAME cli.plan_records_overrides
+         COMMAND bash -c "set -e; ${bin} plan --set /moves/jumps=false --set /name=nojumps -o ${out}/ov.plan.json || test $? -eq 1; grep -q '\"/moves/jumps=false\"' ${out}/ov.plan.json; grep -q '\"scene\": \"nojumps\"' ${out}/ov.plan.json; grep -q '\"program\": \"liondance ' ${out}/ov.plan.json")

@@ -9,10 +9,10 @@
 #include <cmath>
 #include <set>
 
+#include "liondance/base/input_error.h"
 #include "liondance/offscreen/frame_image.h"
 #include "liondance/offscreen/render_settings.h"
 #include "liondance/offscreen/scene_view.h"
-#include "liondance/base/input_error.h"
 #include "test_support.h"
 
 namespace liondance {

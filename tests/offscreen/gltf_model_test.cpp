@@ -5,8 +5,8 @@
 
 #include <fstream>
 
-#include "liondance/offscreen/model.h"
 #include "liondance/base/input_error.h"
+#include "liondance/offscreen/model.h"
 #include "test_support.h"
 
 namespace liondance {

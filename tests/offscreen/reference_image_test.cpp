@@ -111,7 +111,7 @@ TEST(Reference, SlidingLionLastFrame) {
   RenderOptions o;
   o.context.backend = Backend::kEgl;
   o.output = dir.string();
-  o.first_frame = 2;
+  o.frames = "2";
   Scene scene = test::tinyScene();
   scene.render["camera"] = {{"mode", "fixed"}, {"eye", {3, -7, 4}}, {"target", {0.3, 0, 2}}, {"fov_deg", 40}};
   renderSequence(scene, &motion, o, nullptr);

@@ -7,9 +7,9 @@
 
 #include <filesystem>
 
+#include "liondance/base/input_error.h"
 #include "liondance/offscreen/default_assets.h"
 #include "liondance/offscreen/frame_image.h"
-#include "liondance/base/input_error.h"
 #include "test_support.h"
 
 namespace liondance {
@@ -29,7 +29,7 @@ TEST(RenderJobValidity, OptionsAndAssets) {
   o.png_compression = 10;
   EXPECT_THROW(renderSequence(test::tinyScene(), nullptr, o, nullptr), InputError);
   o = options(dir);
-  o.first_frame = 5;  // a still has one frame
+  o.frames = "5";  // a still has one frame
   EXPECT_THROW(renderSequence(test::tinyScene(), nullptr, o, nullptr), InputError);
   Scene scene = test::tinyScene();
   scene.file = (dir / "tiny.json").string();
@@ -93,8 +93,7 @@ TEST(RenderJob, FrameRangeAndFollowCamera) {
   Scene scene = test::tinyScene();
   scene.render["camera"] = {{"mode", "follow"}, {"offset", {0, -5, 2}}};
   RenderOptions o = options(dir);
-  o.first_frame = 1;
-  o.last_frame = 2;
+  o.frames = "1-2";
   const RenderReport report = renderSequence(scene, &motion, o, nullptr);
   EXPECT_EQ(report.frames, 2);
   EXPECT_FALSE(std::filesystem::exists(dir / "frame_0000.png"));

@@ -137,7 +137,7 @@ int main(int argc, char** argv) {
         o.render.height = std::atoi(size.substr(x + 1).c_str());
         o.encode_threads = threads;
         o.png_compression = png_compression;
-        o.last_frame = frames - 1;
+        o.frames = "0:" + std::to_string(frames - 1);
         const RenderReport r = renderSequence(scene, &motion, o, nullptr);
         const double n = r.frames;
         std::printf("| %s | %s | %s | %.1f | %.1f | %.1f | %.1f | %.1f | %.2f | %.2f | %.2f |\n",

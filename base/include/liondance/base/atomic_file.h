@@ -7,13 +7,33 @@
 
 #include <cstddef>
 #include <string>
+#include <vector>
 
 namespace liondance {
 
 /// A temporary path in the same directory as `path` that keeps its extension
-/// (so format-sniffing writers still recognise it): "out/a.png" ->
-/// "out/.a.png.tmp-<pid>-<n>.png".
+/// (so format-sniffing writers still recognise it) and names its owner, so a
+/// later run can tell a dead run's leftovers from a live one's: "out/a.png" ->
+/// "out/.a.png.tmp-<host>-<pid>-<n>.png".
 std::string temporaryPathFor(const std::string& path);
+
+/// This machine's name as temporaries carry it.
+const std::string& hostName();
+
+/// Who made a temporary file, from its name.
+struct TemporaryOwner {
+  std::string host;
+  long pid = 0;
+  std::string target;  ///< the file name it was to become
+};
+/// Parses a temporary's file name (no directory); false for any other name.
+bool parseTemporaryName(const std::string& name, TemporaryOwner& owner);
+
+/// Removes the temporaries in `directory` left by runs that are gone: made on
+/// this host by a process that no longer exists. Those of other hosts (which
+/// this one cannot ask) and of live processes are kept. Returns the removed
+/// paths, sorted.
+std::vector<std::string> removeStaleTemporaries(const std::string& directory);
 
 /// Renames `temporary` to `path`; on failure removes `temporary` and throws
 /// std::runtime_error naming both.

@@ -2,12 +2,14 @@
 // A whole sequence: create the context, draw every frame of a motion (or a
 // still of the poles without one), encode on worker threads, report timings.
 
+#include <functional>
 #include <iosfwd>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "liondance/animator/motion.h"
+#include "liondance/base/frame_spec.h"
 #include "liondance/offscreen/context.h"
 #include "liondance/offscreen/frame_image.h"
 #include "liondance/offscreen/output_paths.h"
@@ -15,6 +17,14 @@
 #include "liondance/planner/scene.h"
 
 namespace liondance {
+
+/// How far a sequence has got.
+struct RenderProgress {
+  int done = 0;          ///< frames drawn or skipped so far
+  int total = 0;         ///< frames this run will draw or skip
+  int skipped = 0;       ///< of `done`, kept from an earlier run (--skip-existing)
+  double elapsed = 0.0;  ///< s since the first frame began
+};
 
 struct RenderOptions {
   ContextRequest context;
@@ -24,8 +34,13 @@ struct RenderOptions {
   int png_compression = 1;  ///< zlib level 0..9; 1 is fast
   RenderOverrides render;   ///< override the scene's render section (checked like it)
   int encode_threads = 0;   ///< encoder threads; 0: one per hardware thread
-  int first_frame = 0;      ///< first frame index to render
-  int last_frame = -1;      ///< last frame index to render; -1: the motion's last
+  /// The frames to render, in the grammar of base/frame_spec.h ("0-239x2",
+  /// "0,5,9", "10:20"); "" for every frame of the motion.
+  std::string frames;
+  Shard shard;                 ///< this run's share of the selected frames
+  bool skip_existing = false;  ///< keep frames whose files exist and decode; clear dead runs' temporaries
+  /// Called after each frame is drawn (and once before the first), from the drawing thread.
+  std::function<void(const RenderProgress&)> progress;
 
   /// Checks the options that are not render-section overrides (those are
   /// checked by applyRenderOverrides); InputError naming the option.
@@ -37,8 +52,10 @@ struct RenderReport {
   std::string backend;   ///< GlContext::name()
   std::string renderer;  ///< GL_RENDERER
   int width = 0, height = 0, samples = 0;
-  int frames = 0;
-  std::size_t triangles = 0;  ///< drawn in the last frame
+  int frames = 0;                              ///< drawn by this run
+  int skipped = 0;                             ///< already complete (--skip-existing)
+  std::vector<std::string> stale_temporaries;  ///< dead runs' temporaries removed (--skip-existing)
+  std::size_t triangles = 0;                   ///< drawn in the last frame
   std::vector<std::string> files;
   double draw = 0.0, resolve = 0.0, read_back = 0.0;
   double encode = 0.0;  ///< summed over worker threads
@@ -46,6 +63,12 @@ struct RenderReport {
   double cpu = 0.0;     ///< process CPU time (user + system) over the same span
   double fps() const { return wall > 0.0 ? frames / wall : 0.0; }
 };
+
+/// The file written beside the frames (in the output's directory),
+/// "render.json": the scene, program, overrides, fps, frame count and size,
+/// the same for every shard of one render, so clips and tools can read the
+/// sequence's frame rate.
+constexpr const char* kRenderInfoFile = "render.json";
 
 /// Renders `motion`'s frames (a single still at t = 0 when `motion` is null).
 /// `log` receives the chosen back end and renderer, and failed attempts.

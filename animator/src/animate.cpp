@@ -22,6 +22,7 @@ Motion animate(const Scene& scene, const Plan& plan, const AnimationSettings& se
 
   Motion motion;
   motion.scene = scene.name;
+  motion.overrides = scene.overrides;
   motion.fps = settings.fps;
   int last_move = -1;
   for (const Segment& seg : timeline.segments) {

@@ -14,6 +14,7 @@
 #include "liondance/base/format_version.h"
 #include "liondance/base/input_error.h"
 #include "liondance/base/json.h"
+#include "liondance/base/version.h"
 
 namespace liondance {
 
@@ -112,11 +113,23 @@ class MotionReader {
     if (!document.is_object()) throw InputError(file_, "", "a motion document must be a JSON object");
     ObjectReader root(document, file_, "");
     root.required("format");
-    version_ = parseFormat(root.string("format", ""), "motion", {kMotionFormat}, file_, "/format");
+    version_ =
+        parseFormat(root.string("format", ""), "motion", {kMotionFormat10, kMotionFormat}, file_, "/format");
 
     Motion m;
     root.required("scene");
     m.scene = root.string("scene", "");
+    if (kMotionFormat <= version_) {  // 1.1
+      m.program = root.string("program", "");
+      if (const nlohmann::json* overrides = root.raw("overrides")) {
+        if (!overrides->is_array()) root.fail("overrides", "must be an array of strings");
+        for (std::size_t i = 0; i < overrides->size(); ++i) {
+          if (!(*overrides)[i].is_string())
+            throw InputError(file_, childPointer("/overrides", i), "must be a string (\"/pointer=value\")");
+          m.overrides.push_back((*overrides)[i].get<std::string>());
+        }
+      }
+    }
     root.required("fps");
     m.fps = root.positive("fps", 0.0);
     root.number("duration", 0.0, 0.0);
@@ -270,6 +283,8 @@ std::string motionToText(const Motion& motion) {
   };
   line("format", formatString("motion", kMotionFormat));
   line("scene", motion.scene);
+  line("program", motion.program.empty() ? std::string("liondance ") + kVersion : motion.program);
+  line("overrides", motion.overrides);
   line("fps", motion.fps);
   line("frame_count", motion.frames.size());
   line("duration", motion.frames.empty() ? 0.0 : rounded(motion.frames.back().time, 1e9));

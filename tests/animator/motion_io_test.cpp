@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "liondance/base/version.h"
+
 #include "liondance/animator/animator.h"
 #include "liondance/base/format_version.h"
 #include "liondance/base/input_error.h"
@@ -103,40 +105,55 @@ TEST(MotionIoValidity, RejectsUnknownKeysAtEveryLevelSuggestingTheNearest) {
 
 TEST(MotionIoValidity, RefusesANewerVersionNamingBoth) {
   nlohmann::json j = documentOf(smallMotion());
-  j["format"] = "liondance-motion/1.1";
+  j["format"] = "liondance-motion/1.2";
   EXPECT_EQ(errorOf(j),
-            "m.json: /format: version 1.1 is newer than this program reads (1.0): upgrade liondance to read "
-            "\"liondance-motion/1.1\"");
+            "m.json: /format: version 1.2 is newer than this program reads (1.1): upgrade liondance to read "
+            "\"liondance-motion/1.2\"");
   j["format"] = "liondance-motion/2";
   EXPECT_EQ(errorOf(j),
-            "m.json: /format: version 2.0 is newer than this program reads (1.0): upgrade liondance to read "
+            "m.json: /format: version 2.0 is newer than this program reads (1.1): upgrade liondance to read "
             "\"liondance-motion/2\"");
   j["format"] = "liondance-plan/1";
-  EXPECT_NE(errorOf(j).find("m.json: /format: must be \"liondance-motion/1\""), std::string::npos);
+  EXPECT_NE(errorOf(j).find("m.json: /format: must be \"liondance-motion/1.1\""), std::string::npos);
   j.erase("format");
   EXPECT_EQ(errorOf(j), "m.json: missing required key \"format\"");
 }
 
-TEST(MotionIo, ReadsVersionOneWrittenEitherWay) {
+TEST(MotionIo, ReadsVersionOneZeroWrittenEitherWayWithItsOwnKeys) {
   const Motion m = smallMotion();
   nlohmann::json j = documentOf(m);
+  j.erase("program");
+  j.erase("overrides");
   for (const char* format : {"liondance-motion/1", "liondance-motion/1.0"}) {
     j["format"] = format;
     EXPECT_EQ(errorOf(j), "") << format;
     EXPECT_EQ(motionFromJson(j, "m.json").frames.size(), m.frames.size()) << format;
   }
+  j["overrides"] = nlohmann::json::array();  // a 1.1 key in a 1.0 file
+  EXPECT_NE(errorOf(j).find("m.json: /overrides: unknown key"), std::string::npos) << errorOf(j);
+}
+
+TEST(MotionIo, VersionOneOneRecordsTheProgramAndTheOverrides) {
+  Motion m = smallMotion();
+  m.overrides = {"/animation/fps=24"};
+  const nlohmann::json j = documentOf(m);
+  EXPECT_EQ(j["program"], std::string("liondance ") + kVersion);
+  EXPECT_EQ(j["overrides"], nlohmann::json({"/animation/fps=24"}));
+  const Motion back = motionFromJson(j, "m.json");
+  EXPECT_EQ(back.overrides, m.overrides);
+  EXPECT_EQ(back.program, std::string("liondance ") + kVersion);
 }
 
 TEST(MotionIo, WritesTheFormatWithTheVersioningRule) {
   const std::string text = motionToText(smallMotion());
   EXPECT_EQ(text.rfind("{\n  \"format\": \"" + formatString("motion", kMotionFormat) + "\",\n", 0), 0u);
-  EXPECT_EQ(formatString("motion", kMotionFormat), "liondance-motion/1");
+  EXPECT_EQ(formatString("motion", kMotionFormat), "liondance-motion/1.1");
 }
 
 TEST(MotionIo, DocumentFollowsTheContract) {
   const Motion m = smallMotion();
   const nlohmann::json j = documentOf(m);
-  EXPECT_EQ(j["format"], "liondance-motion/1");
+  EXPECT_EQ(j["format"], "liondance-motion/1.1");
   EXPECT_EQ(j["scene"], "test_lane");
   EXPECT_EQ(j["fps"], 30.0);
   EXPECT_EQ(j["frame_count"], m.frames.size());

@@ -18,7 +18,9 @@ namespace liondance {
 
 /// The motion file format this program writes, and the newest it reads:
 /// "liondance-motion/1" (format_version.h has the versioning rule).
-constexpr FormatVersion kMotionFormat{1, 0};
+constexpr FormatVersion kMotionFormat10{1, 0};
+/// 1.1 adds "program" (what wrote it) and "overrides" (the scene's --set list).
+constexpr FormatVersion kMotionFormat{1, 1};
 
 /// Joints of one dancer, in the order of the file's "joints" list.
 enum Joint : int {
@@ -84,6 +86,8 @@ struct MotionEvent {
 
 struct Motion {
   std::string scene;
+  std::string program;                 ///< "liondance 0.2.0"; "" in a 1.0 file (written: this program)
+  std::vector<std::string> overrides;  ///< the scene's --set overrides
   double fps = 30.0;
   std::vector<MotionEvent> events;
   std::vector<MotionFrame> frames;

@@ -103,3 +103,69 @@ endforeach()
 # opened at run time; libGL ahead of libOSMesa makes GL calls no-ops), and the
 # image stack (OpenImageIO and what it brings) is not loaded at all.
 add_test(NAME cli.program_links_no_gl_and_no_image_stack COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_links.sh ${bin})
+
+# `compare` as a user runs it: images made by make_compare_images.sh (oiiotool)
+# in a fixture. Exit codes are compare's own: 0 pass, 1 warn, 2 fail, 3 sizes
+# or channels differ, 4 missing or unreadable, 5 usage.
+set(images ${out}/compare_images)
+add_test(NAME cli.compare_make_images COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/make_compare_images.sh ${images})
+set_tests_properties(cli.compare_make_images PROPERTIES FIXTURES_SETUP compare_images)
+set(compare_tests "")
+function(compare_test name code regex)
+  cli_test(compare_${name} ${code} ${regex} -- ${bin} compare ${ARGN})
+  set(compare_tests ${compare_tests} cli.compare_${name} PARENT_SCOPE)
+endfunction()
+compare_test(identical 0 "PASS  a\\.png" ${images}/a.png ${images}/same.png)
+# One pixel one step (1/255 = 0.0039) brighter.
+compare_test(tiny_under_warn 0 "compared 1 pair: 1 pass: PASS \\(exit 0\\)"
+             --fail 0.01 --warn 0.005 ${images}/a.png ${images}/tiny.png)
+compare_test(tiny_warns_within_failpercent 1 "WARN  a\\.png"
+             --failpercent 1 ${images}/a.png ${images}/tiny.png)
+compare_test(tiny_fails_by_default 2 "1 pixel \\(0\\.0244141%\\) over --fail 1e-06" ${images}/a.png ${images}/tiny.png)
+compare_test(hardfail_beats_failpercent 2 "FAIL  a\\.png" --failpercent 1 --hardfail 0.5 ${images}/a.png ${images}/spot.png)
+# The red pixel at (10, 20): R differs by 127/255, G and B by 128/255; PSNR = 20 log10(1 / RMS).
+compare_test(spot_max_error 2 "max error  = 0\\.501961 at \\(10, 20, G\\)" ${images}/a.png ${images}/spot.png)
+compare_test(spot_psnr 2 "PSNR       = 42\\.1328 dB" ${images}/a.png ${images}/spot.png)
+compare_test(spot_mean_rms 2 "RMS error  = 0\\.00782277" ${images}/a.png ${images}/spot.png)
+compare_test(size_mismatch 3 "a\\.png is 64x64 with 3 channels, .*small\\.png is 32x32 with 3 channels"
+             ${images}/a.png ${images}/small.png)
+compare_test(channel_mismatch 3 "MISMATCH  a\\.png: .*rgba\\.png is 64x64 with 4 channels"
+             ${images}/a.png ${images}/rgba.png)
+compare_test(missing_image 4 "MISSING  a\\.png: .*nope\\.png: no such file" ${images}/a.png ${images}/nope.png)
+compare_test(truncated_png 4 "UNREADABLE  noise\\.png: .*truncated\\.png: cannot read the image: truncated PNG"
+             ${images}/noise.png ${images}/truncated.png)
+compare_test(not_an_image 4 "make_compare_images\\.sh: cannot read the image"
+             ${images}/a.png ${CMAKE_CURRENT_SOURCE_DIR}/make_compare_images.sh)
+compare_test(folders_pass 0 "compared 4 pairs: 4 pass: PASS \\(exit 0\\)" ${images}/A ${images}/A_copy)
+compare_test(folders_missing_frame 4 "MISSING  frame_0002\\.png: .*B/frame_0002\\.png: no such file"
+             ${images}/A ${images}/B)
+compare_test(folders_worst_wins 4 "compared 4 pairs: 2 pass, 1 fail, 1 missing: MISSING \\(exit 4\\)"
+             ${images}/A ${images}/B)
+compare_test(patterns 2 "compared 2 pairs: 1 pass, 1 fail: FAIL \\(exit 2\\)"
+             "${images}/P/lion_####.png" "${images}/Q/shot_####.png")
+compare_test(patterns_nothing_matches 4 "no images in .* match the pattern"
+             "${images}/P/none_####.png" "${images}/Q/none_####.png")
+compare_test(usage_one_operand 5 "B is required" ${images}/a.png)
+compare_test(usage_bad_number 5 "--fail" --fail lots ${images}/a.png ${images}/same.png)
+compare_test(usage_percent 5 "error: --failpercent: must be a percentage 0\\.\\.100" --failpercent 120
+             ${images}/a.png ${images}/same.png)
+compare_test(usage_folder_against_file 5 "error: B: must be a folder too" ${images}/A ${images}/a.png)
+compare_test(usage_pattern_against_file 5 "error: B: must be a frame pattern too"
+             "${images}/P/lion_####.png" ${images}/a.png)
+compare_test(usage_diff_extension 5 "error: --diff: for two images, must be a file ending in \\.png or \\.exr"
+             --diff ${out}/diff.txt ${images}/a.png ${images}/same.png)
+cli_test(compare_diff_written 2 "diff: .*spot_diff\\.png" --present ${out}/spot_diff.png
+         -- ${bin} compare --diff ${out}/spot_diff.png ${images}/a.png ${images}/spot.png)
+list(APPEND compare_tests cli.compare_diff_written)
+compare_test(json_unwritable 6 "cannot write /nonexistent/dir/r\\.json" --json /nonexistent/dir/r.json
+             ${images}/a.png ${images}/same.png)
+compare_test(help 0 "Exit codes: 0 pass, 1 warn, 2 fail" --help)
+cli_test(compare_helper_direct 2 "FAIL  a\\.png" -- $<TARGET_FILE:liondance-compare> ${images}/a.png ${images}/spot.png)
+# Heat maps (size, pixels), JSON reports (verdicts), a program without its helper (exit 3).
+add_test(NAME cli.compare_flow COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compare_flow.sh ${bin} ${images}
+                                       ${out}/compare_flow)
+add_test(NAME cli.compare_installed COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compare_installed.sh ${PROJECT_BINARY_DIR}
+                                            ${images})
+set_tests_properties(${compare_tests} cli.compare_helper_direct cli.compare_flow cli.compare_installed
+                     PROPERTIES FIXTURES_REQUIRED compare_images)
+set_tests_properties(cli.compare_installed PROPERTIES TIMEOUT 120)

@@ -169,3 +169,11 @@ add_test(NAME cli.compare_installed COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/com
 set_tests_properties(${compare_tests} cli.compare_helper_direct cli.compare_flow cli.compare_installed
                      PROPERTIES FIXTURES_REQUIRED compare_images)
 set_tests_properties(cli.compare_installed PROPERTIES TIMEOUT 120)
+
+# Golden frames: the default scene planned, animated and rendered (frames 0,
+# 60, 120 at 320x180, OSMesa) against tests/golden/reference through
+# `liondance compare`; thresholds explained in golden_test.sh. A failing run
+# leaves actual frames and heat maps in ${out}/golden; scripts/accept_golden.sh
+# accepts reviewed frames.
+add_test(NAME golden.default_scene_frames
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/golden/golden_test.sh ${bin} ${out}/golden)

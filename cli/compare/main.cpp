@@ -110,8 +110,9 @@ int main(int argc, char** argv) {
       printPair(std::cout, results.back(), thresholds);
     }
     if (frames.pairs.empty())
-      std::cout << "no images in " << a << " or " << b
-                << (frames.kind == InputKind::kPatterns ? " match the pattern" : "") << "\n";
+      std::cout << (frames.kind == InputKind::kPatterns ? "no files match " + a + " or " + b
+                                                        : "no *.png or *.exr in " + a + " or " + b)
+                << "\n";
     printSummary(std::cout, results);
     if (!json.empty())
       writeFileAtomically(json, formatJson(reportJson(a, b, frames.kind, thresholds, results)));

@@ -136,6 +136,7 @@ compare_test(truncated_png 4 "UNREADABLE  noise\\.png: .*truncated\\.png: cannot
              ${images}/noise.png ${images}/truncated.png)
 compare_test(not_an_image 4 "make_compare_images\\.sh: cannot read the image"
              ${images}/a.png ${CMAKE_CURRENT_SOURCE_DIR}/make_compare_images.sh)
+compare_test(folders_empty 4 "no \\*\\.png or \\*\\.exr in " ${images}/empty ${images}/empty)
 compare_test(folders_pass 0 "compared 4 pairs: 4 pass: PASS \\(exit 0\\)" ${images}/A ${images}/A_copy)
 compare_test(folders_missing_frame 4 "MISSING  frame_0002\\.png: .*B/frame_0002\\.png: no such file"
              ${images}/A ${images}/B)
@@ -143,7 +144,7 @@ compare_test(folders_worst_wins 4 "compared 4 pairs: 2 pass, 1 fail, 1 missing: 
              ${images}/A ${images}/B)
 compare_test(patterns 2 "compared 2 pairs: 1 pass, 1 fail: FAIL \\(exit 2\\)"
              "${images}/P/lion_####.png" "${images}/Q/shot_####.png")
-compare_test(patterns_nothing_matches 4 "no images in .* match the pattern"
+compare_test(patterns_nothing_matches 4 "no files match .*none_####\\.png or .*none_####\\.png"
              "${images}/P/none_####.png" "${images}/Q/none_####.png")
 compare_test(usage_one_operand 5 "B is required" ${images}/a.png)
 compare_test(usage_bad_number 5 "--fail" --fail lots ${images}/a.png ${images}/same.png)

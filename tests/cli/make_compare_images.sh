@@ -23,7 +23,7 @@ oiio --pattern noise:type=uniform:min=0:max=1:seed=1 64x64 3 -o noise.png
 head -c "$(($(stat -c %s noise.png) / 2))" noise.png > truncated.png
 oiiotool --pattern constant:color=0.25,0.5,1 16x16 3 -d half -o a.exr
 # Folders: A against a copy (all pass), against B (one frame differs, one missing).
-mkdir -p A A_copy B
+mkdir -p A A_copy B empty
 for f in frame_0000 frame_0001 frame_0002; do cp a.png A/$f.png; cp a.png A_copy/$f.png; done
 cp a.exr A/frame_0000.exr
 cp a.exr A_copy/frame_0000.exr

@@ -66,7 +66,8 @@ assert r['counts'] == {'pass': 2, 'warn': 0, 'fail': 1, 'mismatch': 0, 'unreadab
 missing = [p for p in r['pairs'] if p['verdict'] == 'missing'][0]
 assert 'B/frame_0002.png: no such file' in missing['reason'], missing
 PY
-! ls -a "$scratch" "$scratch/diffs" | grep -q tmp- || fail "temporary files left behind"
+leftovers=$(find "$scratch" -name '*.tmp-*')
+[ -z "$leftovers" ] || fail "temporary files left behind: $leftovers"
 
 # The program without its helper beside it says so: exit 3.
 mkdir -p "$scratch/lonely"

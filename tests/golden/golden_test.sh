@@ -28,8 +28,7 @@ mean_limit=$(awk 'BEGIN { printf "%.9f", 0.5 / 255 }')
 "$bin" compare "$here/reference" "$out/actual" --fail "$(awk 'BEGIN { printf "%.9f", 8 / 255 }')" --failpercent 0.5 \
   --diff "$out/diff" --json "$out/report.json"
 code=$?
-if [ "$code" -le 1 ]; then
-  /usr/bin/python3 - "$out/report.json" "$mean_limit" <<'PY'
+if [ "$code" -le 1 ] && ! /usr/bin/python3 - "$out/report.json" "$mean_limit" <<'PY'; then
 import json, sys
 report, limit = json.load(open(sys.argv[1])), float(sys.argv[2])
 over = [(p['name'], p['metrics']['mean_error']) for p in report['pairs'] if p['metrics']['mean_error'] > limit]
@@ -37,7 +36,7 @@ for name, mean in over:
     print(f'{name}: mean error {mean:.6g} is over {limit:.6g} (0.5/255)')
 sys.exit(1 if over else 0)
 PY
-  [ $? -eq 0 ] || code=2
+  code=2
 fi
 if [ "$code" -gt 1 ]; then
   echo "golden frames differ from tests/golden/reference (exit $code):"

@@ -18,6 +18,7 @@ CommandRun addSceneCommand(CLI::App& app);
 CommandRun addPlanCommand(CLI::App& app);
 CommandRun addAnimateCommand(CLI::App& app);
 CommandRun addRenderCommand(CLI::App& app);
+CommandRun addBatchCommand(CLI::App& app);
 
 constexpr int kExitOk = 0;
 constexpr int kExitNegative = 1;

@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   add(addPlanCommand(app));
   add(addAnimateCommand(app));
   add(addRenderCommand(app));
+  add(addBatchCommand(app));
 
   try {
     app.parse(argc, argv);

@@ -11,6 +11,8 @@ packages=(
   python3 python3-glad python3-jsonschema
   libgtest-dev libgmock-dev libbenchmark-dev
   nodejs ffmpeg parallel
+  imagemagick fonts-dejavu-core
+  munge slurmctld slurmd slurm-client
 )
 # Debian ships npm apart from nodejs; NodeSource's nodejs bundles it and
 # conflicts with Debian's npm package, so ask for npm only where it is missing.

@@ -106,3 +106,22 @@ add_test(NAME cli.program_links_no_gl_and_no_image_stack COMMAND bash ${CMAKE_CU
 # scripts/clip: frames to a playable MP4 and a GIF preview (skipped without ffmpeg).
 add_test(NAME cli.clip COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/clip_test.sh ${bin} ${out}/clip)
 set_tests_properties(cli.clip PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+
+# Sweeps: `liondance batch` (many variants in one process), scripts/sweep
+# (variants under GNU parallel, summary.csv, contact.png) and the same sweep
+# as a Slurm job array on a one-node cluster the test starts and stops.
+cli_test(batch_malformed 2 "error: .*batch_malformed\\.jsonl:2: /render/sise: unknown key \"sise\". did you mean \"size\"\\?"
+         --absent ${out}/batch_malformed/a/result.json
+         -- ${bin} batch ${data}/batch_malformed.jsonl ${out}/batch_malformed)
+cli_test(batch_only_unknown 2 "error: --only: no variant \"v9\"" -- ${bin} batch ${data}/batch.jsonl ${out}/batch_v9 --only v9)
+cli_test(batch_shard_bad 2 "error: --shard: " -- ${bin} batch ${data}/batch.jsonl ${out}/batch_shard --shard 3/2)
+cli_test(batch_bad_input_goes_on 0 "v2 bad_input: .*/dancer/leg_lenght: unknown key"
+         --present ${out}/batch_goes_on/v2/result.json --present ${out}/batch_goes_on/v3/plan.json
+         -- ${bin} batch ${data}/batch.jsonl ${out}/batch_goes_on --only v2,v3)
+cli_test(batch_unwritable 3 "cannot create .*batch\\.jsonl/out: Not a directory"
+         -- ${bin} batch ${data}/batch.jsonl ${data}/batch.jsonl/out)
+add_test(NAME cli.batch COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batch_test.sh ${bin} ${data} ${out}/batch)
+add_test(NAME cli.sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_test.sh ${bin} ${scenes} ${out}/sweep)
+set_tests_properties(cli.sweep PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
+add_test(NAME cli.sweep_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh ${bin} ${out}/slurm)
+set_tests_properties(cli.sweep_slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)

@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# scripts/sweep as a user runs it: a two-scene sweep with tiny renders under
+# GNU parallel, its summary.csv (rows in id order, columns, statuses), the
+# contact sheet (a PNG of a sensible size), --resume redoing nothing, and a
+# bad sweep file refused.
+#   sweep_test.sh PROGRAM SCENES_DIR WORKDIR
+# Exit 77 (skipped) without GNU parallel or ImageMagick's montage.
+set -euo pipefail
+export LIONDANCE=$1
+scenes=$2
+work=$3
+root=$(cd "$(dirname "$0")/../.." && pwd)
+for tool in parallel montage python3; do
+  command -v "$tool" >/dev/null || {
+    echo "skipped: $tool is missing (bash scripts/setup.sh installs it)"
+    exit 77
+  }
+done
+fail() {
+  echo "FAIL: $*"
+  exit 1
+}
+rm -rf "$work"
+mkdir -p "$work"
+# Scenes relative to the sweep file; default.json without jumps has no path.
+cp "$scenes/default.json" "$scenes/grid.json" "$work/"
+cat >"$work/sweep.json" <<'JSON'
+{"scenes": ["default.json", "grid.json"],
+ "set": {"/moves/jumps": [true, false], "/moves/turn_threshold_deg": [45]},
+ "render": {"size": "64x36", "frames": "0-1"}}
+JSON
+"$root/scripts/sweep" "$work/sweep.json" "$work/out" --jobs 2 --batch 3 >"$work/sweep.log" ||
+  fail "sweep exited $? ($(cat "$work/sweep.log"))"
+grep -q 'sweep: 4 variant(s): 3 found, 1 no_path' "$work/sweep.log" || fail "tally: $(cat "$work/sweep.log")"
+[ "$(wc -l <"$work/out/batches")" -eq 2 ] || fail "4 variants in batches of 3 should make 2 batches"
+python3 - "$work" <<'PY' || fail "summary or contact sheet wrong"
+import csv, os, struct, sys
+work = sys.argv[1]
+out = os.path.join(work, "out")
+rows = list(csv.reader(open(os.path.join(out, "summary.csv"))))
+assert rows[0] == ["variant", "scene", "overrides", "status", "moves", "walks", "jumps", "turns", "expanded",
+                   "plan ms", "frames", "render s", "fps"], rows[0]
+body = rows[1:]
+assert [r[0] for r in body] == ["v0000", "v0001", "v0002", "v0003"], body
+# Scenes outermost, then the set keys in file order, the last fastest.
+assert [os.path.basename(r[1]) for r in body] == ["default.json", "default.json", "grid.json", "grid.json"]
+assert all(os.path.isabs(r[1]) for r in body)
+assert [r[2] for r in body] == ["/moves/jumps=true /moves/turn_threshold_deg=45",
+                                "/moves/jumps=false /moves/turn_threshold_deg=45"] * 2, body
+assert [r[3] for r in body] == ["found", "no_path", "found", "found"], body
+for r in body:
+    assert int(r[4]) == int(r[5]) + int(r[6]), r
+    assert r[10] == ("0" if r[3] == "no_path" else "2"), r
+    float(r[9]); float(r[11]); float(r[12])
+head = open(os.path.join(out, "contact.png"), "rb").read(24)
+assert head[:8] == b"\x89PNG\r\n\x1a\n" and head[12:16] == b"IHDR"
+w, h = struct.unpack(">II", head[16:24])
+# 3 rendered variants: 2 a row, first and last frame each: 4 tiles of 64 px (+ borders) by 2 rows of 36 (+ labels).
+assert 4 * 64 <= w <= 4 * 64 + 80 and 2 * 36 <= h <= 2 * 36 + 120, (w, h)
+print("summary.csv: 4 rows; contact.png %dx%d" % (w, h))
+PY
+# --resume: every batch is in the joblog, nothing runs again.
+before=$(stat -c %Y "$work/out/v0000/result.json")
+sleep 1
+"$root/scripts/sweep" "$work/sweep.json" "$work/out" --resume >"$work/resume.log" || fail "resume exited $?"
+[ "$(stat -c %Y "$work/out/v0000/result.json")" = "$before" ] || fail "--resume ran v0000 again"
+[ "$(grep -c '^[0-9]' "$work/out/joblog")" -eq 2 ] || fail "the joblog should list 2 batches"
+# A bad sweep file: exit 2, naming the field.
+echo '{"scenes": ["default.json"], "set": {"/moves/jumps": true}}' >"$work/bad.json"
+set +e
+message=$("$root/scripts/sweep" "$work/bad.json" "$work/bad" 2>&1)
+status=$?
+set -e
+if [ $status -ne 2 ] || ! grep -q 'bad.json: /set/~1moves~1jumps: must be a non-empty array' <<<"$message"; then
+  fail "bad sweep file: exit $status, $message"
+fi
+echo "sweep: summary, contact sheet, resume and errors as expected"

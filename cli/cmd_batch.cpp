@@ -54,6 +54,7 @@ struct Variant {
   std::string path;   ///< to open: relative paths are relative to the variants file
   std::vector<std::string> sets;
   std::optional<RenderRequest> render;
+  std::string where;  ///< "VARIANTS.jsonl:LINE", for errors in the line's own values
 };
 
 /// Directory names: letters, digits, '.', '_', '-'; not "." or "..".
@@ -75,6 +76,7 @@ std::vector<Variant> readVariants(const std::string& file) {
     const nlohmann::json value = parseJsonText(text, label);
     ObjectReader r(value, label, "");
     Variant v;
+    v.where = label;
     r.required("id");
     v.id = r.string("id", "");
     if (!validId(v.id)) r.fail("id", "must be 1..100 letters, digits, '.', '_' or '-' (a directory name)");
@@ -160,10 +162,10 @@ double millisecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-void parseSize(const std::string& text, RenderOptions& options, const std::string& label) {
+void parseSize(const std::string& text, RenderOptions& options, const std::string& where) {
   std::smatch m;
   if (!std::regex_match(text, m, std::regex(R"((\d{1,5})x(\d{1,5}))")))
-    throw InputError(label, "/render/size",
+    throw InputError(where, "/render/size",
                      "must be WIDTHxHEIGHT in pixels (e.g. 320x180), not \"" + text + "\"");
   options.render.width = std::stoi(m[1]);
   options.render.height = std::stoi(m[2]);
@@ -173,16 +175,25 @@ void parseSize(const std::string& text, RenderOptions& options, const std::strin
 /// motion's frame numbers) with one context: the frames are drawn as one
 /// sequence into a scratch folder, then renamed to their own numbers.
 void renderFrames(const Scene& scene, const Motion& motion, const RenderRequest& request, const fs::path& dir,
-                  const std::string& label, Result& result) {
+                  const std::string& where, Result& result) {
   RenderOptions options;
   options.encode_threads = 1;  // the sweep runs one batch per core
-  if (!request.size.empty()) parseSize(request.size, options, label);
+  if (!request.size.empty()) {
+    parseSize(request.size, options, where);
+    // Checked here so that the message names the variant's field, not --size.
+    RenderSettings settings = parseRenderSettings(scene);
+    try {
+      applyRenderOverrides(options.render, settings);
+    } catch (const InputError& e) {
+      throw InputError(where, "/render/size", e.reason());
+    }
+  }
   const int count = static_cast<int>(motion.frames.size());
   std::vector<int> selected;
   if (request.frames.empty()) {
     for (int f = 0; f < count; ++f) selected.push_back(f);
   } else {
-    selected = parseFrameSpec(request.frames, count, label + ": /render/frames");
+    selected = parseFrameSpec(request.frames, count, where + ": /render/frames");
   }
   fs::create_directories(dir);
   Motion subset;
@@ -234,7 +245,6 @@ nlohmann::json resultToJson(const Variant& v, const Result& r) {
 bool runVariant(const Variant& v, const fs::path& out, SceneCache& scenes,
                 std::map<std::string, int>& counts) {
   const fs::path dir = out / v.id;
-  const std::string label = v.scene.empty() ? std::string(kDefaultSceneLabel) : v.scene;
   Result r;
   bool ok = true;
   try {
@@ -256,7 +266,7 @@ bool runVariant(const Variant& v, const fs::path& out, SceneCache& scenes,
     writeFileAtomically((dir / "plan.json").string(), formatJson(planToJson(plan, false)));
     if (v.render && plan.status == SearchStatus::kFound) {
       const Motion motion = animate(scene, plan, parseAnimationSettings(scene));
-      renderFrames(scene, motion, *v.render, dir / "frames", label, r);
+      renderFrames(scene, motion, *v.render, dir / "frames", v.where, r);
     }
   } catch (const InputError& e) {
     r.status = "bad_input";

@@ -19,6 +19,7 @@ CommandRun addPlanCommand(CLI::App& app);
 CommandRun addAnimateCommand(CLI::App& app);
 CommandRun addRenderCommand(CLI::App& app);
 CommandRun addCompareCommand(CLI::App& app);  // execs liondance-compare; its own exit codes, 0..6
+CommandRun addBatchCommand(CLI::App& app);
 
 constexpr int kExitOk = 0;
 constexpr int kExitNegative = 1;

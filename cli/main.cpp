@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   add(addAnimateCommand(app));
   add(addRenderCommand(app));
   add(addCompareCommand(app));
+  add(addBatchCommand(app));
 
   try {
     app.parse(argc, argv);

@@ -20,6 +20,9 @@ run_suite() {
 
 echo "== release build and tests"
 run_suite build/release -DCMAKE_BUILD_TYPE=Release
+echo "== the demo clip, compared with the golden frames"
+bash scripts/ci_demo.sh build/release/cli/liondance build/ci-artifacts
 echo "== sanitizer build and tests (ASan + UBSan)"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 LSAN_OPTIONS=suppressions=$root/tests/lsan.supp UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   run_suite build/sanitize -DCMAKE_BUILD_TYPE=Debug -DLIONDANCE_SANITIZE=ON -DLIONDANCE_BUILD_BENCHMARKS=OFF
+echo "== done: the demo clip and any golden-frame diffs are in $root/build/ci-artifacts"

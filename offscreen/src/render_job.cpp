@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "liondance/base/atomic_file.h"
+#include "liondance/base/format_version.h"
 #include "liondance/base/input_error.h"
 #include "liondance/base/json.h"
 #include "liondance/base/version.h"
@@ -54,7 +55,7 @@ bool frameIsComplete(const OutputNaming& naming, const std::vector<ImageFormat>&
 void writeRenderInfo(const Scene& scene, const Motion* motion, const RenderSettings& settings,
                      int frame_count, const std::string& directory) {
   nlohmann::json info = nlohmann::json::object();
-  info["format"] = "liondance-render/1";
+  info["format"] = formatString("render", FormatVersion{1, 0});
   info["scene"] = scene.name;
   info["program"] = std::string("liondance ") + kVersion;
   info["overrides"] = scene.overrides;

@@ -4,12 +4,23 @@
 # compare`. The actual frames, one heat map per frame and the JSON report are
 # written to OUT (the build tree); a failure prints where they are. To accept
 # reviewed frames as the new references: scripts/accept_golden.sh.
-#   golden_test.sh LIONDANCE OUT
+#   golden_test.sh LIONDANCE OUT [FRAMES]
+# FRAMES: a folder already holding a render of the default scene at the
+# golden settings (scripts/ci_demo.sh passes the demo's); its golden frames
+# are compared instead of rendering them again.
 set -uo pipefail
 bin=$1
 out=$2
 here=$(cd "$(dirname "$0")" && pwd)
-bash "$here/render_frames.sh" "$bin" "$out/actual" || { echo "rendering the golden frames failed"; exit 1; }
+if [ $# -ge 3 ]; then
+  rm -rf "$out/actual"
+  mkdir -p "$out/actual"
+  for f in "$here"/reference/frame_*.png; do
+    cp "$3/$(basename "$f")" "$out/actual/" 2>/dev/null || echo "missing from $3: $(basename "$f")"
+  done
+else
+  bash "$here/render_frames.sh" "$bin" "$out/actual" || { echo "rendering the golden frames failed"; exit 1; }
+fi
 
 # Thresholds, per channel of the 8-bit sRGB frames (values 0..1):
 # - llvmpipe is deterministic: on one machine (and one Mesa build) the frames

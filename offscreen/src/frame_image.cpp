@@ -28,6 +28,7 @@
 #include <glm/vec4.hpp>
 
 #include "liondance/base/atomic_file.h"
+#include "liondance/base/enum_names.h"
 #include "liondance/base/input_error.h"
 
 namespace liondance {
@@ -347,12 +348,13 @@ void writePng(const FramePixels& frame, const std::string& path, int compression
   writeFileAtomically(path, bytes.data(), bytes.size());
 }
 
+const std::array<EnumName<ExrCompression>, 4> kExrCompressionNames{{{ExrCompression::kZip, "zip"},
+                                                                    {ExrCompression::kNone, "none"},
+                                                                    {ExrCompression::kRle, "rle"},
+                                                                    {ExrCompression::kPiz, "piz"}}};
+
 ExrCompression parseExrCompression(const std::string& text, const std::string& option) {
-  if (text == "zip") return ExrCompression::kZip;
-  if (text == "none") return ExrCompression::kNone;
-  if (text == "rle") return ExrCompression::kRle;
-  if (text == "piz") return ExrCompression::kPiz;
-  throw InputError("", option, "must be zip, none, rle or piz, not \"" + text + "\"");
+  return parseName(kExrCompressionNames, text, "", option);
 }
 
 std::vector<std::uint8_t> encodeExr(const FramePixels& frame, ExrCompression compression) {

@@ -7,10 +7,12 @@
 // naming the file. No timestamps or software versions go into the files, so
 // the same pixels give the same bytes.
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "liondance/base/enum_names.h"
 #include "liondance/offscreen/frame_renderer.h"
 
 namespace liondance {
@@ -34,6 +36,8 @@ void writePng(const FramePixels& frame, const std::string& path, int compression
 /// "piz" (smaller, slower). All lossless.
 enum class ExrCompression { kZip, kNone, kRle, kPiz };
 /// Parses the names above; InputError naming `option` otherwise.
+/// "zip", "none", "rle", "piz".
+extern const std::array<EnumName<ExrCompression>, 4> kExrCompressionNames;
 ExrCompression parseExrCompression(const std::string& text, const std::string& option);
 /// The EXR file's bytes (scan lines, increasing y). Needs `frame.depth`.
 std::vector<std::uint8_t> encodeExr(const FramePixels& frame,

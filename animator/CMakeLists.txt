@@ -10,6 +10,7 @@ add_library(liondance_animator
   src/segment_drive.cpp
   src/poser.cpp
   src/lion_head.cpp
+  src/expression.cpp
   src/cloth.cpp
   src/animate.cpp
   src/gltf_export.cpp)

@@ -110,6 +110,9 @@ void exportGlb(const std::string& path, const Scene& scene, const Motion& motion
                              b.box("tail_dancer_joint", m_tail, -0.5f)};
   const int bone_mesh[2] = {b.box("head_dancer_bone", m_head, 0.0f), b.box("tail_dancer_bone", m_tail, 0.0f)};
   const int lion_mesh = b.box("lion_head", m_lion, -0.5f);
+  const int m_lid = b.material("lion_eyelids", 0.95f, 0.78f, 0.2f);
+  const int jaw_mesh = b.box("lion_jaw", m_lion, -0.5f);
+  const int lid_mesh = b.box("lion_eyelids", m_lid, -0.5f);
   const int body_mesh = b.box("lion_body_point", m_body, -0.5f);
   const int pole_mesh = b.box("pole", m_pole, -0.5f);
 
@@ -194,6 +197,26 @@ void exportGlb(const std::string& path, const Scene& scene, const Motion& motion
     channel(n, "translation", t, 3);
     channel(n, "rotation", r, 4);
     children.push_back(n);
+
+    // The expression, in the head's own (unit box) frame, +y ahead, z up:
+    // the jaw hinges down under the front by up to kJawOpenDeg; the lids
+    // close over the front of the eyes by growing down from the brow.
+    constexpr double kJawOpenDeg = 35.0;
+    std::vector<float> jaw, lids;
+    for (const MotionFrame& f : motion.frames) {
+      push(jaw, glm::angleAxis(-f.lion_head.jaw * kJawOpenDeg * 3.14159265358979323846 / 180.0,
+                               glm::dvec3(1, 0, 0)));
+      push(lids, glm::dvec3(0.7, 0.04, 0.02 + 0.3 * f.lion_head.eyelids));
+    }
+    const int jaw_node = b.node("lion_head.jaw", jaw_mesh, {0.8, 0.5, 0.12});
+    w.node(jaw_node).translation = {0.0, 0.25, -0.5};
+    channel(jaw_node, "rotation", jaw, 4);
+    const int lid_node = b.node("lion_head.eyelids", lid_mesh, {1.0, 1.0, 1.0});
+    w.node(lid_node).translation = {0.0, 0.52, 0.3};
+    w.addChannel(animation, lid_node, "scale", time_accessor,
+                 w.addFloats(lids, 3, frames, GlbTarget::kNone, false));
+    w.node(lid_node).scale = {lids[0], lids[1], lids[2]};
+    w.node(n).children = {jaw_node, lid_node};
   }
   const std::size_t body_points = motion.frames.front().body.size();
   for (std::size_t i = 0; i < body_points; ++i) {

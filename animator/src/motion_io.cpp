@@ -85,7 +85,11 @@ class FrameWriter {
     number(q.z, 7);
     out_ += ',';
     number(q.w, 7);
-    out_ += "]},\"body\":[";
+    out_ += "],\"jaw\":";
+    number(f.lion_head.jaw, 5);
+    out_ += ",\"eyelids\":";
+    number(f.lion_head.eyelids, 5);
+    out_ += "},\"body\":[";
     for (std::size_t i = 0; i < f.body.size(); ++i) {
       if (i) out_ += ',';
       point(f.body[i]);
@@ -113,13 +117,13 @@ class MotionReader {
     if (!document.is_object()) throw InputError(file_, "", "a motion document must be a JSON object");
     ObjectReader root(document, file_, "");
     root.required("format");
-    version_ =
-        parseFormat(root.string("format", ""), "motion", {kMotionFormat10, kMotionFormat}, file_, "/format");
+    version_ = parseFormat(root.string("format", ""), "motion",
+                           {kMotionFormat10, kMotionFormat11, kMotionFormat}, file_, "/format");
 
     Motion m;
     root.required("scene");
     m.scene = root.string("scene", "");
-    if (kMotionFormat <= version_) {  // 1.1
+    if (kMotionFormat11 <= version_) {  // 1.1
       m.program = root.string("program", "");
       if (const nlohmann::json* overrides = root.raw("overrides")) {
         if (!overrides->is_array()) root.fail("overrides", "must be an array of strings");
@@ -251,6 +255,12 @@ class MotionReader {
     const auto q = numbers<4>(lion.required("rotation"), lion.pointer(), std::string("rotation"),
                               "a quaternion [x, y, z, w]");
     frame.lion_head.rotation = glm::dquat(q[3], q[0], q[1], q[2]);
+    if (kMotionFormat <= version_) {  // 1.2: the expression
+      lion.required("jaw");
+      frame.lion_head.jaw = lion.number("jaw", 0.0, 0.0, 1.0);
+      lion.required("eyelids");
+      frame.lion_head.eyelids = lion.number("eyelids", 0.0, 0.0, 1.0);
+    }
     lion.finish();
 
     const nlohmann::json& body = r.required("body");

@@ -163,6 +163,9 @@ MotionFrame sampleFrame(const Rig& rig, const Timeline& timeline, int index) {
   const HeadWork work = headWork(rig, timeline, seg, t, head);
   posePelvisAndTorso(f.head, head, work.torso_yaw, work.lean, rig.body.head_neck_pitch, rig.head);
   f.lion_head = poseLionHead(rig, timeline, seg, t, work, f.head.joints[kChest]);
+  const LionExpression expression = expressionAt(timeline, t);
+  f.lion_head.jaw = expression.jaw;
+  f.lion_head.eyelids = expression.eyelids;
   for (int side = 0; side < 2; ++side)
     poseArm(f.head, side, lionHeadGrip(rig, f.lion_head, side), work.torso_yaw, rig.body.head_elbow_outward,
             rig.head);

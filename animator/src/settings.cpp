@@ -45,6 +45,8 @@ const Field kFields[] = {
     {"lion_head_nod_deg", &AnimationSettings::lion_head_nod_deg, 0.0, 60.0},
     {"lion_head_sway_deg", &AnimationSettings::lion_head_sway_deg, 0.0, 30.0},
     {"lion_head_sway_period", &AnimationSettings::lion_head_sway_period, 0.1, kBig},
+    {"blink_interval", &AnimationSettings::blink_interval, 0.5, 600.0},
+    {"blink_duration", &AnimationSettings::blink_duration, 0.05, 1.0},
     {"body_sag", &AnimationSettings::body_sag, 0.0, 1.0},
 };
 

@@ -8,6 +8,7 @@ add_executable(liondance_animator_tests
   rig_test.cpp
   timeline_test.cpp
   poser_test.cpp
+  expression_test.cpp
   animate_test.cpp
   scenes_test.cpp
   gltf_export_test.cpp)
@@ -26,7 +27,7 @@ if(TARGET liondance)
 
   # `liondance animate` as a user runs it: exit codes and messages.
   add_test(NAME animator.cli_animate_default
-           COMMAND bash -c "\"$1\" animate \"$2\" -o \"$3/default.motion.json\" && grep -q '\"format\": \"liondance-motion/1.1\"' \"$3/default.motion.json\""
+           COMMAND bash -c "\"$1\" animate \"$2\" -o \"$3/default.motion.json\" && grep -q '\"format\": \"liondance-motion/1.2\"' \"$3/default.motion.json\""
                    _ ${cli} ${LIONDANCE_SCENES_DIR}/default.json ${work})
   add_test(NAME animator.cli_animate_with_plan
            COMMAND bash -c "\"$1\" plan \"$2\" -o \"$3/lane.plan.json\" && \"$1\" animate \"$2\" --plan \"$3/lane.plan.json\" -o \"$3/lane.motion.json\" && test -s \"$3/lane.motion.json\""

@@ -105,16 +105,16 @@ TEST(MotionIoValidity, RejectsUnknownKeysAtEveryLevelSuggestingTheNearest) {
 
 TEST(MotionIoValidity, RefusesANewerVersionNamingBoth) {
   nlohmann::json j = documentOf(smallMotion());
-  j["format"] = "liondance-motion/1.2";
+  j["format"] = "liondance-motion/1.3";
   EXPECT_EQ(errorOf(j),
-            "m.json: /format: version 1.2 is newer than this program reads (1.1): upgrade liondance to read "
-            "\"liondance-motion/1.2\"");
+            "m.json: /format: version 1.3 is newer than this program reads (1.2): upgrade liondance to read "
+            "\"liondance-motion/1.3\"");
   j["format"] = "liondance-motion/2";
   EXPECT_EQ(errorOf(j),
-            "m.json: /format: version 2.0 is newer than this program reads (1.1): upgrade liondance to read "
+            "m.json: /format: version 2.0 is newer than this program reads (1.2): upgrade liondance to read "
             "\"liondance-motion/2\"");
   j["format"] = "liondance-plan/1";
-  EXPECT_NE(errorOf(j).find("m.json: /format: must be \"liondance-motion/1.1\""), std::string::npos);
+  EXPECT_NE(errorOf(j).find("m.json: /format: must be \"liondance-motion/1.2\""), std::string::npos);
   j.erase("format");
   EXPECT_EQ(errorOf(j), "m.json: missing required key \"format\"");
 }
@@ -124,6 +124,10 @@ TEST(MotionIo, ReadsVersionOneZeroWrittenEitherWayWithItsOwnKeys) {
   nlohmann::json j = documentOf(m);
   j.erase("program");
   j.erase("overrides");
+  for (auto& f : j["frames"]) {
+    f["lion_head"].erase("jaw");
+    f["lion_head"].erase("eyelids");
+  }
   for (const char* format : {"liondance-motion/1", "liondance-motion/1.0"}) {
     j["format"] = format;
     EXPECT_EQ(errorOf(j), "") << format;
@@ -131,6 +135,28 @@ TEST(MotionIo, ReadsVersionOneZeroWrittenEitherWayWithItsOwnKeys) {
   }
   j["overrides"] = nlohmann::json::array();  // a 1.1 key in a 1.0 file
   EXPECT_NE(errorOf(j).find("m.json: /overrides: unknown key"), std::string::npos) << errorOf(j);
+}
+
+TEST(MotionIo, VersionOneOneReadsWithTheExpressionAtRest) {
+  Motion m = smallMotion();
+  m.frames[1].lion_head.jaw = 0.5;
+  nlohmann::json j = documentOf(m);
+  EXPECT_EQ(j["frames"][1]["lion_head"]["jaw"], 0.5);
+  j["format"] = "liondance-motion/1.1";
+  for (auto& f : j["frames"]) {
+    f["lion_head"].erase("jaw");
+    f["lion_head"].erase("eyelids");
+  }
+  const Motion old = motionFromJson(j, "m.json");
+  EXPECT_EQ(old.frames[1].lion_head.jaw, 0.0);
+  EXPECT_EQ(old.frames[1].lion_head.eyelids, 0.0);
+  j["frames"][1]["lion_head"]["jaw"] = 0.5;  // a 1.2 key in a 1.1 file
+  EXPECT_NE(errorOf(j).find("m.json: /frames/1/lion_head/jaw: unknown key"), std::string::npos) << errorOf(j);
+  j = documentOf(m);
+  j["frames"][1]["lion_head"]["jaw"] = 1.5;
+  EXPECT_NE(errorOf(j).find("/frames/1/lion_head/jaw"), std::string::npos) << errorOf(j);
+  j["frames"][1]["lion_head"].erase("jaw");
+  EXPECT_NE(errorOf(j).find("missing required key \"jaw\""), std::string::npos) << errorOf(j);
 }
 
 TEST(MotionIo, VersionOneOneRecordsTheProgramAndTheOverrides) {
@@ -147,13 +173,13 @@ TEST(MotionIo, VersionOneOneRecordsTheProgramAndTheOverrides) {
 TEST(MotionIo, WritesTheFormatWithTheVersioningRule) {
   const std::string text = motionToText(smallMotion());
   EXPECT_EQ(text.rfind("{\n  \"format\": \"" + formatString("motion", kMotionFormat) + "\",\n", 0), 0u);
-  EXPECT_EQ(formatString("motion", kMotionFormat), "liondance-motion/1.1");
+  EXPECT_EQ(formatString("motion", kMotionFormat), "liondance-motion/1.2");
 }
 
 TEST(MotionIo, DocumentFollowsTheContract) {
   const Motion m = smallMotion();
   const nlohmann::json j = documentOf(m);
-  EXPECT_EQ(j["format"], "liondance-motion/1.1");
+  EXPECT_EQ(j["format"], "liondance-motion/1.2");
   EXPECT_EQ(j["scene"], "test_lane");
   EXPECT_EQ(j["fps"], 30.0);
   EXPECT_EQ(j["frame_count"], m.frames.size());

@@ -55,6 +55,8 @@ struct AnimationSettings {
   double lion_head_nod_deg = 18.0;     ///< degrees the lion's head nods down on a landing
   double lion_head_sway_deg = 4.0;     ///< degrees of the head dancer's slow working sway (roll and yaw)
   double lion_head_sway_period = 1.4;  ///< s of one sway
+  double blink_interval = 3.2;         ///< s between the lion's blinks, on average (±35 %)
+  double blink_duration = 0.2;         ///< s one blink takes
   int body_points = 9;                 ///< control points of the cloth body, ≥ 5
   double body_sag = 0.08;              ///< m the cloth sags between the dancers' backs, per metre of span
 };

@@ -20,7 +20,9 @@ namespace liondance {
 /// "liondance-motion/1" (format_version.h has the versioning rule).
 constexpr FormatVersion kMotionFormat10{1, 0};
 /// 1.1 adds "program" (what wrote it) and "overrides" (the scene's --set list).
-constexpr FormatVersion kMotionFormat{1, 1};
+constexpr FormatVersion kMotionFormat11{1, 1};
+/// 1.2 adds the lion head's "jaw" and "eyelids" channels.
+constexpr FormatVersion kMotionFormat{1, 2};
 
 /// Joints of one dancer, in the order of the file's "joints" list.
 enum Joint : int {
@@ -62,9 +64,17 @@ struct DancerPose {
   PoleIndex contact_right = kNoPole;  ///< pole under the right foot, kNoPole in the air
 };
 
+/// The lion's face: what LionHeadPose carries besides where the head is.
+struct LionExpression {
+  double jaw = 0.0;      ///< 0 shut .. 1 wide open
+  double eyelids = 0.0;  ///< 0 open .. 1 shut
+};
+
 struct LionHeadPose {
   glm::dvec3 position{0.0};
   glm::dquat rotation{1.0, 0.0, 0.0, 0.0};  ///< written as [x, y, z, w]
+  double jaw = 0.0;      ///< 0 shut .. 1 wide open (the hinged jaw); format 1.2, at rest (0) before
+  double eyelids = 0.0;  ///< 0 open .. 1 shut; format 1.2, at rest (0) before
 };
 
 struct MotionFrame {

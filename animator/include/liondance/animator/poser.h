@@ -19,6 +19,14 @@ namespace liondance {
 /// every frame.
 MotionFrame sampleFrame(const Rig& rig, const Timeline& timeline, int frame);
 
+/// The lion's expression at time `t` (s): the jaw breathes half-open, gathers
+/// shut in a jump's crouch, gapes in flight and snaps shut on the landing,
+/// snaps open into a turn; the eyelids blink every
+/// AnimationSettings::blink_interval s (±35 %, a seeded pattern), squeeze
+/// shut on a landing and stay open through a turn. A function of the
+/// timeline and `t` only.
+LionExpression expressionAt(const Timeline& timeline, double t);
+
 /// m: how far the tail dancer's farther shoulder is from its grip on the head
 /// dancer's waist at frame `frame`, leaning as close as it can (at most
 /// BodyDimensions::tail_max_lean_deg): what its arms must reach. fitRig

@@ -135,7 +135,7 @@ CommandRun addRenderCommand(CLI::App& app) {
   sub->add_flag("--skip-existing", o->skip_existing,
                 "Keep frames whose files exist and decode; remove temporaries of runs that are gone");
   sub->add_option("--camera", o->camera,
-                  "Camera mode: fixed, follow or orbit (default: the scene's render section)");
+                  "Camera: fixed, follow, orbit, side, front or top (default: the scene's render section)");
   sub->add_flag("-q,--quiet", o->quiet, "No progress on stderr (the summary line stays)");
   sub->add_option("--progress-every", o->progress_every,
                   "Seconds between progress lines when stderr is not a terminal (default 5)")

@@ -88,10 +88,7 @@ Model makeGround() {
   return Model{{part}};
 }
 
-Model makePole() {
-  return Model{{cylinderSide("pole", 32, {0.45f, 0.05f, 0.03f, 1.0f}),
-                disc("plate", 32, 1.0f, true, {0.62f, 0.42f, 0.18f, 1.0f})}};
-}
+Model makePole() { return makePoleMesh(32); }
 
 Model makeBone() {
   return Model{{cylinderSide("bone", 12, {1.0f, 1.0f, 1.0f, 1.0f}),
@@ -123,6 +120,11 @@ Model makeLionHead() {
 }
 
 }  // namespace
+
+Model makePoleMesh(int segments) {
+  return Model{{cylinderSide("pole", segments, {0.45f, 0.05f, 0.03f, 1.0f}),
+                disc("plate", segments, 1.0f, true, {0.62f, 0.42f, 0.18f, 1.0f})}};
+}
 
 const std::vector<DefaultAsset>& defaultAssets() {
   static const std::vector<DefaultAsset> assets = {{"ground.glb", &makeGround},

@@ -2,6 +2,7 @@
 
 #include <glad/gl.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -21,13 +22,18 @@ namespace {
 const char* const kVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
-uniform mat4 u_model;
-uniform mat3 u_normal_matrix;
+// Per instance (kInstanceFloats): model to world, its normal matrix, tint.
+layout(location = 2) in mat4 i_model;
+layout(location = 6) in mat3 i_normal_matrix;
+layout(location = 9) in vec4 i_tint;
+uniform vec4 u_base_color;
 uniform mat4 u_view_projection;
 out vec3 v_normal;
+flat out vec4 v_color;
 void main() {
-  v_normal = u_normal_matrix * a_normal;
-  gl_Position = u_view_projection * (u_model * vec4(a_position, 1.0));
+  v_normal = i_normal_matrix * a_normal;
+  v_color = u_base_color * i_tint;
+  gl_Position = u_view_projection * (i_model * vec4(a_position, 1.0));
 }
 )";
 
@@ -35,7 +41,7 @@ void main() {
 // space; the framebuffer is linear half float, encoded to sRGB when written.
 const char* const kFragmentShader = R"(#version 330 core
 in vec3 v_normal;
-uniform vec4 u_color;
+flat in vec4 v_color;
 uniform vec3 u_light_direction;
 uniform vec3 u_light_color;
 uniform vec3 u_ambient;
@@ -46,7 +52,7 @@ void main() {
   float sun = max(dot(n, u_light_direction), 0.0);
   float sky = 0.6 + 0.4 * n.z;
   vec3 light = u_ambient * sky + u_light_color * sun;
-  o_color = vec4(u_color.rgb * light, 1.0);
+  o_color = vec4(v_color.rgb * light, 1.0);
 }
 )";
 
@@ -114,6 +120,24 @@ std::string hex(GLenum value) {
   return code;
 }
 
+// One instance in the instance buffer: mat4 model, mat3 normal matrix, vec4 tint.
+constexpr int kInstanceFloats = 16 + 9 + 4;
+constexpr GLsizei kInstanceStride = kInstanceFloats * sizeof(float);
+
+/// Points the per-instance attributes (locations 2..9) of the bound vertex
+/// array at the bound GL_ARRAY_BUFFER, starting at instance `first`.
+void pointInstances(std::size_t first) {
+  const std::size_t base = first * kInstanceStride;
+  auto at = [base](std::size_t floats) {
+    return reinterpret_cast<const void*>(base + floats * sizeof(float));
+  };
+  for (GLuint c = 0; c < 4; ++c)
+    glVertexAttribPointer(2 + c, 4, GL_FLOAT, GL_FALSE, kInstanceStride, at(4 * c));
+  for (GLuint c = 0; c < 3; ++c)
+    glVertexAttribPointer(6 + c, 3, GL_FLOAT, GL_FALSE, kInstanceStride, at(16 + 3 * c));
+  glVertexAttribPointer(9, 4, GL_FLOAT, GL_FALSE, kInstanceStride, at(25));
+}
+
 struct GpuPart {
   GlVertexArray vao;
   GlBuffer vertices;
@@ -128,10 +152,18 @@ struct GpuPart {
 // constructor or an upload throws part-way, what was created is deleted.
 struct FrameRenderer::Gpu {
   GlProgram program;
-  GLint u_model = -1, u_normal_matrix = -1, u_view_projection = -1, u_color = -1, u_light_direction = -1,
-        u_light_color = -1, u_ambient = -1;
+  GLint u_base_color = -1, u_view_projection = -1, u_light_direction = -1, u_light_color = -1, u_ambient = -1;
   GlProgram depth_program;
-  GLint depth_u_model = -1, depth_u_view_projection = -1;
+  GLint depth_u_view_projection = -1;
+  // Every drawn item of a frame, grouped by model: one instanced draw per part.
+  GlBuffer instances;
+  std::vector<float> instance_data;                // reused from frame to frame
+  std::vector<std::vector<std::size_t>> by_model;  // item indices per model, reused
+  struct Batch {
+    int model;
+    std::size_t first, count;
+  };
+  std::vector<Batch> batches;
   // Multisampled target: colour and depth textures.
   GlFramebuffer msaa_fbo;
   GlTexture msaa_color, msaa_depth;
@@ -140,7 +172,20 @@ struct FrameRenderer::Gpu {
   GlRenderbuffer resolve_color, resolve_depth;
   std::vector<std::vector<GpuPart>> models;
   std::vector<std::size_t> triangles;
+  std::vector<glm::vec4> bounds;  // per model: bounding sphere, centre xyz and radius, model space
 };
+
+bool sphereOutsideFrustum(const glm::dmat4& view_projection, const glm::dvec3& centre, double radius) {
+  // The six clip planes (Gribb and Hartmann): row 3 ± row k of the matrix.
+  const glm::dmat4 m = glm::transpose(view_projection);
+  for (int k = 0; k < 3; ++k)
+    for (double sign : {1.0, -1.0}) {
+      const glm::dvec4 plane = m[3] + sign * m[k];
+      const double length = glm::length(glm::dvec3(plane));
+      if (glm::dot(glm::dvec3(plane), centre) + plane.w < -radius * length) return true;
+    }
+  return false;
+}
 
 glm::dmat4 projectionMatrix(const Camera& camera, double aspect) {
   return glm::perspective(glm::radians(camera.fov_deg), aspect, camera.near, camera.far);
@@ -171,10 +216,8 @@ FrameRenderer::FrameRenderer(GlContext& context, int width, int height, int samp
 
   g.program = link(kVertexShader, kFragmentShader);
   const GLuint program = g.program.id();
-  g.u_model = glGetUniformLocation(program, "u_model");
-  g.u_normal_matrix = glGetUniformLocation(program, "u_normal_matrix");
+  g.u_base_color = glGetUniformLocation(program, "u_base_color");
   g.u_view_projection = glGetUniformLocation(program, "u_view_projection");
-  g.u_color = glGetUniformLocation(program, "u_color");
   g.u_light_direction = glGetUniformLocation(program, "u_light_direction");
   g.u_light_color = glGetUniformLocation(program, "u_light_color");
   g.u_ambient = glGetUniformLocation(program, "u_ambient");
@@ -213,9 +256,9 @@ FrameRenderer::FrameRenderer(GlContext& context, int width, int height, int samp
     glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
     complete("multisampled");
     g.depth_program = link(kVertexShader, kDepthFragmentShader);
-    g.depth_u_model = glGetUniformLocation(g.depth_program.id(), "u_model");
     g.depth_u_view_projection = glGetUniformLocation(g.depth_program.id(), "u_view_projection");
   }
+  g.instances = GlBuffer::create();
   checkGl("framebuffer setup");
 }
 
@@ -255,14 +298,33 @@ int FrameRenderer::addModel(const Model& model) {
     glEnableVertexAttribArray(1);
     glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
                           reinterpret_cast<const void*>(3 * sizeof(float)));
+    for (GLuint location = 2; location <= 9; ++location) {
+      glEnableVertexAttribArray(location);
+      glVertexAttribDivisor(location, 1);
+    }
     glBindVertexArray(0);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
     triangles += part.triangleCount();
     parts.push_back(std::move(g));
   }
   checkGl("mesh upload");  // on failure `parts` deletes what was uploaded
+  glm::vec3 lo(1e30f), hi(-1e30f);
+  for (const MeshPart& part : model.parts)
+    for (const glm::vec3& p : part.positions) {
+      lo = glm::min(lo, p);
+      hi = glm::max(hi, p);
+    }
+  glm::vec4 sphere(0.0f);
+  if (lo.x <= hi.x) {
+    const glm::vec3 centre = 0.5f * (lo + hi);
+    float radius = 0.0f;
+    for (const MeshPart& part : model.parts)
+      for (const glm::vec3& p : part.positions) radius = std::max(radius, glm::length(p - centre));
+    sphere = glm::vec4(centre, radius);
+  }
   gpu_->models.push_back(std::move(parts));
   gpu_->triangles.push_back(triangles);
+  gpu_->bounds.push_back(sphere);
   return static_cast<int>(gpu_->models.size() - 1);
 }
 
@@ -285,24 +347,65 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
   glClearColor(scene.lighting.background.r, scene.lighting.background.g, scene.lighting.background.b, 1.0f);
   glClearDepth(1.0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  // Cull on the CPU: an item whose bounding sphere lies outside the view
+  // frustum draws no pixel. The rest, grouped by model in the order of each
+  // model's first item, go into the instance buffer.
+  const glm::dmat4 view_projection_d = projection * viewMatrix(scene.camera);
+  g.by_model.resize(g.models.size());
+  for (std::vector<std::size_t>& list : g.by_model) list.clear();
+  g.batches.clear();
+  for (std::size_t i = 0; i < scene.items.size(); ++i) {
+    const DrawItem& item = scene.items[i];
+    const glm::vec4& sphere = g.bounds.at(static_cast<std::size_t>(item.model));
+    const glm::dvec3 centre(item.transform * glm::vec4(glm::vec3(sphere), 1.0f));
+    const glm::mat3 linear(item.transform);
+    const double scale = std::max({glm::length(linear[0]), glm::length(linear[1]), glm::length(linear[2])});
+    if (sphereOutsideFrustum(view_projection_d, centre, 1.0001 * scale * sphere.w + 1e-6)) continue;
+    std::vector<std::size_t>& list = g.by_model[static_cast<std::size_t>(item.model)];
+    if (list.empty()) g.batches.push_back({item.model, 0, 0});
+    list.push_back(i);
+  }
+  g.instance_data.clear();
+  std::size_t triangles = 0, next = 0;
+  for (Gpu::Batch& batch : g.batches) {
+    const std::vector<std::size_t>& list = g.by_model[static_cast<std::size_t>(batch.model)];
+    batch.first = next;
+    batch.count = list.size();
+    next += list.size();
+    triangles += list.size() * g.triangles[static_cast<std::size_t>(batch.model)];
+    for (std::size_t i : list) {
+      const DrawItem& item = scene.items[i];
+      const glm::mat3 normal_matrix = glm::inverseTranspose(glm::mat3(item.transform));
+      const float* m = glm::value_ptr(item.transform);
+      const float* n = glm::value_ptr(normal_matrix);
+      const float* t = glm::value_ptr(item.tint);
+      g.instance_data.insert(g.instance_data.end(), m, m + 16);
+      g.instance_data.insert(g.instance_data.end(), n, n + 9);
+      g.instance_data.insert(g.instance_data.end(), t, t + 4);
+    }
+  }
+  glBindBuffer(GL_ARRAY_BUFFER, g.instances.id());
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(g.instance_data.size() * sizeof(float)),
+               g.instance_data.empty() ? nullptr : g.instance_data.data(), GL_STREAM_DRAW);
+  // One instanced draw per part of each model; `colour` sets the part's base colour.
+  auto drawBatches = [&g](bool colour) {
+    for (const Gpu::Batch& batch : g.batches)
+      for (const GpuPart& part : g.models[static_cast<std::size_t>(batch.model)]) {
+        if (colour) glUniform4fv(g.u_base_color, 1, glm::value_ptr(part.base_color));
+        glBindVertexArray(part.vao.id());
+        pointInstances(batch.first);
+        glDrawElementsInstanced(GL_TRIANGLES, part.index_count, GL_UNSIGNED_INT, nullptr,
+                                static_cast<GLsizei>(batch.count));
+      }
+    glBindVertexArray(0);
+  };
   glUseProgram(g.program.id());
   glUniformMatrix4fv(g.u_view_projection, 1, GL_FALSE, glm::value_ptr(view_projection));
   glUniform3fv(g.u_light_direction, 1, glm::value_ptr(scene.lighting.direction));
   glUniform3fv(g.u_light_color, 1, glm::value_ptr(scene.lighting.color));
   glUniform3fv(g.u_ambient, 1, glm::value_ptr(scene.lighting.ambient));
-  for (const DrawItem& item : scene.items) {
-    const std::vector<GpuPart>& parts = g.models.at(static_cast<std::size_t>(item.model));
-    const glm::mat3 normal_matrix = glm::inverseTranspose(glm::mat3(item.transform));
-    glUniformMatrix4fv(g.u_model, 1, GL_FALSE, glm::value_ptr(item.transform));
-    glUniformMatrix3fv(g.u_normal_matrix, 1, GL_FALSE, glm::value_ptr(normal_matrix));
-    for (const GpuPart& part : parts) {
-      const glm::vec4 c = part.base_color * item.tint;
-      glUniform4fv(g.u_color, 1, glm::value_ptr(c));
-      glBindVertexArray(part.vao.id());
-      glDrawElements(GL_TRIANGLES, part.index_count, GL_UNSIGNED_INT, nullptr);
-    }
-  }
-  glBindVertexArray(0);
+  drawBatches(true);
+  if (timings) timings->triangles = triangles;
   if (timings) {
     glFinish();
     timings->draw = seconds(start);
@@ -320,14 +423,7 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
       glClear(GL_DEPTH_BUFFER_BIT);
       glUseProgram(g.depth_program.id());
       glUniformMatrix4fv(g.depth_u_view_projection, 1, GL_FALSE, glm::value_ptr(view_projection));
-      for (const DrawItem& item : scene.items) {
-        glUniformMatrix4fv(g.depth_u_model, 1, GL_FALSE, glm::value_ptr(item.transform));
-        for (const GpuPart& part : g.models.at(static_cast<std::size_t>(item.model))) {
-          glBindVertexArray(part.vao.id());
-          glDrawElements(GL_TRIANGLES, part.index_count, GL_UNSIGNED_INT, nullptr);
-        }
-      }
-      glBindVertexArray(0);
+      drawBatches(false);
       glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     }
   }
@@ -352,6 +448,7 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
   } else {
     out.depth.clear();
   }
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
   checkGl("frame");
   if (timings) timings->read_back = seconds(start);
 }

@@ -113,6 +113,8 @@ RenderReport renderSequence(const Scene& scene, const Motion* motion, const Rend
   {
     FrameRenderer renderer(*context, settings.width, settings.height, settings.samples);
     const SceneModels models = loadSceneModels(renderer, settings.assets);
+    // Every frame's camera from the whole motion, whichever frames this run draws.
+    const std::vector<Camera> cameras = cameraTrack(settings, motion);
     report.width = settings.width;
     report.height = settings.height;
     report.samples = settings.samples;
@@ -138,13 +140,12 @@ RenderReport renderSequence(const Scene& scene, const Motion* motion, const Rend
           continue;
         }
         const MotionFrame* frame = motion ? &motion->frames[static_cast<std::size_t>(f)] : nullptr;
-        const double time = frame ? frame->time : 0.0;
-        const FrameScene view = buildFrame(scene, settings, models, frame, time);
-        report.triangles = 0;
-        for (const DrawItem& item : view.items) report.triangles += renderer.triangleCount(item.model);
+        const FrameScene view =
+            buildFrame(scene, settings, models, frame, cameras[motion ? static_cast<std::size_t>(f) : 0]);
         FramePixels* pixels = queue.acquire();
         FrameTimings timings;
         renderer.render(view, with_depth, *pixels, &timings);
+        report.triangles = timings.triangles;
         report.draw += timings.draw;
         report.resolve += timings.resolve;
         report.read_back += timings.read_back;

@@ -70,6 +70,10 @@ const NumberField kNumberFields[] = {
      false, "m"},
     {"camera", "period", [](RenderSettings& s) -> double& { return s.camera.period; }, 0.0, kHuge, true,
      false, "s"},
+    {"camera", "fill", [](RenderSettings& s) -> double& { return s.camera.fill; }, 0.0, 1.0, true, false,
+     "fraction of the image's smaller side"},
+    {"camera", "smoothing", [](RenderSettings& s) -> double& { return s.camera.smoothing; }, 0.0, 60.0, false,
+     false, "s"},
     {"camera", "start_angle_deg", [](RenderSettings& s) -> double& { return s.camera.start_angle_deg; },
      -kHuge, kHuge, false, false, "degrees"},
 };
@@ -163,8 +167,12 @@ void writeFields(const RenderSettings& settings, const std::string& section, nlo
 
 }  // namespace
 
-const std::array<EnumName<CameraMode>, 3> kCameraModeNames{
-    {{CameraMode::kFixed, "fixed"}, {CameraMode::kFollow, "follow"}, {CameraMode::kOrbit, "orbit"}}};
+const std::array<EnumName<CameraMode>, 6> kCameraModeNames{{{CameraMode::kFixed, "fixed"},
+                                                            {CameraMode::kFollow, "follow"},
+                                                            {CameraMode::kOrbit, "orbit"},
+                                                            {CameraMode::kSide, "side"},
+                                                            {CameraMode::kFront, "front"},
+                                                            {CameraMode::kTop, "top"}}};
 
 const char* toString(CameraMode mode) { return nameOf(kCameraModeNames, mode); }
 

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "liondance/offscreen/default_assets.h"
 #include "liondance/offscreen/model.h"
 
 namespace liondance {
@@ -41,39 +43,129 @@ SceneModels loadSceneModels(FrameRenderer& renderer, const AssetSettings& assets
   SceneModels m;
   m.ground = renderer.addModel(loadModel(assets.ground));
   m.pole = renderer.addModel(loadModel(assets.pole));
+  if (std::filesystem::path(assets.pole) == std::filesystem::path(defaultAssetsDir()) / "pole.glb")
+    m.pole_coarse = renderer.addModel(makePoleMesh(kCoarsePoleSegments));
   m.bone = renderer.addModel(loadModel(assets.bone));
   m.lion_head = renderer.addModel(loadModel(assets.lion_head));
   m.lion_body = renderer.addModel(loadModel(assets.lion_body));
   return m;
 }
 
-glm::dvec3 lionCentre(const MotionFrame& frame) {
-  return 0.5 * (frame.head.joints[kPelvis] + frame.tail.joints[kPelvis]);
+std::vector<glm::dvec3> lionPoints(const MotionFrame& frame) {
+  std::vector<glm::dvec3> points(frame.head.joints.begin(), frame.head.joints.end());
+  points.insert(points.end(), frame.tail.joints.begin(), frame.tail.joints.end());
+  points.push_back(frame.lion_head.position);
+  points.insert(points.end(), frame.body.begin(), frame.body.end());
+  return points;
 }
 
-Camera cameraAt(const RenderSettings& settings, double time, const MotionFrame* frame) {
+std::vector<Camera> cameraTrack(const RenderSettings& settings, const Motion* motion) {
   const CameraSettings& c = settings.camera;
-  Camera camera;
-  camera.fov_deg = c.fov_deg;
-  camera.near = c.near;
-  camera.far = c.far;
-  switch (c.mode) {
-    case CameraMode::kFixed:
-      camera.eye = c.eye;
-      camera.target = c.target;
-      break;
-    case CameraMode::kFollow:
-      camera.target = frame ? lionCentre(*frame) : c.target;
-      camera.eye = camera.target + c.offset;
-      break;
-    case CameraMode::kOrbit: {
-      const double angle = glm::radians(c.start_angle_deg) + 2.0 * kPi * time / c.period;
-      camera.target = c.target;
-      camera.eye = c.target + glm::dvec3(c.radius * std::cos(angle), c.radius * std::sin(angle), c.height);
-      break;
+  Camera base;
+  base.fov_deg = c.fov_deg;
+  base.near = c.near;
+  base.far = c.far;
+  const std::size_t n = motion ? motion->frames.size() : 1;
+  std::vector<Camera> track(n, base);
+  auto timeOf = [&](std::size_t i) { return motion ? motion->frames[i].time : 0.0; };
+  const bool framing = c.mode != CameraMode::kFixed && c.mode != CameraMode::kOrbit;
+  if (!framing || !motion || n == 0) {
+    for (std::size_t i = 0; i < n; ++i) {
+      Camera& camera = track[i];
+      if (c.mode == CameraMode::kOrbit) {
+        const double angle = glm::radians(c.start_angle_deg) + 2.0 * kPi * timeOf(i) / c.period;
+        camera.target = c.target;
+        camera.eye = c.target + glm::dvec3(c.radius * std::cos(angle), c.radius * std::sin(angle), c.height);
+      } else if (c.mode == CameraMode::kFixed) {
+        camera.eye = c.eye;
+        camera.target = c.target;
+      } else {
+        camera.target = c.target;
+        camera.eye = c.target + c.offset;
+      }
     }
+    return track;
   }
-  return camera;
+
+  // Per frame: the centre of the lion's bounding box and the radius of the
+  // sphere around it holding every point.
+  std::vector<glm::dvec3> centre(n);
+  std::vector<double> radius(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::vector<glm::dvec3> points = lionPoints(motion->frames[i]);
+    glm::dvec3 lo(1e300), hi(-1e300);
+    for (const glm::dvec3& p : points) {
+      lo = glm::min(lo, p);
+      hi = glm::max(hi, p);
+    }
+    centre[i] = 0.5 * (lo + hi);
+    double r = 0.0;
+    for (const glm::dvec3& p : points) r = std::max(r, glm::length(p - centre[i]));
+    radius[i] = std::max(r, 0.1);
+  }
+  // Centred smoothing over the whole motion: frame i's camera sees as far
+  // ahead as behind, so it neither lags nor depends on which frames render.
+  const double sigma = c.smoothing * motion->fps;  // frames
+  if (sigma > 1e-6) {
+    const auto reach = static_cast<std::ptrdiff_t>(std::ceil(3.0 * sigma));
+    const auto hold = static_cast<std::ptrdiff_t>(std::ceil(2.0 * sigma));
+    const auto last = static_cast<std::ptrdiff_t>(n) - 1;
+    std::vector<double> held(n);
+    for (std::ptrdiff_t i = 0; i <= last; ++i) {
+      double m = 0.0;
+      for (std::ptrdiff_t j = std::max<std::ptrdiff_t>(0, i - hold); j <= std::min(last, i + hold); ++j)
+        m = std::max(m, radius[static_cast<std::size_t>(j)]);
+      held[static_cast<std::size_t>(i)] = m;
+    }
+    std::vector<glm::dvec3> smooth_centre(n);
+    std::vector<double> smooth_radius(n);
+    for (std::ptrdiff_t i = 0; i <= last; ++i) {
+      glm::dvec3 sc(0.0);
+      double sr = 0.0, sw = 0.0;
+      // Truncated at the ends and renormalised: the first and last frames
+      // weigh only what exists.
+      for (std::ptrdiff_t j = std::max<std::ptrdiff_t>(0, i - reach); j <= std::min(last, i + reach); ++j) {
+        const double d = static_cast<double>(j - i);
+        const double w = std::exp(-0.5 * d * d / (sigma * sigma));
+        sc += w * centre[static_cast<std::size_t>(j)];
+        sr += w * held[static_cast<std::size_t>(j)];
+        sw += w;
+      }
+      smooth_centre[static_cast<std::size_t>(i)] = sc / sw;
+      smooth_radius[static_cast<std::size_t>(i)] = sr / sw;
+    }
+    centre = std::move(smooth_centre);
+    radius = std::move(smooth_radius);
+  }
+
+  glm::dvec2 travel(centre.back() - centre.front());
+  travel = glm::length(travel) > 1e-6 ? glm::normalize(travel) : glm::dvec2(0.0, 1.0);
+  constexpr double kRise = 0.35;  // tan(19°): side and front look slightly down
+  glm::dvec3 direction(0.0, 0.0, 1.0);
+  switch (c.mode) {
+    case CameraMode::kFollow:
+      direction = glm::normalize(c.offset);
+      break;
+    case CameraMode::kSide:
+      direction = glm::normalize(glm::dvec3(travel.y, -travel.x, kRise));
+      break;
+    case CameraMode::kFront:
+      direction = glm::normalize(glm::dvec3(travel.x, travel.y, kRise));
+      break;
+    default:
+      break;
+  }
+  // The half angle of the image's smaller side, and the distance at which a
+  // sphere of radius 1 covers `fill` of it.
+  const double aspect = static_cast<double>(settings.width) / settings.height;
+  const double half_v = glm::radians(c.fov_deg) / 2.0;
+  const double half = std::min(half_v, std::atan(aspect * std::tan(half_v)));
+  const double unit_distance = 1.0 / std::sin(std::atan(c.fill * std::tan(half)));
+  for (std::size_t i = 0; i < n; ++i) {
+    track[i].target = centre[i];
+    track[i].eye = centre[i] + direction * (radius[i] * unit_distance);
+  }
+  return track;
 }
 
 glm::mat4 segmentTransform(const glm::dvec3& a, const glm::dvec3& b, double radius) {
@@ -93,9 +185,9 @@ glm::mat4 segmentTransform(const glm::dvec3& a, const glm::dvec3& b, double radi
 }
 
 FrameScene buildFrame(const Scene& scene, const RenderSettings& settings, const SceneModels& models,
-                      const MotionFrame* frame, double time) {
+                      const MotionFrame* frame, const Camera& camera) {
   FrameScene out;
-  out.camera = cameraAt(settings, time, frame);
+  out.camera = camera;
   out.lighting.direction = glm::vec3(settings.light.direction);
   out.lighting.color = glm::vec3(settings.light.color);
   out.lighting.ambient = glm::vec3(settings.light.ambient);
@@ -116,11 +208,19 @@ FrameScene buildFrame(const Scene& scene, const RenderSettings& settings, const 
                        glm::mat4(glm::scale(glm::translate(glm::dmat4(1.0), glm::dvec3(centre, 0.0)),
                                             glm::dvec3(std::max(half.x, 0.5), std::max(half.y, 0.5), 1.0))),
                        glm::vec4(1.0f)});
-  for (const Pole& p : scene.poles)
-    out.items.push_back({models.pole,
+  // Pixels per metre at unit distance, for the poles' level of detail.
+  const double pixels_per_metre = 0.5 * settings.height / std::tan(glm::radians(camera.fov_deg) / 2.0);
+  for (const Pole& p : scene.poles) {
+    int model = models.pole;
+    if (models.pole_coarse >= 0) {
+      const double distance = glm::length(glm::dvec3(p.x, p.y, p.height) - camera.eye);
+      if (p.radius * pixels_per_metre < kCoarsePoleBelowPixels * distance) model = models.pole_coarse;
+    }
+    out.items.push_back({model,
                          glm::mat4(glm::scale(glm::translate(glm::dmat4(1.0), glm::dvec3(p.x, p.y, 0.0)),
                                               glm::dvec3(p.radius, p.radius, p.height))),
                          glm::vec4(1.0f)});
+  }
   if (!frame) return out;
 
   addDancer(frame->head, models, kHeadDancerTint, out.items);

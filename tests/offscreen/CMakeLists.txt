@@ -25,7 +25,8 @@ add_executable(liondance_offscreen_tests
   frame_image_test.cpp
   output_paths_test.cpp
   encode_queue_test.cpp
-  gl_objects_test.cpp)
+  gl_objects_test.cpp
+  scene_view_test.cpp)
 # The default assets are found in <build>/share/liondance/assets (staged by the program's target).
 add_dependencies(liondance_offscreen_tests liondance_assets liondance_stage_assets)
 

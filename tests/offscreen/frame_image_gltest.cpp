@@ -25,7 +25,8 @@ FramePixels tinyFrame(Backend backend) {
   FramePixels pixels;
   FrameRenderer renderer(*context, settings.width, settings.height, settings.samples);
   const SceneModels models = loadSceneModels(renderer, settings.assets);
-  renderer.render(buildFrame(scene, settings, models, nullptr, 0.0), true, pixels);
+  renderer.render(buildFrame(scene, settings, models, nullptr, cameraTrack(settings, nullptr)[0]), true,
+                  pixels);
   return pixels;
 }
 

@@ -34,7 +34,7 @@ Rendered renderTiny(Backend backend, int samples) {
   {
     FrameRenderer renderer(*context, settings.width, settings.height, samples);
     const SceneModels models = loadSceneModels(renderer, settings.assets);
-    r.view = buildFrame(scene, settings, models, nullptr, 0.0);
+    r.view = buildFrame(scene, settings, models, nullptr, cameraTrack(settings, nullptr)[0]);
     renderer.render(r.view, true, r.pixels);
   }
   r.pole = loadModel(settings.assets.pole);
@@ -152,6 +152,33 @@ TEST_P(RendererOnBackend, SameInputSamePixels) {
   const Rendered b = renderTiny(GetParam(), 4);
   EXPECT_EQ(a.pixels.rgba, b.pixels.rgba);
   EXPECT_EQ(a.pixels.depth, b.pixels.depth);
+}
+
+// A pole far behind the camera is culled: the frame draws the same
+// triangles and pixels as without it.
+TEST_P(RendererOnBackend, CullsPolesOutsideTheView) {
+  ContextRequest request;
+  request.backend = GetParam();
+  std::unique_ptr<GlContext> context = createContext(request);
+  const Scene scene = test::tinyScene();
+  const RenderSettings settings = parseRenderSettings(scene);
+  Scene behind = scene;
+  Pole far = scene.poles[0];
+  far.x = settings.camera.eye.x;
+  far.y = settings.camera.eye.y - 30.0;
+  behind.poles.push_back(far);
+  FrameRenderer renderer(*context, settings.width, settings.height, 1);
+  const SceneModels models = loadSceneModels(renderer, settings.assets);
+  const Camera camera = cameraTrack(settings, nullptr)[0];
+  FramePixels without, with;
+  FrameTimings t_without, t_with;
+  renderer.render(buildFrame(scene, settings, models, nullptr, camera), false, without, &t_without);
+  const FrameScene view = buildFrame(behind, settings, models, nullptr, camera);
+  renderer.render(view, false, with, &t_with);
+  EXPECT_EQ(view.items.size(), 1 + behind.poles.size());
+  EXPECT_GT(t_with.triangles, 0u);
+  EXPECT_EQ(t_with.triangles, t_without.triangles);
+  EXPECT_EQ(with.rgba, without.rgba);
 }
 
 INSTANTIATE_TEST_SUITE_P(Offscreen, RendererOnBackend, ::testing::ValuesIn(test::cpuBackends()),

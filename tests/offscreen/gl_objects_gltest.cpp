@@ -84,7 +84,8 @@ TEST_P(GlObjectsOnBackend, RendererLeavesNoObjectBehind) {
       FrameRenderer renderer(*context_, settings.width, settings.height, samples);
       const SceneModels models = loadSceneModels(renderer, settings.assets);
       FramePixels pixels;
-      renderer.render(buildFrame(scene, settings, models, nullptr, 0.0), true, pixels);
+      renderer.render(buildFrame(scene, settings, models, nullptr, cameraTrack(settings, nullptr)[0]), true,
+                      pixels);
       // The check can see the renderer's objects while they exist.
       EXPECT_FALSE(liveObjects().empty());
     }

@@ -7,9 +7,11 @@
 
 #include <filesystem>
 
+#include "liondance/animator/animator.h"
 #include "liondance/base/input_error.h"
 #include "liondance/offscreen/default_assets.h"
 #include "liondance/offscreen/frame_image.h"
+#include "liondance/planner/search.h"
 #include "test_support.h"
 
 namespace liondance {
@@ -101,6 +103,28 @@ TEST(RenderJob, FrameRangeAndFollowCamera) {
   // The camera moves with the lion: the lion's head stays where it was in
   // the picture while the poles shift, so the frames differ.
   EXPECT_NE(test::readBytes(dir / "frame_0001.png"), test::readBytes(dir / "frame_0002.png"));
+}
+
+// A frame's camera depends only on the motion: frame 40 rendered alone is
+// byte for byte frame 40 of a 0-40 run (shards and --frames agree).
+TEST(RenderJob, FramingCameraIsTheSameWhicheverFramesRender) {
+  const Scene scene = loadScene(std::string(LIONDANCE_SCENES_DIR) + "/default.json");
+  const Motion motion = animate(scene, planScene(scene), parseAnimationSettings(scene));
+  const auto dir = test::scratchDir();
+  for (const char* mode : {"follow", "side"}) {
+    RenderOptions o = options(dir / mode / "alone");
+    o.render.width = 64;
+    o.render.height = 36;
+    o.render.camera = parseName(kCameraModeNames, mode, "", "--camera");
+    o.frames = "40";
+    renderSequence(scene, &motion, o, nullptr);
+    o.output = (dir / mode / "all").string();
+    o.frames = "0-40";
+    renderSequence(scene, &motion, o, nullptr);
+    EXPECT_EQ(test::readBytes(dir / mode / "alone" / "frame_0040.png"),
+              test::readBytes(dir / mode / "all" / "frame_0040.png"))
+        << mode;
+  }
 }
 
 }  // namespace

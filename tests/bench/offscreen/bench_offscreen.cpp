@@ -63,8 +63,9 @@ void benchEncoders(const liondance::Scene& scene, const liondance::Motion& motio
   {
     FrameRenderer renderer(*context, settings.width, settings.height, settings.samples);
     const SceneModels models = loadSceneModels(renderer, settings.assets);
-    const MotionFrame& f = motion.frames[std::min<std::size_t>(150, motion.frames.size() - 1)];
-    renderer.render(buildFrame(scene, settings, models, &f, f.time), true, frame);
+    const std::size_t i = std::min<std::size_t>(150, motion.frames.size() - 1);
+    renderer.render(buildFrame(scene, settings, models, &motion.frames[i], cameraTrack(settings, &motion)[i]),
+                    true, frame);
   }
   std::printf("encoders on one %s frame of the default scene, one thread, median of 5\n", size.c_str());
   std::printf("| encoder | ms | bytes |\n|---|---|---|\n");

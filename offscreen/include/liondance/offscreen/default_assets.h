@@ -21,6 +21,10 @@ struct DefaultAsset {
   Model (*make)();
 };
 
+/// pole.glb with `segments` around (the shipped file has 32): the far poles'
+/// level of detail.
+Model makePoleMesh(int segments);
+
 /// Every default asset, in a fixed order.
 const std::vector<DefaultAsset>& defaultAssets();
 

@@ -55,11 +55,13 @@ struct FramePixels {
   glm::dmat4 inverse_projection{1.0};  ///< clip -> eye space of the frame's camera
 };
 
-/// Seconds spent in each step of the last frame (glFinish between steps).
+/// Seconds spent in each step of the last frame (glFinish between steps),
+/// and what it drew.
 struct FrameTimings {
   double draw = 0.0;
   double resolve = 0.0;
   double read_back = 0.0;
+  std::size_t triangles = 0;  ///< drawn, after frustum culling
 };
 
 class FrameRenderer {
@@ -77,7 +79,8 @@ class FrameRenderer {
   /// Triangles of one model, for statistics.
   std::size_t triangleCount(int model) const;
 
-  /// Draws `scene`, resolves and reads back into `out` (depth only when
+  /// Draws `scene` (items outside the camera's view frustum are culled, the
+  /// rest drawn instanced, one draw per model part), resolves and reads back into `out` (depth only when
   /// `with_depth`). Reuses `out`'s storage.
   void render(const FrameScene& scene, bool with_depth, FramePixels& out, FrameTimings* timings = nullptr);
 
@@ -96,5 +99,9 @@ class FrameRenderer {
 /// The projection the renderer uses for `camera` at `aspect` (width / height).
 glm::dmat4 projectionMatrix(const Camera& camera, double aspect);
 glm::dmat4 viewMatrix(const Camera& camera);
+
+/// True when the sphere (world space, metres) lies wholly outside the view
+/// frustum of `view_projection`: it cannot cover a pixel.
+bool sphereOutsideFrustum(const glm::dmat4& view_projection, const glm::dvec3& centre, double radius);
 
 }  // namespace liondance

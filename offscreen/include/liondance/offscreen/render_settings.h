@@ -15,9 +15,11 @@
 
 namespace liondance {
 
-enum class CameraMode { kFixed, kFollow, kOrbit };
-/// "fixed", "follow", "orbit".
-extern const std::array<EnumName<CameraMode>, 3> kCameraModeNames;
+/// fixed and orbit ignore the lion; follow, side, front and top keep the
+/// whole lion in frame (scene_view.h: cameraTrack).
+enum class CameraMode { kFixed, kFollow, kOrbit, kSide, kFront, kTop };
+/// "fixed", "follow", "orbit", "side", "front", "top".
+extern const std::array<EnumName<CameraMode>, 6> kCameraModeNames;
 const char* toString(CameraMode mode);
 
 struct CameraSettings {
@@ -30,9 +32,17 @@ struct CameraSettings {
   /// pole height, eye in front of it (-y) and above.
   glm::dvec3 eye{0.0};
   glm::dvec3 target{0.0};
-  /// follow: the eye sits at lion centre + offset and looks at the lion's
-  /// centre (the midpoint of the two pelvises). Metres, world axes.
+  /// follow: the direction from the lion to the eye, world axes (its length
+  /// is not used: the distance frames the lion). A still looks at `target`
+  /// from `target + offset`.
   glm::dvec3 offset{0.0, -6.0, 3.0};
+  /// follow, side, front, top: the lion's bounding sphere covers this
+  /// fraction of the image's smaller side, in (0, 1].
+  double fill = 0.6;
+  /// follow, side, front, top: standard deviation in seconds of the centred
+  /// Gaussian that smooths the lion's centre and size over the whole motion
+  /// (no lag); >= 0, 0 = no smoothing.
+  double smoothing = 0.5;
   /// orbit: circles `target` at `radius` (metres) and `height` (metres above
   /// the target), one turn per `period` seconds counter-clockwise seen from
   /// above, starting at `start_angle_deg` (0 = +x, 90 = +y... default -90: in front).

@@ -3,6 +3,8 @@
 // radius), both dancers' bones, the lion's head and cloth body, seen by the
 // render section's camera at the frame's time.
 
+#include <vector>
+
 #include "liondance/animator/motion.h"
 #include "liondance/offscreen/frame_renderer.h"
 #include "liondance/offscreen/render_settings.h"
@@ -10,24 +12,45 @@
 
 namespace liondance {
 
-/// Model indices in a FrameRenderer, one per asset.
+/// Model indices in a FrameRenderer, one per asset; `pole_coarse` is the
+/// far poles' level of detail (-1: none, when the scene names its own pole).
 struct SceneModels {
-  int ground = -1, pole = -1, bone = -1, lion_head = -1, lion_body = -1;
+  int ground = -1, pole = -1, pole_coarse = -1, bone = -1, lion_head = -1, lion_body = -1;
 };
 
+/// Segments of the coarse pole (the shipped pole.glb has 32).
+constexpr int kCoarsePoleSegments = 8;
+/// A pole whose plate projects to a radius below this many pixels is drawn
+/// with the coarse mesh: its outline then differs from the full pole's by at
+/// most radius × (1 - cos(π / 8)) < 0.16 px.
+constexpr double kCoarsePoleBelowPixels = 2.0;
+
 /// Loads the assets named by `settings` (InputError naming a bad file) and
-/// uploads them.
+/// uploads them, with the coarse pole when the pole is the default asset.
 SceneModels loadSceneModels(FrameRenderer& renderer, const AssetSettings& assets);
 
-/// The point the follow camera tracks: the midpoint of the two pelvises.
-glm::dvec3 lionCentre(const MotionFrame& frame);
+/// The points a framing camera keeps in the picture: every joint of both
+/// dancers, the lion's head and the cloth body's control points. World space, m.
+std::vector<glm::dvec3> lionPoints(const MotionFrame& frame);
 
-/// The camera at `time` seconds; `frame` is null for a still of the poles.
-Camera cameraAt(const RenderSettings& settings, double time, const MotionFrame* frame);
+/// The camera of every frame of `motion` (one camera, at t = 0, when `motion`
+/// is null: a still). Framing modes (follow, side, front, top) look at the
+/// lion's centre, the middle of the points' bounding box, from a distance at
+/// which the points' bounding sphere covers `camera.fill` of the image's
+/// smaller side; centre and radius are smoothed over the whole motion by a
+/// centred Gaussian (`camera.smoothing` seconds; the radius after a moving
+/// maximum over ±2 σ, so it never shrinks under the lion), which neither lags
+/// nor cuts. Directions: follow along `camera.offset`; side from the right of
+/// the lion's travel (first to last frame's centre, +y when it does not
+/// move), front from ahead of it looking back, both 19° above; top from
+/// straight above. A frame's camera depends only on the motion, so any
+/// subset of frames (shards, --frames) renders the same pictures.
+std::vector<Camera> cameraTrack(const RenderSettings& settings, const Motion* motion);
 
-/// Everything drawn at one frame; `frame` null draws only ground and poles.
+/// Everything drawn at one frame seen by `camera`; `frame` null draws only
+/// ground and poles.
 FrameScene buildFrame(const Scene& scene, const RenderSettings& settings, const SceneModels& models,
-                      const MotionFrame* frame, double time);
+                      const MotionFrame* frame, const Camera& camera);
 
 /// Model matrix placing the unit cylinder (radius 1, z from 0 to 1) of the
 /// default assets between `a` and `b` with `radius`; metres, world space.

@@ -118,7 +118,7 @@ cli_test(render_frames_grammar 0 "rendered 3 frame" --present ${out}/frames_good
          --present ${out}/frames_good/frame_0010.png --present ${out}/frames_good/frame_0020.png
          --absent ${out}/frames_good/frame_0001.png
          -- ${bin} render --frames 0-20x10 --size 32x18 --samples 1 -q -o ${out}/frames_good)
-cli_test(render_camera_bad 2 "error: --camera: must be one of \"fixed\", \"follow\", \"orbit\" \\(got \"crane\"\\)"
+cli_test(render_camera_bad 2 "error: --camera: must be one of \"fixed\", \"follow\", \"orbit\", \"side\", \"front\", \"top\" \\(got \"crane\"\\)"
          -- ${bin} render --camera crane -o ${out}/camera_bad)
 cli_test(render_shard_bad 2 "error: --shard: shard 3 does not exist among 3"
          -- ${bin} render --shard 3/3 -o ${out}/shard_bad)

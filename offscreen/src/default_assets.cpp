@@ -24,18 +24,6 @@ void addQuad(MeshPart& part, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d)
   for (std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) part.indices.push_back(base + i);
 }
 
-/// An axis-aligned box from `lo` to `hi`, flat-shaded.
-void addBox(MeshPart& part, glm::vec3 lo, glm::vec3 hi) {
-  const glm::vec3 p[8] = {{lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {hi.x, hi.y, lo.z}, {lo.x, hi.y, lo.z},
-                          {lo.x, lo.y, hi.z}, {hi.x, lo.y, hi.z}, {hi.x, hi.y, hi.z}, {lo.x, hi.y, hi.z}};
-  addQuad(part, p[0], p[3], p[2], p[1]);  // -z
-  addQuad(part, p[4], p[5], p[6], p[7]);  // +z
-  addQuad(part, p[0], p[1], p[5], p[4]);  // -y
-  addQuad(part, p[2], p[3], p[7], p[6]);  // +y
-  addQuad(part, p[1], p[2], p[6], p[5]);  // +x
-  addQuad(part, p[3], p[0], p[4], p[7]);  // -x
-}
-
 /// The side of a unit cylinder (radius 1, z from 0 to 1), smooth-shaded.
 MeshPart cylinderSide(const std::string& name, int segments, glm::vec4 colour) {
   MeshPart part;
@@ -98,25 +86,233 @@ Model makeBone() {
 
 Model makeLionBody() { return Model{{cylinderSide("cloth", 24, {0.80f, 0.45f, 0.04f, 1.0f})}}; }
 
+/// A (u, v) grid of `nu` × `nv` cells over a smooth surface: `at(u, v)` gives
+/// the point and its outward normal for u, v in [0, 1]. Each triangle is wound
+/// counter-clockwise seen from its normals' side; degenerate ones (at a
+/// sphere's poles) are dropped.
+template <typename At>
+void addSurface(MeshPart& part, int nu, int nv, At at) {
+  const auto base = static_cast<std::uint32_t>(part.positions.size());
+  for (int j = 0; j <= nv; ++j)
+    for (int i = 0; i <= nu; ++i) {
+      glm::vec3 p, n;
+      at(static_cast<float>(i) / static_cast<float>(nu), static_cast<float>(j) / static_cast<float>(nv), p,
+         n);
+      part.positions.push_back(p);
+      part.normals.push_back(glm::normalize(n));
+    }
+  auto index = [&](int i, int j) { return base + static_cast<std::uint32_t>(j * (nu + 1) + i); };
+  auto triangle = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+    const glm::vec3 &pa = part.positions[a], &pb = part.positions[b], &pc = part.positions[c];
+    const glm::vec3 face = glm::cross(pb - pa, pc - pa);
+    if (glm::dot(face, face) < 1e-14f) return;
+    const glm::vec3 n = part.normals[a] + part.normals[b] + part.normals[c];
+    if (glm::dot(face, n) >= 0.0f) {
+      for (std::uint32_t k : {a, b, c}) part.indices.push_back(k);
+    } else {
+      for (std::uint32_t k : {a, c, b}) part.indices.push_back(k);
+    }
+  };
+  for (int j = 0; j < nv; ++j)
+    for (int i = 0; i < nu; ++i) {
+      triangle(index(i, j), index(i + 1, j), index(i + 1, j + 1));
+      triangle(index(i, j), index(i + 1, j + 1), index(i, j + 1));
+    }
+}
+
+/// The ellipsoid around `c` with semi-axes `r`, between azimuths a0..a1 (about
+/// z, from +x) and elevations e0..e1 (radians), smooth-shaded.
+void addEllipsoid(MeshPart& part, glm::vec3 c, glm::vec3 r, int nu, int nv, float a0 = 0.0f,
+                  float a1 = 2.0f * kPi, float e0 = -0.5f * kPi, float e1 = 0.5f * kPi) {
+  addSurface(part, nu, nv, [&](float u, float v, glm::vec3& p, glm::vec3& n) {
+    const float a = a0 + (a1 - a0) * u, e = e0 + (e1 - e0) * v;
+    const glm::vec3 d(std::cos(e) * std::cos(a), std::cos(e) * std::sin(a), std::sin(e));
+    p = c + r * d;
+    n = d / r;
+  });
+}
+
+/// Two unit vectors perpendicular to unit `axis` and to each other.
+void basis(glm::vec3 axis, glm::vec3& x, glm::vec3& y) {
+  const glm::vec3 helper =
+      std::abs(axis.z) < 0.9f ? glm::vec3(0.0f, 0.0f, 1.0f) : glm::vec3(1.0f, 0.0f, 0.0f);
+  x = glm::normalize(glm::cross(helper, axis));
+  y = glm::cross(axis, x);
+}
+
+/// A cone from a base circle of `radius` around `base` to `tip`, smooth-shaded
+/// side and a flat base.
+void addCone(MeshPart& part, glm::vec3 base, glm::vec3 tip, float radius, int segments) {
+  const glm::vec3 axis = glm::normalize(tip - base);
+  const float slope = radius / glm::length(tip - base);
+  glm::vec3 x, y;
+  basis(axis, x, y);
+  addSurface(part, segments, 1, [&](float u, float v, glm::vec3& p, glm::vec3& n) {
+    const float a = 2.0f * kPi * u;
+    const glm::vec3 out = std::cos(a) * x + std::sin(a) * y;
+    p = v < 0.5f ? base + radius * out : tip;
+    n = out + slope * axis;
+  });
+  addSurface(part, segments, 1, [&](float u, float v, glm::vec3& p, glm::vec3& n) {
+    const float a = 2.0f * kPi * u;
+    p = base + (1.0f - v) * radius * (std::cos(a) * x + std::sin(a) * y);
+    n = -axis;
+  });
+}
+
+/// A flat disc of `radius` around `c` facing `normal`.
+void addDisc(MeshPart& part, glm::vec3 c, glm::vec3 normal, float radius, int segments) {
+  glm::vec3 x, y;
+  basis(normal, x, y);
+  addSurface(part, segments, 1, [&](float u, float v, glm::vec3& p, glm::vec3& n) {
+    const float a = 2.0f * kPi * u;
+    p = c + (1.0f - v) * radius * (std::cos(a) * x + std::sin(a) * y);
+    n = normal;
+  });
+}
+
+// The lion head's layout (head frame: x right, y forward, z up; metres).
+constexpr float kShellZ = 0.06f;                   ///< centre height of the domed shell
+const glm::vec3 kShellRadii{0.30f, 0.25f, 0.26f};  ///< its semi-axes
+constexpr float kEyeRadius = 0.07f;
+constexpr float kLidRadius = 0.079f;
+
+MeshPart headPart(const std::string& name, glm::vec4 colour) {
+  MeshPart part;
+  part.name = "lion_head." + name;
+  part.base_color = colour;
+  return part;
+}
+
+/// An eyelid around the eye at `c`: the band of a sphere about the x axis
+/// from 55° above the forward direction over the top to 200° (behind),
+/// leaving the front of the eye open; turned down by kLionEyelidShutDeg it
+/// covers the front.
+MeshPart eyelid(const std::string& name, glm::vec3 c) {
+  MeshPart lid = headPart(name, {0.95f, 0.68f, 0.08f, 1.0f});
+  const float g0 = 55.0f * kPi / 180.0f, g1 = 200.0f * kPi / 180.0f;
+  addSurface(lid, 12, 10, [&](float u, float v, glm::vec3& p, glm::vec3& n) {
+    const float b = kPi * u, g = g0 + (g1 - g0) * v;  // b: from +x to -x; g: about x from +y
+    const glm::vec3 d(std::cos(b), std::sin(b) * std::cos(g), std::sin(b) * std::sin(g));
+    p = c + kLidRadius * d;
+    n = d;
+  });
+  return lid;
+}
+
 Model makeLionHead() {
-  MeshPart head;
-  head.name = "head";
-  head.base_color = {0.75f, 0.08f, 0.04f, 1.0f};
-  addBox(head, {-0.25f, -0.25f, -0.22f}, {0.25f, 0.25f, 0.22f});
-  MeshPart mouth;
-  mouth.name = "mouth";
-  mouth.base_color = {0.85f, 0.75f, 0.55f, 1.0f};
-  addBox(mouth, {-0.18f, 0.25f, -0.22f}, {0.18f, 0.38f, -0.05f});
-  MeshPart eyes;
-  eyes.name = "eyes";
-  eyes.base_color = {0.9f, 0.9f, 0.85f, 1.0f};
-  addBox(eyes, {-0.17f, 0.25f, 0.05f}, {-0.06f, 0.30f, 0.14f});
-  addBox(eyes, {0.06f, 0.25f, 0.05f}, {0.17f, 0.30f, 0.14f});
-  MeshPart horn;
-  horn.name = "horn";
-  horn.base_color = {0.9f, 0.7f, 0.1f, 1.0f};
-  addBox(horn, {-0.05f, 0.05f, 0.22f}, {0.05f, 0.15f, 0.36f});
-  return Model{{head, mouth, eyes, horn}};
+  const glm::vec4 red{0.75f, 0.08f, 0.04f, 1.0f};
+  const glm::vec4 gold{0.95f, 0.68f, 0.08f, 1.0f};
+  const glm::vec4 white{0.92f, 0.90f, 0.85f, 1.0f};
+  Model model;
+
+  // The domed shell, open at the back where the cloth body starts.
+  MeshPart shell = headPart("shell", red);
+  addEllipsoid(shell, {0.0f, 0.0f, kShellZ}, kShellRadii, 28, 16, -0.15f * kPi, 1.15f * kPi);
+  // The muzzle: the upper lip and nose, forward of the shell's lower half.
+  addEllipsoid(shell, {0.0f, 0.17f, -0.05f}, {0.21f, 0.14f, 0.08f}, 20, 10);
+  // A snub nose on it.
+  addEllipsoid(shell, {0.0f, 0.30f, -0.01f}, {0.07f, 0.04f, 0.04f}, 10, 6);
+  model.parts.push_back(shell);
+
+  // The round mirror high on the forehead, on a gold rim, tangent to the dome.
+  const float e = 42.0f * kPi / 180.0f;
+  const glm::vec3 forehead_normal(0.0f, std::cos(e), std::sin(e));
+  const glm::vec3 forehead(0.0f, kShellRadii.y * std::cos(e), kShellZ + kShellRadii.z * std::sin(e));
+  MeshPart rim = headPart("mirror_rim", gold);
+  addDisc(rim, forehead + 0.006f * forehead_normal, forehead_normal, 0.085f, 20);
+  model.parts.push_back(rim);
+  MeshPart mirror = headPart("mirror", {0.97f, 0.97f, 1.0f, 1.0f});
+  addDisc(mirror, forehead + 0.012f * forehead_normal, forehead_normal, 0.062f, 20);
+  model.parts.push_back(mirror);
+
+  // The single horn at the crown, leaning forward.
+  MeshPart horn = headPart("horn", gold);
+  addCone(horn, {0.0f, -0.02f, kShellZ + 0.23f}, {0.0f, 0.06f, kShellZ + 0.40f}, 0.045f, 12);
+  model.parts.push_back(horn);
+
+  // Ears at the sides of the crown.
+  MeshPart ears = headPart("ears", {0.85f, 0.20f, 0.06f, 1.0f});
+  for (float s : {-1.0f, 1.0f})
+    addCone(ears, {s * 0.22f, -0.04f, kShellZ + 0.15f}, {s * 0.36f, -0.08f, kShellZ + 0.30f}, 0.06f, 10);
+  model.parts.push_back(ears);
+
+  // Big round eyes with black pupils, and gold brows over them.
+  MeshPart eyes = headPart("eyes", white);
+  MeshPart pupils = headPart("pupils", {0.02f, 0.02f, 0.02f, 1.0f});
+  MeshPart brows = headPart("brows", gold);
+  for (const glm::vec3& c : {kLionEyeLeft, kLionEyeRight}) {
+    addEllipsoid(eyes, c, glm::vec3(kEyeRadius), 16, 10);
+    // A cap on the eye's front, hugging it so that a shut lid hides it.
+    addSurface(pupils, 14, 3, [&](float u, float v, glm::vec3& p, glm::vec3& n) {
+      const float a = 2.0f * kPi * u, t = 0.46f * (1.0f - v);
+      const glm::vec3 d(std::sin(t) * std::cos(a), std::cos(t), std::sin(t) * std::sin(a));
+      p = c + (kEyeRadius + 0.0015f) * d;
+      n = d;
+    });
+    addEllipsoid(brows, c + glm::vec3(0.0f, -0.01f, 0.075f), {0.09f, 0.05f, 0.025f}, 12, 6);
+  }
+  model.parts.push_back(eyes);
+  model.parts.push_back(pupils);
+  model.parts.push_back(brows);
+
+  // The mouth: the dark inside behind the lips and the upper teeth.
+  MeshPart inside = headPart("mouth_inside", {0.25f, 0.02f, 0.02f, 1.0f});
+  addEllipsoid(inside, {0.0f, 0.17f, -0.14f}, {0.17f, 0.025f, 0.09f}, 16, 8);
+  model.parts.push_back(inside);
+  MeshPart teeth = headPart("teeth", white);
+  for (int i = 0; i < 6; ++i) {
+    const float a = (-0.35f + 0.14f * static_cast<float>(i)) * kPi;
+    const glm::vec3 root(0.17f * std::sin(a), 0.17f + 0.12f * std::cos(a), -0.09f);
+    addCone(teeth, root, root + glm::vec3(0.0f, 0.0f, -0.045f), 0.018f, 6);
+  }
+  model.parts.push_back(teeth);
+
+  // Fur along the face's edge: a fluffy white ring around the face, and a
+  // gold one around the mouth.
+  MeshPart fur = headPart("fur", white);
+  addSurface(fur, 64, 8, [&](float u, float v, glm::vec3& p, glm::vec3& n) {
+    const float a = 2.0f * kPi * u, b = 2.0f * kPi * v;
+    const float tuft = 0.035f + 0.012f * std::cos(16.0f * a);
+    const glm::vec3 out(std::cos(a), 0.0f, std::sin(a));
+    const glm::vec3 centre(0.305f * out.x, 0.03f, kShellZ + 0.265f * out.z);
+    const glm::vec3 d = std::cos(b) * out + std::sin(b) * glm::vec3(0.0f, 1.0f, 0.0f);
+    p = centre + tuft * d;
+    n = d;
+  });
+  model.parts.push_back(fur);
+
+  // The lower jaw, hinged at the back of the mouth: its underside, the pink
+  // tongue on top, teeth and the beard hanging from it.
+  MeshPart jaw = headPart("jaw", red);
+  addEllipsoid(jaw, {0.0f, 0.14f, -0.15f}, {0.20f, 0.17f, 0.07f}, 20, 8, 0.0f, 2.0f * kPi, -0.5f * kPi, 0.0f);
+  MeshPart floor = headPart("jaw.floor", {0.35f, 0.03f, 0.03f, 1.0f});
+  addDisc(floor, {0.0f, 0.14f, -0.15f}, {0.0f, 0.0f, 1.0f}, 1.0f, 20);
+  for (glm::vec3& p : floor.positions) p = {0.20f * p.x, 0.14f + 0.17f * (p.y - 0.14f), p.z};
+  MeshPart tongue = headPart("jaw.tongue", {0.80f, 0.25f, 0.30f, 1.0f});
+  addEllipsoid(tongue, {0.0f, 0.11f, -0.15f}, {0.09f, 0.11f, 0.02f}, 14, 4, 0.0f, 2.0f * kPi, 0.0f,
+               0.5f * kPi);
+  MeshPart jaw_teeth = headPart("jaw.teeth", white);
+  for (int i = 0; i < 4; ++i) {
+    const float a = (-0.3f + 0.2f * static_cast<float>(i)) * kPi;
+    const glm::vec3 root(0.18f * std::sin(a), 0.14f + 0.155f * std::cos(a), -0.15f);
+    addCone(jaw_teeth, root, root + glm::vec3(0.0f, 0.0f, 0.045f), 0.016f, 6);
+  }
+  MeshPart beard = headPart("jaw.beard", white);
+  for (int i = 0; i < 7; ++i) {
+    const float a = (-0.3f + 0.1f * static_cast<float>(i)) * kPi;
+    const glm::vec3 root(0.16f * std::sin(a), 0.14f + 0.13f * std::cos(a), -0.20f);
+    addCone(beard, root, root + glm::vec3(0.3f * root.x, 0.03f, -0.13f), 0.03f, 6);
+  }
+  model.parts.push_back(jaw);
+  model.parts.push_back(floor);
+  model.parts.push_back(tongue);
+  model.parts.push_back(jaw_teeth);
+  model.parts.push_back(beard);
+
+  model.parts.push_back(eyelid("eyelid_left", kLionEyeLeft));
+  model.parts.push_back(eyelid("eyelid_right", kLionEyeRight));
+  return model;
 }
 
 }  // namespace

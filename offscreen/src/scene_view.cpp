@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <string>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -37,6 +38,37 @@ void addDancer(const DancerPose& pose, const SceneModels& models, const glm::vec
   }
 }
 
+bool startsWith(const std::string& name, const char* prefix) { return name.rfind(prefix, 0) == 0; }
+
+/// The head's parts split into the moving ones (by name, default_assets.h)
+/// and the rest; each group that has parts becomes a model (-1: none).
+void addLionHead(FrameRenderer& renderer, const Model& head, SceneModels& m) {
+  Model still, jaw, left, right;
+  for (const MeshPart& part : head.parts) {
+    if (startsWith(part.name, kLionJawPart))
+      jaw.parts.push_back(part);
+    else if (startsWith(part.name, kLionEyelidLeftPart))
+      left.parts.push_back(part);
+    else if (startsWith(part.name, kLionEyelidRightPart))
+      right.parts.push_back(part);
+    else
+      still.parts.push_back(part);
+  }
+  auto add = [&](const Model& model) { return model.parts.empty() ? -1 : renderer.addModel(model); };
+  m.lion_head = add(still);
+  m.lion_jaw = add(jaw);
+  m.lion_eyelid_left = add(left);
+  m.lion_eyelid_right = add(right);
+}
+
+/// Turns by `degrees` about the line through `pivot` along +x (head frame).
+glm::dmat4 hinge(const glm::vec3& pivot, double degrees) {
+  const glm::dvec3 p(pivot);
+  return glm::translate(glm::dmat4(1.0), p) *
+         glm::rotate(glm::dmat4(1.0), glm::radians(degrees), {1.0, 0.0, 0.0}) *
+         glm::translate(glm::dmat4(1.0), -p);
+}
+
 }  // namespace
 
 SceneModels loadSceneModels(FrameRenderer& renderer, const AssetSettings& assets) {
@@ -46,7 +78,7 @@ SceneModels loadSceneModels(FrameRenderer& renderer, const AssetSettings& assets
   if (std::filesystem::path(assets.pole) == std::filesystem::path(defaultAssetsDir()) / "pole.glb")
     m.pole_coarse = renderer.addModel(makePoleMesh(kCoarsePoleSegments));
   m.bone = renderer.addModel(loadModel(assets.bone));
-  m.lion_head = renderer.addModel(loadModel(assets.lion_head));
+  addLionHead(renderer, loadModel(assets.lion_head), m);
   m.lion_body = renderer.addModel(loadModel(assets.lion_body));
   return m;
 }
@@ -227,7 +259,19 @@ FrameScene buildFrame(const Scene& scene, const RenderSettings& settings, const 
   addDancer(frame->tail, models, kTailDancerTint, out.items);
   const glm::dmat4 head =
       glm::translate(glm::dmat4(1.0), frame->lion_head.position) * glm::mat4_cast(frame->lion_head.rotation);
-  out.items.push_back({models.lion_head, glm::mat4(head), glm::vec4(1.0f)});
+  if (models.lion_head >= 0) out.items.push_back({models.lion_head, glm::mat4(head), glm::vec4(1.0f)});
+  const double jaw = std::clamp(frame->lion_head.jaw, 0.0, 1.0);
+  const double lids = std::clamp(frame->lion_head.eyelids, 0.0, 1.0);
+  if (models.lion_jaw >= 0)
+    out.items.push_back(
+        {models.lion_jaw, glm::mat4(head * hinge(kLionJawHinge, -jaw * kLionJawOpenDeg)), glm::vec4(1.0f)});
+  if (models.lion_eyelid_left >= 0)
+    out.items.push_back({models.lion_eyelid_left,
+                         glm::mat4(head * hinge(kLionEyeLeft, -lids * kLionEyelidShutDeg)), glm::vec4(1.0f)});
+  if (models.lion_eyelid_right >= 0)
+    out.items.push_back({models.lion_eyelid_right,
+                         glm::mat4(head * hinge(kLionEyeRight, -lids * kLionEyelidShutDeg)),
+                         glm::vec4(1.0f)});
   for (std::size_t i = 0; i + 1 < frame->body.size(); ++i) {
     if (glm::length(frame->body[i + 1] - frame->body[i]) < 1e-6) continue;
     // Tapers towards the tail.

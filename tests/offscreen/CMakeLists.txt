@@ -36,7 +36,8 @@ add_executable(liondance_offscreen_gltests
   frame_renderer_test.cpp
   frame_image_gltest.cpp
   render_job_test.cpp
-  reference_image_test.cpp)
+  reference_image_test.cpp
+  lion_head_gltest.cpp)
 add_dependencies(liondance_offscreen_gltests liondance liondance_assets)
 
 foreach(suite liondance_offscreen_tests liondance_offscreen_gltests)

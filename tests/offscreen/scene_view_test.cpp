@@ -6,8 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "liondance/animator/animator.h"
 #include "liondance/base/input_error.h"
+#include "liondance/offscreen/default_assets.h"
 #include "liondance/planner/search.h"
 #include "test_support.h"
 
@@ -130,6 +133,44 @@ TEST(LevelOfDetail, FarPolesGetTheCoarseMesh) {
   EXPECT_EQ(buildFrame(scene, s, models, nullptr, camera).items[1].model, models.pole_coarse);
   models.pole_coarse = -1;  // a scene's own pole mesh: no level of detail
   EXPECT_EQ(buildFrame(scene, s, models, nullptr, camera).items[1].model, models.pole);
+}
+
+// The jaw turns about its hinge and the eyelids about their eyes, in the
+// head's frame; a head without moving parts is one item.
+TEST(LionHead, MovingPartsTurnAboutTheirHinges) {
+  const Scene scene = test::tinyScene();
+  const RenderSettings s = parseRenderSettings(scene);
+  MotionFrame frame = test::slidingLion().frames[0];
+  frame.lion_head.jaw = 1.0;
+  frame.lion_head.eyelids = 0.5;
+  SceneModels models;
+  models.bone = 0;
+  models.lion_body = 1;
+  models.lion_head = 2;
+  auto itemsOf = [&](int model) {
+    std::vector<DrawItem> out;
+    for (const DrawItem& item : buildFrame(scene, s, models, &frame, cameraTrack(s, nullptr)[0]).items)
+      if (item.model == model) out.push_back(item);
+    return out;
+  };
+  EXPECT_EQ(itemsOf(2).size(), 1u);
+  EXPECT_TRUE(itemsOf(3).empty());
+  models.lion_jaw = 3;
+  models.lion_eyelid_left = 4;
+  models.lion_eyelid_right = 5;
+  const glm::mat4 head = itemsOf(2).at(0).transform;
+  const glm::mat4 jaw = itemsOf(3).at(0).transform;
+  const glm::mat4 lid = itemsOf(4).at(0).transform;
+  auto at = [](const glm::mat4& m, const glm::vec3& p) { return glm::vec3(m * glm::vec4(p, 1.0f)); };
+  // The hinge stays; the jaw's front goes down by 35°.
+  EXPECT_LT(glm::length(at(jaw, kLionJawHinge) - at(head, kLionJawHinge)), 1e-5f);
+  const glm::vec3 front = kLionJawHinge + glm::vec3(0.0f, 0.3f, 0.0f);
+  const glm::vec3 moved = at(jaw, front) - at(jaw, kLionJawHinge);
+  EXPECT_NEAR(moved.z, -0.3f * std::sin(glm::radians(kLionJawOpenDeg)), 1e-4f);
+  EXPECT_LT(glm::length(at(lid, kLionEyeLeft) - at(head, kLionEyeLeft)), 1e-5f);
+  const glm::vec3 top = at(lid, kLionEyeLeft + glm::vec3(0.0f, 0.0f, 0.1f)) - at(lid, kLionEyeLeft);
+  EXPECT_GT(top.y, 0.09f);  // half shut: the lid's top has come forward
+  EXPECT_EQ(itemsOf(5).size(), 1u);
 }
 
 }  // namespace

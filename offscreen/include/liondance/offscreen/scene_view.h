@@ -14,8 +14,12 @@ namespace liondance {
 
 /// Model indices in a FrameRenderer, one per asset; `pole_coarse` is the
 /// far poles' level of detail (-1: none, when the scene names its own pole).
+/// The lion head's moving parts (default_assets.h: the jaw, the eyelids) are
+/// models of their own when its file has them (-1: none; `lion_head` is then
+/// the whole head, drawn as one piece).
 struct SceneModels {
   int ground = -1, pole = -1, pole_coarse = -1, bone = -1, lion_head = -1, lion_body = -1;
+  int lion_jaw = -1, lion_eyelid_left = -1, lion_eyelid_right = -1;
 };
 
 /// Segments of the coarse pole (the shipped pole.glb has 32).

@@ -11,6 +11,7 @@
 #include <OpenEXR/ImfOutputFile.h>
 #include <png.h>
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <cmath>
@@ -35,14 +36,18 @@ namespace liondance {
 
 namespace {
 
-/// half -> 8-bit sRGB for every half bit pattern: one lookup per channel.
-const std::array<std::uint8_t, 65536>& srgbTable() {
-  static const std::array<std::uint8_t, 65536> table = [] {
-    std::array<std::uint8_t, 65536> t{};
+/// half -> exposure, filmic tone map, 8-bit sRGB for every half bit pattern:
+/// one lookup per channel. Built once per thread for the last exposure asked
+/// for (65,536 entries, well under a millisecond), so a sequence with one
+/// exposure builds it once per encoder thread.
+const std::array<std::uint8_t, 65536>& pngTable(float exposure) {
+  thread_local std::array<std::uint8_t, 65536> table{};
+  thread_local float built_for = -1.0f;  // no exposure is negative
+  if (built_for != exposure) {
     for (std::uint32_t h = 0; h < 65536; ++h)
-      t[h] = linearToSrgb8(halfToFloat(static_cast<std::uint16_t>(h)));
-    return t;
-  }();
+      table[h] = toneMappedSrgb8(halfToFloat(static_cast<std::uint16_t>(h)), exposure);
+    built_for = exposure;
+  }
   return table;
 }
 
@@ -288,6 +293,19 @@ std::uint8_t linearToSrgb8(float linear) {
   return static_cast<std::uint8_t>(std::lround(s * 255.0));
 }
 
+float filmicToneMap(float linear) {
+  if (!(linear > 0.0f)) return 0.0f;  // also NaN
+  const double x = linear;
+  // Narkowicz 2015, "ACES Filmic Tone Mapping Curve": a rational fit of the
+  // ACES reference rendering + sRGB output transforms' luminance response.
+  const double y = x * (2.51 * x + 0.03) / (x * (2.43 * x + 0.59) + 0.14);
+  return static_cast<float>(std::min(1.0, y));
+}
+
+std::uint8_t toneMappedSrgb8(float linear, float exposure) {
+  return linearToSrgb8(filmicToneMap(exposure * linear));
+}
+
 std::vector<float> cameraDistance(const FramePixels& frame) {
   const std::size_t w = static_cast<std::size_t>(frame.width), h = static_cast<std::size_t>(frame.height);
   if (frame.depth.size() != w * h) throw std::logic_error("cameraDistance: the frame has no depth");
@@ -313,7 +331,7 @@ std::vector<std::uint8_t> encodePng(const FramePixels& frame, int compression_le
     throw std::invalid_argument("PNG compression level must be 0..9, not " +
                                 std::to_string(compression_level));
   const std::size_t w = static_cast<std::size_t>(frame.width), h = static_cast<std::size_t>(frame.height);
-  const auto& table = srgbTable();
+  const auto& table = pngTable(frame.exposure);
   std::vector<std::uint8_t> rgb(w * h * 3);
   for (std::size_t y = 0; y < h; ++y) {
     const std::uint16_t* src = frame.rgba.data() + (h - 1 - y) * w * 4;  // GL rows are bottom-up

@@ -28,31 +28,84 @@ layout(location = 6) in mat3 i_normal_matrix;
 layout(location = 9) in vec4 i_tint;
 uniform vec4 u_base_color;
 uniform mat4 u_view_projection;
+uniform mat4 u_shadow_matrix;  // world -> sun depth map [0, 1]^3
+uniform vec3 u_light_direction;
+uniform float u_normal_offset;  // metres, at grazing light
 out vec3 v_normal;
+out vec3 v_shadow;
 flat out vec4 v_color;
 void main() {
+  vec4 world = i_model * vec4(a_position, 1.0);
   v_normal = i_normal_matrix * a_normal;
   v_color = u_base_color * i_tint;
-  gl_Position = u_view_projection * (i_model * vec4(a_position, 1.0));
+  // Normal offset: the depth map is looked up a little off the surface,
+  // towards the light side, by up to u_normal_offset where the light grazes
+  // it (sin of the angle), nothing where it faces the light.
+  vec3 n = normalize(v_normal);
+  float c = dot(n, u_light_direction);
+  vec3 towards = c < 0.0 ? -n : n;
+  float grazing = sqrt(max(1.0 - c * c, 0.0));
+  v_shadow = (u_shadow_matrix * vec4(world.xyz + towards * (u_normal_offset * grazing), 1.0)).xyz;
+  gl_Position = u_view_projection * world;
 }
 )";
 
-// Lambert with one directional light and a sky/ground ambient, in linear
-// space; the framebuffer is linear half float, encoded to sRGB when written.
+// Lambert with one directional light, its shadow (percentage-closer: 4 taps
+// at +-0.5 texel, each a hardware bilinear 2x2 comparison, so a 3x3-texel
+// tent filter; 9 taps cost llvmpipe 25 % more draw time and looked the same),
+// and a sky/ground hemisphere fill, in linear space; the framebuffer is
+// linear half float, tone mapped and encoded to sRGB only for PNG.
 const char* const kFragmentShader = R"(#version 330 core
 in vec3 v_normal;
+in vec3 v_shadow;
 flat in vec4 v_color;
 uniform vec3 u_light_direction;
 uniform vec3 u_light_color;
 uniform vec3 u_ambient;
+uniform vec3 u_ground;
+uniform bool u_shadows;
+uniform sampler2DShadow u_shadow_map;
+uniform float u_shadow_texel;  // 1 / map size
 layout(location = 0) out vec4 o_color;
+float sunVisible() {
+  vec2 d = vec2(0.5 * u_shadow_texel);
+  return 0.25 * (texture(u_shadow_map, vec3(v_shadow.xy + vec2(-d.x, -d.y), v_shadow.z)) +
+                 texture(u_shadow_map, vec3(v_shadow.xy + vec2(d.x, -d.y), v_shadow.z)) +
+                 texture(u_shadow_map, vec3(v_shadow.xy + vec2(-d.x, d.y), v_shadow.z)) +
+                 texture(u_shadow_map, vec3(v_shadow.xy + vec2(d.x, d.y), v_shadow.z)));
+}
 void main() {
   vec3 n = normalize(v_normal);
   if (!gl_FrontFacing) n = -n;
   float sun = max(dot(n, u_light_direction), 0.0);
-  float sky = 0.6 + 0.4 * n.z;
-  vec3 light = u_ambient * sky + u_light_color * sun;
-  o_color = vec4(v_color.rgb * light, 1.0);
+  if (u_shadows && sun > 0.0) sun *= sunVisible();
+  vec3 fill = mix(u_ground, u_ambient, 0.5 + 0.5 * n.z);
+  o_color = vec4(v_color.rgb * (fill + u_light_color * sun), 1.0);
+}
+)";
+
+// The sky where nothing was drawn: one triangle over the screen at the far
+// plane, depth test LEQUAL against the cleared 1 and no depth write, so the
+// background keeps depth 1 (EXR Z = +inf). Horizon to zenith by the
+// elevation of each pixel's view ray: mix(horizon, zenith, sqrt(max(e, 0))).
+const char* const kSkyVertexShader = R"(#version 330 core
+out vec2 v_ndc;
+void main() {
+  v_ndc = vec2(gl_VertexID == 1 ? 3.0 : -1.0, gl_VertexID == 2 ? 3.0 : -1.0);
+  gl_Position = vec4(v_ndc, 1.0, 1.0);
+}
+)";
+const char* const kSkyFragmentShader = R"(#version 330 core
+in vec2 v_ndc;
+uniform mat4 u_inverse_view_projection;
+uniform vec3 u_horizon;
+uniform vec3 u_zenith;
+layout(location = 0) out vec4 o_color;
+void main() {
+  vec4 near = u_inverse_view_projection * vec4(v_ndc, -1.0, 1.0);
+  vec4 far = u_inverse_view_projection * vec4(v_ndc, 1.0, 1.0);
+  vec3 ray = normalize(far.xyz / far.w - near.xyz / near.w);
+  o_color = vec4(mix(u_horizon, u_zenith, sqrt(max(ray.z, 0.0))), 1.0);
 }
 )";
 
@@ -138,6 +191,31 @@ void pointInstances(std::size_t first) {
   glVertexAttribPointer(9, 4, GL_FLOAT, GL_FALSE, kInstanceStride, at(25));
 }
 
+// The sun's depth map, against acne and floating shadows (measured on
+// llvmpipe with the default scene and the tests' lit planes):
+// - slope-scaled polygon offset when drawing the map: factor 2 (two texels'
+//   worth of the surface's depth slope, which covers the filter's reach of
+//   1.5 texels: taps at +-0.5 plus bilinear comparison), units 4 (4 x 2^-24 of the
+//   map's depth range, i.e. micrometres);
+// - normal offset of the lookup: 1.5 texels (world size) times the sine of
+//   the light's angle to the surface, so grazing surfaces are lifted most.
+// Both stay under 2 cm at the default scene's ~8 mm texels, so feet on the
+// plates and poles on the floor stay joined to their shadows.
+constexpr float kShadowSlopeFactor = 2.0f;
+constexpr float kShadowUnits = 4.0f;
+constexpr double kShadowNormalOffsetTexels = 1.5;
+
+/// Drawn items of a frame, grouped by model: one instanced draw per part.
+struct InstanceBatch {
+  int model;
+  std::size_t first, count;
+};
+struct InstanceSet {
+  GlBuffer buffer;
+  std::vector<float> data;  // reused from frame to frame
+  std::vector<InstanceBatch> batches;
+};
+
 struct GpuPart {
   GlVertexArray vao;
   GlBuffer vertices;
@@ -153,17 +231,20 @@ struct GpuPart {
 struct FrameRenderer::Gpu {
   GlProgram program;
   GLint u_base_color = -1, u_view_projection = -1, u_light_direction = -1, u_light_color = -1, u_ambient = -1;
+  GLint u_ground = -1, u_shadows = -1, u_shadow_map = -1, u_shadow_texel = -1, u_shadow_matrix = -1,
+        u_normal_offset = -1;
   GlProgram depth_program;
   GLint depth_u_view_projection = -1;
-  // Every drawn item of a frame, grouped by model: one instanced draw per part.
-  GlBuffer instances;
-  std::vector<float> instance_data;                // reused from frame to frame
+  GlProgram sky_program;
+  GLint sky_u_inverse_view_projection = -1, sky_u_horizon = -1, sky_u_zenith = -1;
+  GlVertexArray sky_vao;  // no attributes: the sky's triangle comes from gl_VertexID
+  // The sun's depth map (GL_DEPTH_COMPONENT24, hardware comparison), made
+  // when a frame first asks for its size.
+  GlFramebuffer shadow_fbo;
+  GlTexture shadow_map;
+  int shadow_map_size = 0;
+  InstanceSet camera_items, shadow_items;          // seen by the camera; casting into its view
   std::vector<std::vector<std::size_t>> by_model;  // item indices per model, reused
-  struct Batch {
-    int model;
-    std::size_t first, count;
-  };
-  std::vector<Batch> batches;
   // Multisampled target: colour and depth textures.
   GlFramebuffer msaa_fbo;
   GlTexture msaa_color, msaa_depth;
@@ -221,6 +302,19 @@ FrameRenderer::FrameRenderer(GlContext& context, int width, int height, int samp
   g.u_light_direction = glGetUniformLocation(program, "u_light_direction");
   g.u_light_color = glGetUniformLocation(program, "u_light_color");
   g.u_ambient = glGetUniformLocation(program, "u_ambient");
+  g.u_ground = glGetUniformLocation(program, "u_ground");
+  g.u_shadows = glGetUniformLocation(program, "u_shadows");
+  g.u_shadow_map = glGetUniformLocation(program, "u_shadow_map");
+  g.u_shadow_texel = glGetUniformLocation(program, "u_shadow_texel");
+  g.u_shadow_matrix = glGetUniformLocation(program, "u_shadow_matrix");
+  g.u_normal_offset = glGetUniformLocation(program, "u_normal_offset");
+  g.sky_program = link(kSkyVertexShader, kSkyFragmentShader);
+  g.sky_u_inverse_view_projection = glGetUniformLocation(g.sky_program.id(), "u_inverse_view_projection");
+  g.sky_u_horizon = glGetUniformLocation(g.sky_program.id(), "u_horizon");
+  g.sky_u_zenith = glGetUniformLocation(g.sky_program.id(), "u_zenith");
+  g.sky_vao = GlVertexArray::create();
+  g.depth_program = link(kVertexShader, kDepthFragmentShader);
+  g.depth_u_view_projection = glGetUniformLocation(g.depth_program.id(), "u_view_projection");
 
   auto complete = [](const char* what) {
     const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
@@ -255,10 +349,9 @@ FrameRenderer::FrameRenderer(GlContext& context, int width, int height, int samp
                            0);
     glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
     complete("multisampled");
-    g.depth_program = link(kVertexShader, kDepthFragmentShader);
-    g.depth_u_view_projection = glGetUniformLocation(g.depth_program.id(), "u_view_projection");
   }
-  g.instances = GlBuffer::create();
+  g.camera_items.buffer = GlBuffer::create();
+  g.shadow_items.buffer = GlBuffer::create();
   checkGl("framebuffer setup");
 }
 
@@ -332,64 +425,83 @@ std::size_t FrameRenderer::triangleCount(int model) const {
   return gpu_->triangles.at(static_cast<std::size_t>(model));
 }
 
-void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels& out,
-                           FrameTimings* timings) {
-  Gpu& g = *gpu_;
-  auto start = std::chrono::steady_clock::now();
-  const glm::dmat4 projection = projectionMatrix(scene.camera, static_cast<double>(width_) / height_);
-  const glm::mat4 view_projection(projection * viewMatrix(scene.camera));
+namespace {
 
-  glBindFramebuffer(GL_FRAMEBUFFER, samples_ > 1 ? g.msaa_fbo.id() : g.resolve_fbo.id());
-  glViewport(0, 0, width_, height_);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
-  glDisable(GL_CULL_FACE);  // bones and discs are seen from both sides
-  glClearColor(scene.lighting.background.r, scene.lighting.background.g, scene.lighting.background.b, 1.0f);
-  glClearDepth(1.0);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  // Cull on the CPU: an item whose bounding sphere lies outside the view
-  // frustum draws no pixel. The rest, grouped by model in the order of each
-  // model's first item, go into the instance buffer.
-  const glm::dmat4 view_projection_d = projection * viewMatrix(scene.camera);
-  g.by_model.resize(g.models.size());
-  for (std::vector<std::size_t>& list : g.by_model) list.clear();
-  g.batches.clear();
-  for (std::size_t i = 0; i < scene.items.size(); ++i) {
-    const DrawItem& item = scene.items[i];
-    const glm::vec4& sphere = g.bounds.at(static_cast<std::size_t>(item.model));
-    const glm::dvec3 centre(item.transform * glm::vec4(glm::vec3(sphere), 1.0f));
-    const glm::mat3 linear(item.transform);
-    const double scale = std::max({glm::length(linear[0]), glm::length(linear[1]), glm::length(linear[2])});
-    if (sphereOutsideFrustum(view_projection_d, centre, 1.0001 * scale * sphere.w + 1e-6)) continue;
-    std::vector<std::size_t>& list = g.by_model[static_cast<std::size_t>(item.model)];
-    if (list.empty()) g.batches.push_back({item.model, 0, 0});
+/// World-space bounding sphere of an item: centre xyz, radius.
+glm::dvec4 itemSphere(const DrawItem& item, const glm::vec4& sphere) {
+  const glm::dvec3 centre(item.transform * glm::vec4(glm::vec3(sphere), 1.0f));
+  const glm::mat3 linear(item.transform);
+  const double scale = std::max({glm::length(linear[0]), glm::length(linear[1]), glm::length(linear[2])});
+  return glm::dvec4(centre, 1.0001 * scale * sphere.w + 1e-6);
+}
+
+/// Fills `set` with the items `keep` lists (grouped by model, in the order of
+/// each model's first item) and uploads them; returns the triangles it holds.
+std::size_t fillInstances(const FrameScene& scene, const std::vector<std::size_t>& keep,
+                          const std::vector<std::size_t>& model_triangles,
+                          std::vector<std::vector<std::size_t>>& by_model, InstanceSet& set) {
+  for (std::vector<std::size_t>& list : by_model) list.clear();
+  std::vector<InstanceBatch>& batches = set.batches;
+  std::vector<float>& data = set.data;
+  batches.clear();
+  std::vector<int> order;
+  for (std::size_t i : keep) {
+    const int model = scene.items[i].model;
+    std::vector<std::size_t>& list = by_model[static_cast<std::size_t>(model)];
+    if (list.empty()) order.push_back(model);
     list.push_back(i);
   }
-  g.instance_data.clear();
+  data.clear();
   std::size_t triangles = 0, next = 0;
-  for (Gpu::Batch& batch : g.batches) {
-    const std::vector<std::size_t>& list = g.by_model[static_cast<std::size_t>(batch.model)];
-    batch.first = next;
-    batch.count = list.size();
+  for (int model : order) {
+    const std::vector<std::size_t>& list = by_model[static_cast<std::size_t>(model)];
+    batches.push_back({model, next, list.size()});
     next += list.size();
-    triangles += list.size() * g.triangles[static_cast<std::size_t>(batch.model)];
+    triangles += list.size() * model_triangles[static_cast<std::size_t>(model)];
     for (std::size_t i : list) {
       const DrawItem& item = scene.items[i];
       const glm::mat3 normal_matrix = glm::inverseTranspose(glm::mat3(item.transform));
       const float* m = glm::value_ptr(item.transform);
       const float* n = glm::value_ptr(normal_matrix);
       const float* t = glm::value_ptr(item.tint);
-      g.instance_data.insert(g.instance_data.end(), m, m + 16);
-      g.instance_data.insert(g.instance_data.end(), n, n + 9);
-      g.instance_data.insert(g.instance_data.end(), t, t + 4);
+      data.insert(data.end(), m, m + 16);
+      data.insert(data.end(), n, n + 9);
+      data.insert(data.end(), t, t + 4);
     }
   }
-  glBindBuffer(GL_ARRAY_BUFFER, g.instances.id());
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(g.instance_data.size() * sizeof(float)),
-               g.instance_data.empty() ? nullptr : g.instance_data.data(), GL_STREAM_DRAW);
+  glBindBuffer(GL_ARRAY_BUFFER, set.buffer.id());
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)),
+               data.empty() ? nullptr : data.data(), GL_STREAM_DRAW);
+  return triangles;
+}
+
+}  // namespace
+
+void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels& out,
+                           FrameTimings* timings) {
+  Gpu& g = *gpu_;
+  auto start = std::chrono::steady_clock::now();
+  const glm::dmat4 projection = projectionMatrix(scene.camera, static_cast<double>(width_) / height_);
+  const glm::dmat4 view_projection_d = projection * viewMatrix(scene.camera);
+  const glm::mat4 view_projection(view_projection_d);
+  const Lighting& light = scene.lighting;
+
+  // Cull on the CPU: an item whose bounding sphere lies outside the view
+  // frustum draws no pixel.
+  std::vector<glm::dvec4> spheres(scene.items.size());
+  std::vector<std::size_t> seen;
+  for (std::size_t i = 0; i < scene.items.size(); ++i) {
+    spheres[i] = itemSphere(scene.items[i], g.bounds.at(static_cast<std::size_t>(scene.items[i].model)));
+    if (!sphereOutsideFrustum(view_projection_d, glm::dvec3(spheres[i]), spheres[i].w)) seen.push_back(i);
+  }
+  g.by_model.resize(g.models.size());
+  auto upload = [&g, &scene](InstanceSet& set, const std::vector<std::size_t>& keep) {
+    return fillInstances(scene, keep, g.triangles, g.by_model, set);
+  };
   // One instanced draw per part of each model; `colour` sets the part's base colour.
-  auto drawBatches = [&g](bool colour) {
-    for (const Gpu::Batch& batch : g.batches)
+  auto drawBatches = [&g](const InstanceSet& set, bool colour) {
+    glBindBuffer(GL_ARRAY_BUFFER, set.buffer.id());
+    for (const InstanceBatch& batch : set.batches)
       for (const GpuPart& part : g.models[static_cast<std::size_t>(batch.model)]) {
         if (colour) glUniform4fv(g.u_base_color, 1, glm::value_ptr(part.base_color));
         glBindVertexArray(part.vao.id());
@@ -399,12 +511,120 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
       }
     glBindVertexArray(0);
   };
+  const std::size_t triangles = upload(g.camera_items, seen);
+
+  // The sun's depth map, an orthographic view along the light fitted to what
+  // the camera sees: the light-space box around the seen items' spheres,
+  // extended towards the sun over every item whose sphere overlaps it (a
+  // caster out of view still shades what is in view).
+  glm::mat4 shadow_matrix(1.0f);
+  float texel_world = 0.0f;
+  const bool shadows = light.shadows && !seen.empty();
+  if (shadows) {
+    const glm::dvec3 towards_sun = glm::normalize(glm::dvec3(light.direction));
+    const glm::dvec3 up =
+        std::abs(towards_sun.z) > 0.999 ? glm::dvec3(0.0, 1.0, 0.0) : glm::dvec3(0.0, 0.0, 1.0);
+    const glm::dmat4 light_view = glm::lookAt(glm::dvec3(0.0), -towards_sun, up);  // view z = towards the sun
+    glm::dvec3 lo(1e300), hi(-1e300);
+    for (std::size_t i : seen) {
+      const glm::dvec3 c(light_view * glm::dvec4(glm::dvec3(spheres[i]), 1.0));
+      lo = glm::min(lo, c - spheres[i].w);
+      hi = glm::max(hi, c + spheres[i].w);
+    }
+    std::vector<std::size_t> casters;
+    for (std::size_t i = 0; i < scene.items.size(); ++i) {
+      const glm::dvec3 c(light_view * glm::dvec4(glm::dvec3(spheres[i]), 1.0));
+      const double r = spheres[i].w;
+      if (c.x + r < lo.x || c.x - r > hi.x || c.y + r < lo.y || c.y - r > hi.y || c.z + r < lo.z) continue;
+      casters.push_back(i);
+      hi.z = std::max(hi.z, c.z + r);
+    }
+    const double pad = 1e-3 * (hi.z - lo.z) + 1e-3;
+    const glm::dmat4 light_projection = glm::ortho(lo.x, hi.x, lo.y, hi.y, -hi.z - pad, -lo.z + pad);
+    const glm::mat4 light_view_projection(light_projection * light_view);
+    const int size = light.shadow_map_size;
+    texel_world = static_cast<float>(std::max(hi.x - lo.x, hi.y - lo.y) / size);
+    if (g.shadow_map_size != size) {
+      g.shadow_map = GlTexture::create();
+      glBindTexture(GL_TEXTURE_2D, g.shadow_map.id());
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, size, size, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT,
+                   nullptr);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
+      const float lit[4] = {1.0f, 1.0f, 1.0f, 1.0f};  // outside the map: nothing in front of the sun
+      glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, lit);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+      glBindTexture(GL_TEXTURE_2D, 0);
+      g.shadow_fbo = GlFramebuffer::create();
+      glBindFramebuffer(GL_FRAMEBUFFER, g.shadow_fbo.id());
+      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, g.shadow_map.id(), 0);
+      glDrawBuffer(GL_NONE);
+      glReadBuffer(GL_NONE);
+      const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+      if (status != GL_FRAMEBUFFER_COMPLETE)
+        throw std::runtime_error("shadow map framebuffer incomplete: " + hex(status));
+      g.shadow_map_size = size;
+    }
+    upload(g.shadow_items, casters);
+    glBindFramebuffer(GL_FRAMEBUFFER, g.shadow_fbo.id());
+    glViewport(0, 0, size, size);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_CULL_FACE);
+    glClearDepth(1.0);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(kShadowSlopeFactor, kShadowUnits);
+    glUseProgram(g.depth_program.id());
+    glUniformMatrix4fv(g.depth_u_view_projection, 1, GL_FALSE, glm::value_ptr(light_view_projection));
+    drawBatches(g.shadow_items, false);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    // Clip space -> texture coordinates and depth in [0, 1].
+    const glm::mat4 bias =
+        glm::translate(glm::mat4(1.0f), glm::vec3(0.5f)) * glm::scale(glm::mat4(1.0f), glm::vec3(0.5f));
+    shadow_matrix = bias * light_view_projection;
+  }
+
+  glBindFramebuffer(GL_FRAMEBUFFER, samples_ > 1 ? g.msaa_fbo.id() : g.resolve_fbo.id());
+  glViewport(0, 0, width_, height_);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDisable(GL_CULL_FACE);  // bones and discs are seen from both sides
+  glClearColor(light.background.r, light.background.g, light.background.b, 1.0f);
+  glClearDepth(1.0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glUseProgram(g.program.id());
   glUniformMatrix4fv(g.u_view_projection, 1, GL_FALSE, glm::value_ptr(view_projection));
-  glUniform3fv(g.u_light_direction, 1, glm::value_ptr(scene.lighting.direction));
-  glUniform3fv(g.u_light_color, 1, glm::value_ptr(scene.lighting.color));
-  glUniform3fv(g.u_ambient, 1, glm::value_ptr(scene.lighting.ambient));
-  drawBatches(true);
+  glUniform3fv(g.u_light_direction, 1, glm::value_ptr(light.direction));
+  glUniform3fv(g.u_light_color, 1, glm::value_ptr(light.color));
+  glUniform3fv(g.u_ambient, 1, glm::value_ptr(light.ambient));
+  glUniform3fv(g.u_ground, 1, glm::value_ptr(light.ground));
+  glUniform1i(g.u_shadows, shadows ? 1 : 0);
+  glUniform1i(g.u_shadow_map, 0);
+  glUniform1f(g.u_shadow_texel, shadows ? 1.0f / static_cast<float>(light.shadow_map_size) : 0.0f);
+  glUniformMatrix4fv(g.u_shadow_matrix, 1, GL_FALSE, glm::value_ptr(shadow_matrix));
+  glUniform1f(g.u_normal_offset, static_cast<float>(kShadowNormalOffsetTexels) * texel_world);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, shadows ? g.shadow_map.id() : 0);
+  drawBatches(g.camera_items, true);
+  // The sky where nothing was drawn (depth still 1).
+  glDepthFunc(GL_LEQUAL);
+  glDepthMask(GL_FALSE);
+  glUseProgram(g.sky_program.id());
+  const glm::mat4 inverse_view_projection(glm::inverse(view_projection_d));
+  glUniformMatrix4fv(g.sky_u_inverse_view_projection, 1, GL_FALSE, glm::value_ptr(inverse_view_projection));
+  glUniform3fv(g.sky_u_horizon, 1, glm::value_ptr(light.background));
+  glUniform3fv(g.sky_u_zenith, 1, glm::value_ptr(light.zenith));
+  glBindVertexArray(g.sky_vao.id());
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glBindVertexArray(0);
+  glDepthMask(GL_TRUE);
+  glDepthFunc(GL_LESS);
+  glBindTexture(GL_TEXTURE_2D, 0);
   if (timings) timings->triangles = triangles;
   if (timings) {
     glFinish();
@@ -423,7 +643,7 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
       glClear(GL_DEPTH_BUFFER_BIT);
       glUseProgram(g.depth_program.id());
       glUniformMatrix4fv(g.depth_u_view_projection, 1, GL_FALSE, glm::value_ptr(view_projection));
-      drawBatches(false);
+      drawBatches(g.camera_items, false);
       glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     }
   }
@@ -438,6 +658,7 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
   out.width = width_;
   out.height = height_;
   out.inverse_projection = glm::inverse(projection);
+  out.exposure = light.exposure;
   const std::size_t pixels = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
   out.rgba.resize(4 * pixels);
   glReadBuffer(GL_COLOR_ATTACHMENT0);

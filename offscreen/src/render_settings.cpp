@@ -39,6 +39,12 @@ struct NumberField {
   bool open_max;    ///< max itself is not allowed
   const char* unit;
 };
+struct BoolField {
+  const char* section;
+  const char* key;
+  bool& (*get)(RenderSettings&);
+  const char* meaning;
+};
 struct VectorField {
   const char* section;
   const char* key;
@@ -53,6 +59,13 @@ const IntField kIntFields[] = {
     {"", "height", [](RenderSettings& s) -> int& { return s.height; }, 16, 8192, "pixels"},
     {"", "samples", [](RenderSettings& s) -> int& { return s.samples; }, 1, 16,
      "MSAA samples (1, 2, 4, 8 or 16)"},
+    {"light", "shadow_map_size", [](RenderSettings& s) -> int& { return s.light.shadow_map_size; }, 256, 8192,
+     "texels per side of the sun's depth map"},
+};
+
+const BoolField kBoolFields[] = {
+    {"light", "shadows", [](RenderSettings& s) -> bool& { return s.light.shadows; },
+     "the sun casts shadows (false: the plain look)"},
 };
 
 const NumberField kNumberFields[] = {
@@ -76,6 +89,8 @@ const NumberField kNumberFields[] = {
      false, "s"},
     {"camera", "start_angle_deg", [](RenderSettings& s) -> double& { return s.camera.start_angle_deg; },
      -kHuge, kHuge, false, false, "degrees"},
+    {"light", "exposure", [](RenderSettings& s) -> double& { return s.light.exposure; }, 0.0, 100.0, true,
+     false, "scale on linear light before the PNG's tone map"},
 };
 
 const VectorField kVectorFields[] = {
@@ -85,7 +100,9 @@ const VectorField kVectorFields[] = {
     {"light", "direction", [](RenderSettings& s) -> glm::dvec3& { return s.light.direction; }, false},
     {"light", "color", [](RenderSettings& s) -> glm::dvec3& { return s.light.color; }, true},
     {"light", "ambient", [](RenderSettings& s) -> glm::dvec3& { return s.light.ambient; }, true},
+    {"light", "ground", [](RenderSettings& s) -> glm::dvec3& { return s.light.ground; }, true},
     {"light", "background", [](RenderSettings& s) -> glm::dvec3& { return s.light.background; }, true},
+    {"light", "zenith", [](RenderSettings& s) -> glm::dvec3& { return s.light.zenith; }, true},
 };
 
 std::string number(double v) {
@@ -145,6 +162,8 @@ void readFields(ObjectReader& reader, const std::string& section, RenderSettings
     v = reader.number(f.key, v);
     if (const std::string why = rangeError(f, v); !why.empty()) reader.fail(f.key, why);
   }
+  for (const BoolField& f : kBoolFields)
+    if (section == f.section) f.get(s) = reader.boolean(f.key, f.get(s));
   for (const VectorField& f : kVectorFields) {
     if (section != f.section) continue;
     glm::dvec3& v = f.get(s);
@@ -160,6 +179,8 @@ void writeFields(const RenderSettings& settings, const std::string& section, nlo
   for (const IntField& f : kIntFields)
     if (section == f.section) out[f.key] = f.get(s);
   for (const NumberField& f : kNumberFields)
+    if (section == f.section) out[f.key] = f.get(s);
+  for (const BoolField& f : kBoolFields)
     if (section == f.section) out[f.key] = f.get(s);
   for (const VectorField& f : kVectorFields)
     if (section == f.section) out[f.key] = arr(f.get(s));
@@ -275,6 +296,8 @@ std::string renderSettingsTable() {
                              (f.open_max ? ")" : "]");
     out += "| " + name(f.section, f.key) + " | " + range + " | " + f.unit + " |\n";
   }
+  for (const BoolField& f : kBoolFields)
+    out += "| " + name(f.section, f.key) + " | true, false | " + f.meaning + " |\n";
   for (const VectorField& f : kVectorFields)
     out += "| " + name(f.section, f.key) + " | " + (f.colour ? "3 numbers >= 0" : "3 numbers") + " | " +
            (f.colour ? "linear RGB" : "m, world space") + " |\n";

@@ -191,7 +191,12 @@ FrameScene buildFrame(const Scene& scene, const RenderSettings& settings, const 
   out.lighting.direction = glm::vec3(settings.light.direction);
   out.lighting.color = glm::vec3(settings.light.color);
   out.lighting.ambient = glm::vec3(settings.light.ambient);
+  out.lighting.ground = glm::vec3(settings.light.ground);
   out.lighting.background = glm::vec3(settings.light.background);
+  out.lighting.zenith = glm::vec3(settings.light.zenith);
+  out.lighting.shadows = settings.light.shadows;
+  out.lighting.shadow_map_size = settings.light.shadow_map_size;
+  out.lighting.exposure = static_cast<float>(settings.light.exposure);
 
   glm::dvec2 lo(0.0), hi(0.0);
   if (!scene.poles.empty()) {

@@ -54,7 +54,7 @@ TEST_P(FilesOnBackend, ExrHasHalfRgbaAndFloatCameraDistance) {
   EXPECT_TRUE(test::leftoverTemporaries(dir).empty());
 }
 
-TEST_P(FilesOnBackend, PngIsEightBitSrgbOfTheLinearFrame) {
+TEST_P(FilesOnBackend, PngIsEightBitSrgbOfTheToneMappedFrame) {
   const FramePixels frame = tinyFrame(GetParam());
   const auto dir = test::scratchDir();
   const std::string path = (dir / "f.png").string();
@@ -65,8 +65,9 @@ TEST_P(FilesOnBackend, PngIsEightBitSrgbOfTheLinearFrame) {
     for (int x : {0, 80, 159}) {
       const std::size_t gl = static_cast<std::size_t>(89 - y) * 160 + static_cast<std::size_t>(x);
       for (int c = 0; c < 3; ++c)
-        EXPECT_EQ(std::lround(image.at(x, y, c) * 255.0f),
-                  linearToSrgb8(halfToFloat(frame.rgba[4 * gl + static_cast<std::size_t>(c)])));
+        EXPECT_EQ(
+            std::lround(image.at(x, y, c) * 255.0f),
+            toneMappedSrgb8(halfToFloat(frame.rgba[4 * gl + static_cast<std::size_t>(c)]), frame.exposure));
     }
 }
 

@@ -34,6 +34,21 @@ TEST(FrameImageValidity, SrgbEncoding) {
   EXPECT_EQ(linearToSrgb8(0.002f), 7);   // linear toe: 12.92 * 0.002 * 255 = 6.6
 }
 
+TEST(FrameImageValidity, FilmicToneMap) {
+  EXPECT_EQ(filmicToneMap(0.0f), 0.0f);
+  EXPECT_EQ(filmicToneMap(-1.0f), 0.0f);
+  EXPECT_EQ(filmicToneMap(std::numeric_limits<float>::quiet_NaN()), 0.0f);
+  EXPECT_NEAR(filmicToneMap(0.18f), 0.267f,
+              1e-3f);  // 0.18 (2.51 0.18 + 0.03) / (0.18 (2.43 0.18 + 0.59) + 0.14)
+  EXPECT_NEAR(filmicToneMap(1.0f), 0.804f, 1e-3f);  // 2.54 / 3.16
+  EXPECT_EQ(filmicToneMap(1e6f), 1.0f);
+  // Monotonic, and highlights roll off below white instead of clipping.
+  EXPECT_LT(filmicToneMap(2.0f), filmicToneMap(4.0f));
+  EXPECT_LT(toneMappedSrgb8(4.0f, 1.0f), 255);
+  EXPECT_EQ(toneMappedSrgb8(0.5f, 2.0f), toneMappedSrgb8(1.0f, 1.0f));
+  EXPECT_EQ(toneMappedSrgb8(1.0f, 1.0f), linearToSrgb8(filmicToneMap(1.0f)));
+}
+
 TEST(FrameImageValidity, HalfDecoding) {
   EXPECT_EQ(halfToFloat(0x0000), 0.0f);
   EXPECT_EQ(halfToFloat(0x3C00), 1.0f);
@@ -55,6 +70,28 @@ FramePixels madeUpFrame(int width, int height) {
     frame.rgba[i] = static_cast<std::uint16_t>(0x3000 + (i * 13) % 4096);
   frame.depth.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 0.25f);
   return frame;
+}
+
+TEST(FrameImage, ExrStaysLinearPngIsToneMapped) {
+  // 0x3400 = 0.25, 0x3C00 = 1, 0x4400 = 4 (half bit patterns), at exposure 1.5.
+  FramePixels frame = madeUpFrame(3, 1);
+  const std::uint16_t halves[3] = {0x3400, 0x3C00, 0x4400};
+  for (std::size_t x = 0; x < 3; ++x)
+    for (std::size_t c = 0; c < 3; ++c) frame.rgba[4 * x + c] = halves[x];
+  frame.exposure = 1.5f;
+  const auto dir = test::scratchDir();
+  writeExr(frame, (dir / "f.exr").string());
+  writePng(frame, (dir / "f.png").string(), 1);
+  const ImageData exr = readImage((dir / "f.exr").string());
+  const ImageData png = readImage((dir / "f.png").string());
+  for (int x = 0; x < 3; ++x) {
+    const float linear = halfToFloat(halves[x]);
+    EXPECT_EQ(exr.at(x, 0, 0), linear) << "EXR is the framebuffer, neither exposed nor tone mapped";
+    EXPECT_EQ(std::lround(png.at(x, 0, 0) * 255.0f), toneMappedSrgb8(linear, 1.5f));
+  }
+  // Linear 4 is white in a plain sRGB encoding; tone mapped it keeps detail.
+  EXPECT_EQ(linearToSrgb8(4.0f), 255);
+  EXPECT_LT(std::lround(png.at(2, 0, 0) * 255.0f), 255);
 }
 
 /// The PNG's chunk types in order.

@@ -6,8 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
+
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "liondance/base/input_error.h"
 #include "liondance/offscreen/frame_image.h"
@@ -24,11 +27,10 @@ struct Rendered {
   Model pole, ground;
 };
 
-Rendered renderTiny(Backend backend, int samples) {
+Rendered renderTiny(Backend backend, int samples, const Scene& scene = test::tinyScene()) {
   ContextRequest request;
   request.backend = backend;
   std::unique_ptr<GlContext> context = createContext(request);
-  const Scene scene = test::tinyScene();
   RenderSettings settings = parseRenderSettings(scene);
   Rendered r;
   {
@@ -162,23 +164,97 @@ TEST_P(RendererOnBackend, CullsPolesOutsideTheView) {
   std::unique_ptr<GlContext> context = createContext(request);
   const Scene scene = test::tinyScene();
   const RenderSettings settings = parseRenderSettings(scene);
-  Scene behind = scene;
-  Pole far = scene.poles[0];
-  far.x = settings.camera.eye.x;
-  far.y = settings.camera.eye.y - 30.0;
-  behind.poles.push_back(far);
   FrameRenderer renderer(*context, settings.width, settings.height, 1);
   const SceneModels models = loadSceneModels(renderer, settings.assets);
   const Camera camera = cameraTrack(settings, nullptr)[0];
   FramePixels without, with;
   FrameTimings t_without, t_with;
-  renderer.render(buildFrame(scene, settings, models, nullptr, camera), false, without, &t_without);
-  const FrameScene view = buildFrame(behind, settings, models, nullptr, camera);
+  const FrameScene plain = buildFrame(scene, settings, models, nullptr, camera);
+  renderer.render(plain, false, without, &t_without);
+  // The pole goes straight into the drawn list (a pole in the scene would
+  // also stretch the ground, and with it the shadow map's fit).
+  FrameScene view = plain;
+  DrawItem far = view.items.back();
+  far.transform = glm::translate(glm::mat4(1.0f), glm::vec3(camera.eye.x, camera.eye.y - 30.0, 0.0)) *
+                  glm::scale(glm::mat4(1.0f), glm::vec3(0.4f, 0.4f, 1.5f));
+  far.model = models.pole;
+  view.items.push_back(far);
   renderer.render(view, false, with, &t_with);
-  EXPECT_EQ(view.items.size(), 1 + behind.poles.size());
+  EXPECT_EQ(view.items.size(), 2 + scene.poles.size());
   EXPECT_GT(t_with.triangles, 0u);
   EXPECT_EQ(t_with.triangles, t_without.triangles);
   EXPECT_EQ(with.rgba, without.rgba);
+}
+
+/// The tiny scene with `light` merged into its light section.
+Scene tinyWithLight(const nlohmann::json& light) {
+  Scene scene = test::tinyScene();
+  scene.render["light"].update(light);
+  return scene;
+}
+
+TEST_P(RendererOnBackend, ShadowsFallBehindThePole) {
+  // Sun at 45 degrees from -x: pole A (1.5 m, radius 0.4) throws its shadow
+  // along +x over x in [-0.4, 1.9], |y| < 0.4; the floor at (1, -0.2) lies in
+  // it and in view, the floor at (-1.5, -2) is open. Open: fill 0.2 + sun
+  // 0.707; shadowed: the fill only, 0.22 of it. Measured on llvmpipe: 0.220
+  // of it in every channel (the floor is uniformly shadowed there, no
+  // leaks); asserted below 0.4 of it, and equal to the fill-only colour.
+  const nlohmann::json sun = {{"direction", {-1.0, 0.0, 1.0}}};
+  const Rendered on = renderTiny(GetParam(), 4, tinyWithLight(sun));
+  const glm::vec3 base(on.ground.parts[0].base_color);
+  const glm::vec3 open = linearAt(on, project(on, {-1.5, -2.0, 0.0}));
+  const glm::vec3 under = linearAt(on, project(on, {1.0, -0.2, 0.0}));
+  expectColour(open, base * (0.2f + 0.70711f), "open floor");
+  for (int c = 0; c < 3; ++c) EXPECT_LT(under[c], 0.4f * open[c]) << "channel " << c;
+  expectColour(under, base * 0.2f, "shadowed floor (fill only)");
+  // Without shadows the same floor is lit like the open floor.
+  nlohmann::json plain = sun;
+  plain["shadows"] = false;
+  const Rendered off = renderTiny(GetParam(), 4, tinyWithLight(plain));
+  expectColour(linearAt(off, project(off, {1.0, -0.2, 0.0})), open, "floor with shadows off");
+}
+
+TEST_P(RendererOnBackend, NoShadowAcneOnALitPlane) {
+  // An oblique sun (45 degrees to the floor's normal and to the plate's): a
+  // flat open floor patch of 11x5 pixels and the plate's centre must be
+  // uniformly lit. Self-shadowing (acne) would darken some pixels by up to
+  // the sun's share (~80 %); with the biases the spread is the half float's
+  // rounding (measured: 0 on llvmpipe). Asserted: every pixel within 1 % of
+  // the patch's mean, which equals the unshadowed Lambert value.
+  const Rendered r = renderTiny(GetParam(), 4, tinyWithLight({{"direction", {-0.5, -0.5, 0.7071}}}));
+  const glm::ivec2 centre = project(r, {-1.5, -2.0, 0.0});
+  const glm::vec3 base(r.ground.parts[0].base_color);
+  const glm::vec3 lambert = base * (0.2f + 0.7071f);
+  for (int dy = -2; dy <= 2; ++dy)
+    for (int dx = -5; dx <= 5; ++dx) {
+      const glm::vec3 c = linearAt(r, centre + glm::ivec2(dx, dy));
+      for (int k = 0; k < 3; ++k)
+        EXPECT_NEAR(c[k], lambert[k], 0.01f * lambert[k]) << "floor pixel " << dx << "," << dy;
+    }
+  const glm::vec3 plate = linearAt(r, project(r, {0.0, 0.0, 1.5}));
+  expectColour(plate, glm::vec3(r.pole.parts.back().base_color) * (0.2f + 0.7071f), "plate in the sun");
+}
+
+TEST_P(RendererOnBackend, SkyGradientFromHorizonToZenith) {
+  // Looking up: the sky above the horizon blends towards the zenith colour
+  // by the square root of the ray's elevation; depth there stays 1.
+  Scene scene = test::tinyScene();
+  scene.render["camera"] = {{"mode", "fixed"}, {"eye", {0, -6, 1}}, {"target", {0, 0, 4}}, {"fov_deg", 40}};
+  scene.render["light"]["zenith"] = {0.0, 0.0, 1.0};
+  const Rendered r = renderTiny(GetParam(), 1, scene);
+  const double aspect = static_cast<double>(r.pixels.width) / r.pixels.height;
+  const glm::dmat4 inverse =
+      glm::inverse(projectionMatrix(r.view.camera, aspect) * viewMatrix(r.view.camera));
+  for (int y : {60, 89}) {
+    const glm::dvec2 ndc(2.0 * 80.5 / 160 - 1.0, 2.0 * (y + 0.5) / 90 - 1.0);
+    const glm::dvec4 a = inverse * glm::dvec4(ndc, -1.0, 1.0), b = inverse * glm::dvec4(ndc, 1.0, 1.0);
+    const double e = glm::normalize(glm::dvec3(b) / b.w - glm::dvec3(a) / a.w).z;
+    const float t = static_cast<float>(std::sqrt(std::max(e, 0.0)));
+    expectColour(linearAt(r, {80, y}), glm::mix(glm::vec3(0.2f, 0.4f, 0.8f), glm::vec3(0.0f, 0.0f, 1.0f), t),
+                 "sky");
+    EXPECT_EQ(r.pixels.depth[static_cast<std::size_t>(y) * 160 + 80], 1.0f);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Offscreen, RendererOnBackend, ::testing::ValuesIn(test::cpuBackends()),

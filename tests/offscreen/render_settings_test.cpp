@@ -44,6 +44,10 @@ TEST(RenderSettingsValidity, ErrorsNameTheField) {
       {R"({"camera": {"eye": [0, 0]}})", "/render/camera/eye"},
       {R"({"light": {"color": [1, -1, 1]}})", "/render/light/color"},
       {R"({"light": {"direction": [0, 0, 0]}})", "/render/light/direction"},
+      {R"({"light": {"shadow_map_size": 100}})", "/render/light/shadow_map_size"},
+      {R"({"light": {"exposure": 0}})", "/render/light/exposure"},
+      {R"({"light": {"shadows": 1}})", "/render/light/shadows"},
+      {R"({"light": {"zenith": [0, -1, 0]}})", "/render/light/zenith"},
       {R"({"widht": 100})", "/render/widht"},
       {R"({"camera": {"fov": 30}})", "/render/camera/fov"},
       {R"({"assets": {"poles": "x.glb"}})", "/render/assets/poles"},
@@ -70,14 +74,21 @@ TEST(RenderSettings, ReadsEveryField) {
     "width": 320, "height": 200, "samples": 2, "ground_margin": 1,
     "camera": {"mode": "orbit", "fov_deg": 60, "near": 0.1, "far": 50, "target": [1, 2, 3],
                "radius": 5, "height": 2, "period": 4, "start_angle_deg": 0},
-    "light": {"direction": [0, 0, 2], "color": [1, 2, 3], "ambient": [0.1, 0.1, 0.1], "background": [0, 0, 0]},
+    "light": {"direction": [0, 0, 2], "color": [1, 2, 3], "ambient": [0.1, 0.1, 0.1], "background": [0, 0, 0],
+              "ground": [0.3, 0.2, 0.1], "zenith": [0, 0, 1], "shadows": false, "shadow_map_size": 1024,
+              "exposure": 0.8},
     "assets": {"pole": "meshes/pole.glb", "ground": "/abs/ground.glb"}})"));
   EXPECT_EQ(s.width, 320);
   EXPECT_EQ(s.samples, 2);
   EXPECT_EQ(s.camera.mode, CameraMode::kOrbit);
   EXPECT_DOUBLE_EQ(s.camera.fov_deg, 60.0);
   EXPECT_DOUBLE_EQ(s.camera.period, 4.0);
-  EXPECT_DOUBLE_EQ(s.light.direction.z, 1.0);          // normalised
+  EXPECT_DOUBLE_EQ(s.light.direction.z, 1.0);  // normalised
+  EXPECT_DOUBLE_EQ(s.light.ground.x, 0.3);
+  EXPECT_DOUBLE_EQ(s.light.zenith.z, 1.0);
+  EXPECT_FALSE(s.light.shadows);
+  EXPECT_EQ(s.light.shadow_map_size, 1024);
+  EXPECT_DOUBLE_EQ(s.light.exposure, 0.8);
   EXPECT_EQ(s.assets.pole, "scenes/meshes/pole.glb");  // relative to the scene file
   EXPECT_EQ(s.assets.ground, "/abs/ground.glb");
   EXPECT_NE(s.assets.bone.find("bone.glb"), std::string::npos);

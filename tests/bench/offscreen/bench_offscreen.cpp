@@ -5,6 +5,10 @@
 //
 //   bench_offscreen [--frames N] [--threads N] [--sizes 640x360,1280x720]
 //                   [--formats png,exr] [--backends osmesa,egl] [--png-compression N]
+//                   [--looks full,plain]
+//
+// The full look is the scene's (the sun's shadow map on); the plain look is
+// the same with `render.light.shadows: false`.
 //
 // `bench_offscreen --encoders 1280x720` times the encoders alone instead, on
 // one thread: frame 150 of the default scene drawn once, then each PNG level
@@ -86,7 +90,7 @@ int main(int argc, char** argv) {
   using namespace liondance;
   int frames = 60, threads = 0, png_compression = 1;
   std::vector<std::string> sizes = {"640x360", "1280x720"}, formats = {"png", "exr"},
-                           backends = {"osmesa", "egl"};
+                           backends = {"osmesa", "egl"}, looks = {"full", "plain"};
   std::string encoders;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = argv[i], value = argv[i + 1];
@@ -102,6 +106,8 @@ int main(int argc, char** argv) {
       formats = split(value);
     else if (key == "--backends")
       backends = split(value);
+    else if (key == "--looks")
+      looks = split(value);
     else if (key == "--encoders")
       encoders = value;
     else {
@@ -121,32 +127,36 @@ int main(int argc, char** argv) {
   std::printf("default scene, %d of %zu frames, 4x MSAA, %u hardware threads, PNG zlib level %d\n", frames,
               motion.frames.size(), cores, png_compression);
   std::printf(
-      "| back end | size | format | draw ms | resolve ms | read-back ms | encode ms (worker) | fps | wall s "
+      "| back end | look | size | format | draw ms | resolve ms | read-back ms | encode ms (worker) | fps | "
+      "wall s "
       "| cpu s | wall / (cpu/cores) |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const std::string& backend : backends)
-    for (const std::string& size : sizes)
-      for (const std::string& format : formats) {
-        std::filesystem::remove_all(out);
-        RenderOptions o;
-        o.context.backend = parseBackend(backend, "--backends");
-        o.formats = parseFormats(format, "--formats");
-        o.output = out.string();
-        o.render.samples = 4;
-        const std::size_t x = size.find('x');
-        o.render.width = std::atoi(size.substr(0, x).c_str());
-        o.render.height = std::atoi(size.substr(x + 1).c_str());
-        o.encode_threads = threads;
-        o.png_compression = png_compression;
-        o.frames = "0:" + std::to_string(frames - 1);
-        const RenderReport r = renderSequence(scene, &motion, o, nullptr);
-        const double n = r.frames;
-        std::printf("| %s | %s | %s | %.1f | %.1f | %.1f | %.1f | %.1f | %.2f | %.2f | %.2f |\n",
-                    r.backend.c_str(), size.c_str(), format.c_str(), 1e3 * r.draw / n, 1e3 * r.resolve / n,
-                    1e3 * r.read_back / n, 1e3 * r.encode / n, r.fps(), r.wall, r.cpu,
-                    r.wall / (r.cpu / cores));
-        std::fflush(stdout);
-      }
+    for (const std::string& look : looks)
+      for (const std::string& size : sizes)
+        for (const std::string& format : formats) {
+          Scene looked = scene;
+          looked.render["light"]["shadows"] = look != "plain";
+          std::filesystem::remove_all(out);
+          RenderOptions o;
+          o.context.backend = parseBackend(backend, "--backends");
+          o.formats = parseFormats(format, "--formats");
+          o.output = out.string();
+          o.render.samples = 4;
+          const std::size_t x = size.find('x');
+          o.render.width = std::atoi(size.substr(0, x).c_str());
+          o.render.height = std::atoi(size.substr(x + 1).c_str());
+          o.encode_threads = threads;
+          o.png_compression = png_compression;
+          o.frames = "0:" + std::to_string(frames - 1);
+          const RenderReport r = renderSequence(looked, &motion, o, nullptr);
+          const double n = r.frames;
+          std::printf("| %s | %s | %s | %s | %.1f | %.1f | %.1f | %.1f | %.1f | %.2f | %.2f | %.2f |\n",
+                      r.backend.c_str(), look.c_str(), size.c_str(), format.c_str(), 1e3 * r.draw / n,
+                      1e3 * r.resolve / n, 1e3 * r.read_back / n, 1e3 * r.encode / n, r.fps(), r.wall, r.cpu,
+                      r.wall / (r.cpu / cores));
+          std::fflush(stdout);
+        }
   std::filesystem::remove_all(out);
   return 0;
 }

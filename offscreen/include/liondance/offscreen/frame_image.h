@@ -1,6 +1,7 @@
 #pragma once
 // Frames to files, through libpng and OpenEXR (which no other file
-// includes): PNG 8-bit sRGB RGB, EXR half RGBA (linear) + float Z (camera
+// includes): PNG 8-bit sRGB RGB after exposure and a filmic tone map
+// (toneMappedSrgb8), EXR half RGBA (linear) + float Z (camera
 // distance, metres; +infinity where nothing was drawn). A frame is encoded in
 // memory, then written with one checked, atomic write (atomic_file.h): the
 // file appears whole or not at all, and a failed write (a full disk) throws
@@ -19,6 +20,12 @@ namespace liondance {
 
 /// Linear value -> 8-bit sRGB (IEC 61966-2-1), clamped to [0, 1], rounded.
 std::uint8_t linearToSrgb8(float linear);
+/// The filmic tone curve (ACES fitted, Narkowicz 2015) applied per channel:
+/// x (2.51 x + 0.03) / (x (2.43 x + 0.59) + 0.14), clamped to [0, 1]; maps
+/// 0.18 to 0.27, 1 to 0.80 and 4 to 0.97, so highlights roll off instead of clipping.
+float filmicToneMap(float linear);
+/// What a PNG stores for a linear value: linearToSrgb8(filmicToneMap(exposure × linear)).
+std::uint8_t toneMappedSrgb8(float linear, float exposure);
 /// IEEE half (its bit pattern) -> float, through Imath's half.
 float halfToFloat(std::uint16_t half);
 

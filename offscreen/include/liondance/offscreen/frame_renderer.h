@@ -25,12 +25,18 @@ struct Camera {
   double far = 200.0;
 };
 
-/// One directional light plus ambient; linear RGB.
+/// One directional light (the sun, casting shadows), a sky/ground
+/// hemisphere fill and a sky gradient behind everything; linear RGB.
 struct Lighting {
   glm::vec3 direction{0.0f, 0.0f, 1.0f};  ///< unit vector towards the light
   glm::vec3 color{1.0f};
-  glm::vec3 ambient{0.3f};
-  glm::vec3 background{0.5f, 0.6f, 0.8f};
+  glm::vec3 ambient{0.3f};                 ///< fill from the sky, on surfaces facing up (n_z = 1)
+  glm::vec3 ground{0.1f};                  ///< fill bounced off the ground, on surfaces facing down
+  glm::vec3 background{0.5f, 0.6f, 0.8f};  ///< sky at the horizon (and below it)
+  glm::vec3 zenith{0.2f, 0.35f, 0.7f};     ///< sky straight up
+  bool shadows = true;                     ///< the sun casts shadows (a depth map from the sun)
+  int shadow_map_size = 2048;              ///< texels per side of the sun's depth map
+  float exposure = 1.0f;                   ///< scales linear light before the PNG's tone map
 };
 
 /// A model placed in the world.
@@ -53,6 +59,7 @@ struct FramePixels {
   std::vector<std::uint16_t> rgba;     ///< half floats, linear, 4 per pixel
   std::vector<float> depth;            ///< window depth in [0, 1], 1 per pixel; empty unless asked for
   glm::dmat4 inverse_projection{1.0};  ///< clip -> eye space of the frame's camera
+  float exposure = 1.0f;               ///< for the PNG's tone map (frame_image.h); `rgba` is not scaled
 };
 
 /// Seconds spent in each step of the last frame (glFinish between steps),

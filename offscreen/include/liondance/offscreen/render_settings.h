@@ -53,10 +53,15 @@ struct CameraSettings {
 };
 
 struct LightSettings {
-  glm::dvec3 direction{-0.4, -0.6, 0.7};    ///< towards the sun, world space (normalised when parsed)
-  glm::dvec3 color{2.6, 2.45, 2.2};         ///< sun irradiance, linear RGB
-  glm::dvec3 ambient{0.35, 0.40, 0.50};     ///< ambient light from the sky, linear RGB
-  glm::dvec3 background{0.45, 0.62, 0.85};  ///< sky colour where nothing is drawn, linear RGB
+  glm::dvec3 direction{-0.4, -0.6, 0.7};  ///< towards the sun, world space (normalised when parsed)
+  glm::dvec3 color{2.6, 2.45, 2.2};       ///< sun irradiance, linear RGB
+  glm::dvec3 ambient{0.35, 0.40, 0.50};   ///< fill from the sky on surfaces facing up, linear RGB
+  glm::dvec3 ground{0.22, 0.19, 0.16};    ///< fill bounced off the ground on surfaces facing down, linear RGB
+  glm::dvec3 background{0.45, 0.62, 0.85};  ///< sky colour at the horizon, linear RGB
+  glm::dvec3 zenith{0.16, 0.32, 0.70};      ///< sky colour straight up, linear RGB
+  bool shadows = true;                      ///< the sun casts shadows; false: the plain look
+  int shadow_map_size = 2048;               ///< texels per side of the sun's depth map, 256..8192
+  double exposure = 1.0;                    ///< scale on linear light before the PNG's tone map, > 0
 };
 
 /// Mesh files (.glb/.gltf); relative paths are relative to the scene file.

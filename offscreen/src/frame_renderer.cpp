@@ -88,24 +88,27 @@ void main() {
 // plane, depth test LEQUAL against the cleared 1 and no depth write, so the
 // background keeps depth 1 (EXR Z = +inf). Horizon to zenith by the
 // elevation of each pixel's view ray: mix(horizon, zenith, sqrt(max(e, 0))).
+// The view ray is interpolated unnormalised (for a pinhole camera it is
+// linear across the screen), so a pixel costs one normalisation.
 const char* const kSkyVertexShader = R"(#version 330 core
-out vec2 v_ndc;
+uniform mat4 u_inverse_view_projection;
+out vec3 v_ray;
 void main() {
-  v_ndc = vec2(gl_VertexID == 1 ? 3.0 : -1.0, gl_VertexID == 2 ? 3.0 : -1.0);
-  gl_Position = vec4(v_ndc, 1.0, 1.0);
+  vec2 ndc = vec2(gl_VertexID == 1 ? 3.0 : -1.0, gl_VertexID == 2 ? 3.0 : -1.0);
+  vec4 near = u_inverse_view_projection * vec4(ndc, -1.0, 1.0);
+  vec4 far = u_inverse_view_projection * vec4(ndc, 1.0, 1.0);
+  v_ray = far.xyz / far.w - near.xyz / near.w;
+  gl_Position = vec4(ndc, 1.0, 1.0);
 }
 )";
 const char* const kSkyFragmentShader = R"(#version 330 core
-in vec2 v_ndc;
-uniform mat4 u_inverse_view_projection;
+in vec3 v_ray;
 uniform vec3 u_horizon;
 uniform vec3 u_zenith;
 layout(location = 0) out vec4 o_color;
 void main() {
-  vec4 near = u_inverse_view_projection * vec4(v_ndc, -1.0, 1.0);
-  vec4 far = u_inverse_view_projection * vec4(v_ndc, 1.0, 1.0);
-  vec3 ray = normalize(far.xyz / far.w - near.xyz / near.w);
-  o_color = vec4(mix(u_horizon, u_zenith, sqrt(max(ray.z, 0.0))), 1.0);
+  float e = normalize(v_ray).z;
+  o_color = vec4(mix(u_horizon, u_zenith, sqrt(max(e, 0.0))), 1.0);
 }
 )";
 
@@ -594,9 +597,9 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDisable(GL_CULL_FACE);  // bones and discs are seen from both sides
-  glClearColor(light.background.r, light.background.g, light.background.b, 1.0f);
+  // No colour clear: every sample is either drawn or gets the sky below.
   glClearDepth(1.0);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glClear(GL_DEPTH_BUFFER_BIT);
   glUseProgram(g.program.id());
   glUniformMatrix4fv(g.u_view_projection, 1, GL_FALSE, glm::value_ptr(view_projection));
   glUniform3fv(g.u_light_direction, 1, glm::value_ptr(light.direction));

@@ -197,7 +197,7 @@ TEST_P(RendererOnBackend, ShadowsFallBehindThePole) {
   // Sun at 45 degrees from -x: pole A (1.5 m, radius 0.4) throws its shadow
   // along +x over x in [-0.4, 1.9], |y| < 0.4; the floor at (1, -0.2) lies in
   // it and in view, the floor at (-1.5, -2) is open. Open: fill 0.2 + sun
-  // 0.707; shadowed: the fill only, 0.22 of it. Measured on llvmpipe: 0.220
+  // 0.707; shadowed: the fill only, 0.22 of it. Measured on llvmpipe: 0.2205
   // of it in every channel (the floor is uniformly shadowed there, no
   // leaks); asserted below 0.4 of it, and equal to the fill-only colour.
   const nlohmann::json sun = {{"direction", {-1.0, 0.0, 1.0}}};
@@ -219,9 +219,9 @@ TEST_P(RendererOnBackend, NoShadowAcneOnALitPlane) {
   // An oblique sun (45 degrees to the floor's normal and to the plate's): a
   // flat open floor patch of 11x5 pixels and the plate's centre must be
   // uniformly lit. Self-shadowing (acne) would darken some pixels by up to
-  // the sun's share (~80 %); with the biases the spread is the half float's
-  // rounding (measured: 0 on llvmpipe). Asserted: every pixel within 1 % of
-  // the patch's mean, which equals the unshadowed Lambert value.
+  // the sun's share (~80 %). Asserted: every pixel within 1 % of the
+  // unshadowed Lambert value; measured on llvmpipe: at most 0.08 % off it
+  // (the half float's rounding).
   const Rendered r = renderTiny(GetParam(), 4, tinyWithLight({{"direction", {-0.5, -0.5, 0.7071}}}));
   const glm::ivec2 centre = project(r, {-1.5, -2.0, 0.0});
   const glm::vec3 base(r.ground.parts[0].base_color);

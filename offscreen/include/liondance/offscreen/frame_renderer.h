@@ -1,7 +1,8 @@
 #pragma once
-// One GL 3.3 core code path for every back end: draws a list of placed meshes
-// into a multisampled framebuffer (linear RGBA16F + 32-bit float depth),
-// resolves colour and depth, and reads both back.
+// One GL 3.3 core code path for every back end: draws the sun's shadow map,
+// then a list of placed meshes and the sky behind them into a multisampled
+// framebuffer (linear RGBA16F + 32-bit float depth), resolves colour and
+// depth, and reads both back.
 
 #include <cstdint>
 #include <memory>

@@ -125,14 +125,7 @@ class MotionReader {
     m.scene = root.string("scene", "");
     if (kMotionFormat11 <= version_) {  // 1.1
       m.program = root.string("program", "");
-      if (const nlohmann::json* overrides = root.raw("overrides")) {
-        if (!overrides->is_array()) root.fail("overrides", "must be an array of strings");
-        for (std::size_t i = 0; i < overrides->size(); ++i) {
-          if (!(*overrides)[i].is_string())
-            throw InputError(file_, childPointer("/overrides", i), "must be a string (\"/pointer=value\")");
-          m.overrides.push_back((*overrides)[i].get<std::string>());
-        }
-      }
+      m.overrides = root.strings("overrides", {}, "a string (\"/pointer=value\")");
     }
     root.required("fps");
     m.fps = root.positive("fps", 0.0);

@@ -4,9 +4,11 @@
 #include "segment_drive.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "curves.h"
+#include "liondance/base/enum_names.h"
 
 namespace liondance {
 
@@ -157,16 +159,9 @@ const Segment& Timeline::segmentAtTime(double t) const {
   return segmentAtFrame(std::min(frame, frame_count - 1));
 }
 
-const char* eventType(const Segment& seg) {
-  switch (seg.kind) {
-    case SegmentKind::kHold:
-      return "hold";
-    case SegmentKind::kWalkPhase:
-      return "walk";
-    case SegmentKind::kJump:
-      return "jump";
-  }
-  return "hold";
-}
+const std::array<EnumName<SegmentKind>, 3> kSegmentEventNames{
+    {{SegmentKind::kHold, "hold"}, {SegmentKind::kWalkPhase, "walk"}, {SegmentKind::kJump, "jump"}}};
+
+const char* eventType(const Segment& seg) { return nameOf(kSegmentEventNames, seg.kind); }
 
 }  // namespace liondance

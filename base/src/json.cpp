@@ -264,6 +264,21 @@ std::string ObjectReader::string(const std::string& key, const std::string& fall
   fail(key, "must be one of " + list + " (got \"" + s + "\")");
 }
 
+std::vector<std::string> ObjectReader::strings(const std::string& key,
+                                               const std::vector<std::string>& fallback,
+                                               const std::string& what) {
+  const nlohmann::json* v = raw(key);
+  if (!v) return fallback;
+  if (!v->is_array()) fail(key, "must be an array of strings");
+  std::vector<std::string> out;
+  out.reserve(v->size());
+  for (std::size_t i = 0; i < v->size(); ++i) {
+    if (!(*v)[i].is_string()) throw InputError(file_, childPointer(pointerTo(key), i), "must be " + what);
+    out.push_back((*v)[i].get<std::string>());
+  }
+  return out;
+}
+
 std::array<double, 2> ObjectReader::range(const std::string& key, std::array<double, 2> fallback, double lo,
                                           double hi) {
   const nlohmann::json* v = raw(key);

@@ -71,14 +71,7 @@ Plan planFromJson(const nlohmann::json& document, const std::string& file, const
   plan.scene = root.string("scene", scene.name);
   if (kPlanFormat <= version) {  // 1.1: what wrote it, and with which overrides
     plan.program = root.string("program", "");
-    if (const nlohmann::json* overrides = root.raw("overrides")) {
-      if (!overrides->is_array()) root.fail("overrides", "must be an array of strings");
-      for (std::size_t i = 0; i < overrides->size(); ++i) {
-        if (!(*overrides)[i].is_string())
-          throw InputError(file, childPointer("/overrides", i), "must be a string (\"/pointer=value\")");
-        plan.overrides.push_back((*overrides)[i].get<std::string>());
-      }
-    }
+    plan.overrides = root.strings("overrides", {}, "a string (\"/pointer=value\")");
   }
   plan.status = root.requiredName("status", kSearchStatusNames);
   plan.start = configurationFromJson(root.required("start"), file, "/start", scene.poles.size());

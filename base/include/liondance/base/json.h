@@ -9,6 +9,7 @@
 #include <initializer_list>
 #include <set>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -73,6 +74,10 @@ class ObjectReader {
   /// A fixed-size array of finite numbers.
   template <std::size_t N>
   std::array<double, N> numbers(const std::string& key, std::array<double, N> fallback);
+  /// An array of strings; `fallback` when absent. Each element that is not a
+  /// string is an error at its own pointer, saying what it should hold (`what`).
+  std::vector<std::string> strings(const std::string& key, const std::vector<std::string>& fallback = {},
+                                   const std::string& what = "a string");
   /// A required key: fails naming it when absent.
   const nlohmann::json& required(const std::string& key);
 

@@ -15,7 +15,7 @@ run_suite() {
   shift
   cmake -S . -B "$dir" -DLIONDANCE_WERROR=ON "$@"
   cmake --build "$dir" -j "$jobs"
-  ctest --test-dir "$dir" --output-on-failure -j "$jobs" ${CTEST_EXTRA:-}
+  ctest --test-dir "$dir" --output-on-failure -j "$jobs"
 }
 
 echo "== release build and tests"
@@ -23,12 +23,6 @@ run_suite build/release -DCMAKE_BUILD_TYPE=Release
 echo "== the demo clip, compared with the golden frames"
 bash scripts/ci_demo.sh build/release/cli/liondance build/ci-artifacts
 echo "== sanitizer build and tests (ASan + UBSan)"
-# LeakSanitizer's stop-the-world tracer sometimes crashes at exit while
-# llvmpipe's worker threads wind down ("Tracer caught signal 11 ...
-# LeakSanitizer has encountered a fatal error"): a failure of the checker,
-# not of the program (seen once in two full sanitized runs here). A
-# test may therefore run a second time here; one that fails twice fails.
-CTEST_EXTRA="--repeat until-pass:2" \
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 LSAN_OPTIONS=suppressions=$root/tests/lsan.supp UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   run_suite build/sanitize -DCMAKE_BUILD_TYPE=Debug -DLIONDANCE_SANITIZE=ON -DLIONDANCE_BUILD_BENCHMARKS=OFF
 echo "== done: the demo clip and any golden-frame diffs are in $root/build/ci-artifacts"

@@ -128,6 +128,15 @@ foreach(case shards shard_auto resume progress camera)
   add_test(NAME cli.render_${case}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_pipeline_test.sh ${bin} ${out}/pipeline ${case})
   set_tests_properties(cli.render_${case} PROPERTIES TIMEOUT 300)
+  if(LIONDANCE_SANITIZE)
+    # These run dozens of renders while other tests load both cores; under
+    # that load LeakSanitizer's own tracer crashed at exit, twice in a row,
+    # in cli.render_resume ("Tracer caught signal 11"), never on its own.
+    # ASan and UBSan stay on here; leaks of the render path are checked by
+    # the render-job tests and the other command-line tests.
+    set_tests_properties(cli.render_${case} PROPERTIES ENVIRONMENT
+                         "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+  endif()
 endforeach()
 add_test(NAME cli.scene_default_is_the_file
          COMMAND bash -c "set -e; ${bin} scene --default > ${out}/default_printed.json; cmp ${out}/default_printed.json ${scenes}/default.json")

@@ -163,12 +163,9 @@ double millisecondsSince(std::chrono::steady_clock::time_point start) {
 }
 
 void parseSize(const std::string& text, RenderOptions& options, const std::string& where) {
-  std::smatch m;
-  if (!std::regex_match(text, m, std::regex(R"((\d{1,5})x(\d{1,5}))")))
+  if (!parseImageSize(text, options.render))
     throw InputError(where, "/render/size",
                      "must be WIDTHxHEIGHT in pixels (e.g. 320x180), not \"" + text + "\"");
-  options.render.width = std::stoi(m[1]);
-  options.render.height = std::stoi(m[2]);
 }
 
 /// Renders the selected frames of `motion` into `dir`/frame_NNNN.png (the

@@ -11,7 +11,6 @@
 #include <iostream>
 #include <memory>
 #include <optional>
-#include <regex>
 #include <string>
 
 #include "commands.h"
@@ -29,12 +28,9 @@ namespace liondance::cli {
 namespace {
 
 void parseSize(const std::string& text, RenderOptions& options) {
-  std::smatch m;
-  if (!std::regex_match(text, m, std::regex(R"((\d{1,5})x(\d{1,5}))")))
+  if (!parseImageSize(text, options.render))
     throw InputError::option("--size",
                              "must be WIDTHxHEIGHT in pixels (e.g. 1280x720), not \"" + text + "\"");
-  options.render.width = std::stoi(m[1]);
-  options.render.height = std::stoi(m[2]);
 }
 
 /// Progress on stderr: a bar redrawn in place on a terminal; otherwise one

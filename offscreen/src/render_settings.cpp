@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <regex>
 #include <sstream>
 #include <stdexcept>
 
@@ -201,6 +202,14 @@ void checkRenderOverride(const char* key, int value, const std::string& option) 
   if (const std::string why = rangeError(intField(key), value); !why.empty())
     throw InputError::option(option,
                              std::string(std::string(key) == "samples" ? "" : std::string(key) + " ") + why);
+}
+
+bool parseImageSize(const std::string& text, RenderOverrides& overrides) {
+  std::smatch m;
+  if (!std::regex_match(text, m, std::regex(R"((\d{1,5})x(\d{1,5}))"))) return false;
+  overrides.width = std::stoi(m[1]);
+  overrides.height = std::stoi(m[2]);
+  return true;
 }
 
 void applyRenderOverrides(const RenderOverrides& overrides, RenderSettings& settings) {

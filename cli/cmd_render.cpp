@@ -1,7 +1,7 @@
 // liondance render [SCENE] [--set POINTER=VALUE]... [--motion motion.json | --still] -o OUT
 //   [--format png|exr|both] [--size WxH] [--samples N] [--camera fixed|follow|orbit]
 //   [--backend auto|osmesa|egl] [--device N] [--png-compression 0..9] [--threads N]
-//   [--frames SPEC] [--shard I/N|auto] [--skip-existing] [--quiet] [--timings]
+//   [--frames SPEC] [--shard I/N|auto] [--skip-existing] [--quiet] [--timings] [--assets-root DIR]...
 
 #include <unistd.h>
 
@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "commands.h"
 #include "liondance/animator/animator.h"
@@ -89,6 +90,7 @@ CommandRun addRenderCommand(CLI::App& app) {
     std::string motion, output, format = "png", size, backend = "auto", frames, exr_compression = "zip";
     std::optional<int> samples;
     std::string shard, camera;
+    std::vector<std::string> assets_roots;
     bool skip_existing = false;
     bool quiet = false;
     double progress_every = 5.0;
@@ -132,6 +134,11 @@ CommandRun addRenderCommand(CLI::App& app) {
                 "Keep frames whose files exist and decode; remove temporaries of runs that are gone");
   sub->add_option("--camera", o->camera,
                   "Camera: fixed, follow, orbit, side, front or top (default: the scene's render section)");
+  sub->add_option("--assets-root", o->assets_roots,
+                  "A folder, besides the scene's own, that may hold the meshes its render.assets names "
+                  "(repeatable)")
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   sub->add_flag("-q,--quiet", o->quiet, "No progress on stderr (the summary line stays)");
   sub->add_option("--progress-every", o->progress_every,
                   "Seconds between progress lines when stderr is not a terminal (default 5)")
@@ -162,6 +169,7 @@ CommandRun addRenderCommand(CLI::App& app) {
                    options.shard.count, options.shard.source.c_str());
     }
     options.skip_existing = o->skip_existing;
+    options.assets_roots = o->assets_roots;
     if (!o->camera.empty()) options.render.camera = parseName(kCameraModeNames, o->camera, "", "--camera");
     if (!o->quiet) options.progress = ProgressReport(isatty(STDERR_FILENO) != 0, o->progress_every);
     options.validate();

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -26,6 +27,7 @@ layout(location = 1) in vec3 a_normal;
 layout(location = 2) in mat4 i_model;
 layout(location = 6) in mat3 i_normal_matrix;
 layout(location = 9) in vec4 i_tint;
+layout(location = 10) in vec2 a_uv;  // TEXCOORD_0 (0 where the part has none)
 uniform vec4 u_base_color;
 uniform mat4 u_view_projection;
 uniform mat4 u_shadow_matrix;  // world -> sun depth map [0, 1]^3
@@ -33,8 +35,10 @@ uniform vec3 u_light_direction;
 uniform float u_normal_offset;  // metres, at grazing light
 out vec3 v_normal;
 out vec3 v_shadow;
+out vec2 v_uv;
 flat out vec4 v_color;
 void main() {
+  v_uv = a_uv;
   vec4 world = i_model * vec4(a_position, 1.0);
   v_normal = i_normal_matrix * a_normal;
   v_color = u_base_color * i_tint;
@@ -54,11 +58,16 @@ void main() {
 // at +-0.5 texel, each a hardware bilinear 2x2 comparison, so a 3x3-texel
 // tent filter; 9 taps cost llvmpipe 25 % more draw time and looked the same),
 // and a sky/ground hemisphere fill, in linear space; the framebuffer is
-// linear half float, tone mapped and encoded to sRGB only for PNG.
+// linear half float, tone mapped and encoded to sRGB only for PNG. The base
+// colour is baseColorFactor × tint × baseColorTexture: the texture is
+// GL_SRGB8_ALPHA8, so texels are decoded to linear light before filtering.
 const char* const kFragmentShader = R"(#version 330 core
 in vec3 v_normal;
 in vec3 v_shadow;
+in vec2 v_uv;
 flat in vec4 v_color;
+uniform bool u_textured;
+uniform sampler2D u_base_texture;
 uniform vec3 u_light_direction;
 uniform vec3 u_light_color;
 uniform vec3 u_ambient;
@@ -80,7 +89,9 @@ void main() {
   float sun = max(dot(n, u_light_direction), 0.0);
   if (u_shadows && sun > 0.0) sun *= sunVisible();
   vec3 fill = mix(u_ground, u_ambient, 0.5 + 0.5 * n.z);
-  o_color = vec4(v_color.rgb * (fill + u_light_color * sun), 1.0);
+  vec3 base = v_color.rgb;
+  if (u_textured) base *= texture(u_base_texture, v_uv).rgb;
+  o_color = vec4(base * (fill + u_light_color * sun), 1.0);
 }
 )";
 
@@ -225,6 +236,13 @@ struct GpuPart {
   GlBuffer indices;
   GLsizei index_count = 0;
   glm::vec4 base_color{1.0f};
+  GLuint texture = 0;  ///< base-colour texture, owned by Gpu::textures; 0: none
+};
+
+/// A base-colour texture uploaded once, however many parts use it.
+struct GpuTexture {
+  std::weak_ptr<const Texture> source;
+  GlTexture texture;
 };
 
 }  // namespace
@@ -234,6 +252,7 @@ struct GpuPart {
 struct FrameRenderer::Gpu {
   GlProgram program;
   GLint u_base_color = -1, u_view_projection = -1, u_light_direction = -1, u_light_color = -1, u_ambient = -1;
+  GLint u_textured = -1, u_base_texture = -1;
   GLint u_ground = -1, u_shadows = -1, u_shadow_map = -1, u_shadow_texel = -1, u_shadow_matrix = -1,
         u_normal_offset = -1;
   GlProgram depth_program;
@@ -255,6 +274,7 @@ struct FrameRenderer::Gpu {
   GlFramebuffer resolve_fbo;
   GlRenderbuffer resolve_color, resolve_depth;
   std::vector<std::vector<GpuPart>> models;
+  std::vector<GpuTexture> textures;
   std::vector<std::size_t> triangles;
   std::vector<glm::vec4> bounds;  // per model: bounding sphere, centre xyz and radius, model space
 };
@@ -311,6 +331,8 @@ FrameRenderer::FrameRenderer(GlContext& context, int width, int height, int samp
   g.u_shadow_texel = glGetUniformLocation(program, "u_shadow_texel");
   g.u_shadow_matrix = glGetUniformLocation(program, "u_shadow_matrix");
   g.u_normal_offset = glGetUniformLocation(program, "u_normal_offset");
+  g.u_textured = glGetUniformLocation(program, "u_textured");
+  g.u_base_texture = glGetUniformLocation(program, "u_base_texture");
   g.sky_program = link(kSkyVertexShader, kSkyFragmentShader);
   g.sky_u_inverse_view_projection = glGetUniformLocation(g.sky_program.id(), "u_inverse_view_projection");
   g.sky_u_horizon = glGetUniformLocation(g.sky_program.id(), "u_horizon");
@@ -364,6 +386,51 @@ FrameRenderer::~FrameRenderer() {
   glUseProgram(0);
 }
 
+namespace {
+
+GLint glWrap(int gltf_wrap) {
+  switch (gltf_wrap) {
+    case 33071:
+      return GL_CLAMP_TO_EDGE;
+    case 33648:
+      return GL_MIRRORED_REPEAT;
+    default:
+      return GL_REPEAT;
+  }
+}
+
+/// The GL texture for `texture`, uploaded on first use (sRGB, mipmapped,
+/// trilinear, the glTF sampler's wrap modes).
+GLuint uploadTexture(std::vector<GpuTexture>& textures, const std::shared_ptr<const Texture>& texture) {
+  for (const GpuTexture& t : textures)
+    if (!t.source.expired() && !t.source.owner_before(texture) && !texture.owner_before(t.source))
+      return t.texture.id();
+  if (texture->width < 1 || texture->height < 1 ||
+      texture->rgba.size() !=
+          4 * static_cast<std::size_t>(texture->width) * static_cast<std::size_t>(texture->height))
+    throw std::logic_error("texture without its texels");
+  GLint max_size = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
+  if (texture->width > max_size || texture->height > max_size)
+    throw std::runtime_error("a " + std::to_string(texture->width) + "x" + std::to_string(texture->height) +
+                             " texture exceeds GL_MAX_TEXTURE_SIZE " + std::to_string(max_size));
+  GpuTexture t{texture, GlTexture::create()};
+  glBindTexture(GL_TEXTURE_2D, t.texture.id());
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8_ALPHA8, texture->width, texture->height, 0, GL_RGBA,
+               GL_UNSIGNED_BYTE, texture->rgba.data());
+  glGenerateMipmap(GL_TEXTURE_2D);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, glWrap(texture->wrap_s));
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, glWrap(texture->wrap_t));
+  glBindTexture(GL_TEXTURE_2D, 0);
+  textures.push_back(std::move(t));
+  return textures.back().texture.id();
+}
+
+}  // namespace
+
 int FrameRenderer::addModel(const Model& model) {
   std::vector<GpuPart> parts;
   std::size_t triangles = 0;
@@ -371,12 +438,15 @@ int FrameRenderer::addModel(const Model& model) {
     GpuPart g;
     g.base_color = part.base_color;
     g.index_count = static_cast<GLsizei>(part.indices.size());
+    const bool textured = part.base_color_texture && part.uvs.size() == part.positions.size();
+    if (textured) g.texture = uploadTexture(gpu_->textures, part.base_color_texture);
     std::vector<float> vertices;
-    vertices.reserve(part.positions.size() * 6);
+    vertices.reserve(part.positions.size() * 8);
     for (std::size_t i = 0; i < part.positions.size(); ++i) {
       const glm::vec3 n = i < part.normals.size() ? part.normals[i] : glm::vec3(0.0f, 0.0f, 1.0f);
-      vertices.insert(vertices.end(),
-                      {part.positions[i].x, part.positions[i].y, part.positions[i].z, n.x, n.y, n.z});
+      const glm::vec2 uv = textured ? part.uvs[i] : glm::vec2(0.0f);
+      vertices.insert(vertices.end(), {part.positions[i].x, part.positions[i].y, part.positions[i].z, n.x,
+                                       n.y, n.z, uv.x, uv.y});
     }
     g.vao = GlVertexArray::create();
     glBindVertexArray(g.vao.id());
@@ -390,10 +460,13 @@ int FrameRenderer::addModel(const Model& model) {
                  static_cast<GLsizeiptr>(part.indices.size() * sizeof(std::uint32_t)), part.indices.data(),
                  GL_STATIC_DRAW);
     glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 8 * sizeof(float), nullptr);
     glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 8 * sizeof(float),
                           reinterpret_cast<const void*>(3 * sizeof(float)));
+    glEnableVertexAttribArray(10);
+    glVertexAttribPointer(10, 2, GL_FLOAT, GL_FALSE, 8 * sizeof(float),
+                          reinterpret_cast<const void*>(6 * sizeof(float)));
     for (GLuint location = 2; location <= 9; ++location) {
       glEnableVertexAttribArray(location);
       glVertexAttribDivisor(location, 1);
@@ -506,7 +579,13 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
     glBindBuffer(GL_ARRAY_BUFFER, set.buffer.id());
     for (const InstanceBatch& batch : set.batches)
       for (const GpuPart& part : g.models[static_cast<std::size_t>(batch.model)]) {
-        if (colour) glUniform4fv(g.u_base_color, 1, glm::value_ptr(part.base_color));
+        if (colour) {
+          glUniform4fv(g.u_base_color, 1, glm::value_ptr(part.base_color));
+          glUniform1i(g.u_textured, part.texture != 0 ? 1 : 0);
+          glActiveTexture(GL_TEXTURE1);
+          glBindTexture(GL_TEXTURE_2D, part.texture);
+          glActiveTexture(GL_TEXTURE0);
+        }
         glBindVertexArray(part.vao.id());
         pointInstances(batch.first);
         glDrawElementsInstanced(GL_TRIANGLES, part.index_count, GL_UNSIGNED_INT, nullptr,
@@ -608,6 +687,7 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
   glUniform3fv(g.u_ground, 1, glm::value_ptr(light.ground));
   glUniform1i(g.u_shadows, shadows ? 1 : 0);
   glUniform1i(g.u_shadow_map, 0);
+  glUniform1i(g.u_base_texture, 1);
   glUniform1f(g.u_shadow_texel, shadows ? 1.0f / static_cast<float>(light.shadow_map_size) : 0.0f);
   glUniformMatrix4fv(g.u_shadow_matrix, 1, GL_FALSE, glm::value_ptr(shadow_matrix));
   glUniform1f(g.u_normal_offset, static_cast<float>(kShadowNormalOffsetTexels) * texel_world);
@@ -627,6 +707,9 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
   glBindVertexArray(0);
   glDepthMask(GL_TRUE);
   glDepthFunc(GL_LESS);
+  glActiveTexture(GL_TEXTURE1);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, 0);
   if (timings) timings->triangles = triangles;
   if (timings) {

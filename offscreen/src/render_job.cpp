@@ -78,6 +78,11 @@ void RenderOptions::validate() const {
   if (shard.count < 1 || shard.index < 0 || shard.index >= shard.count)
     throw InputError::option("--shard", "shard " + std::to_string(shard.index) + " of " +
                                             std::to_string(shard.count) + " does not exist");
+  for (const std::string& root : assets_roots) {
+    std::error_code error;
+    if (!std::filesystem::is_directory(root, error))
+      throw InputError::option("--assets-root", "\"" + root + "\" is not a folder");
+  }
 }
 
 RenderReport renderSequence(const Scene& scene, const Motion* motion, const RenderOptions& options,
@@ -85,6 +90,7 @@ RenderReport renderSequence(const Scene& scene, const Motion* motion, const Rend
   options.validate();
   RenderSettings settings = parseRenderSettings(scene);
   applyRenderOverrides(options.render, settings);
+  confineSceneAssets(scene, settings, options.assets_roots);
   const OutputNaming naming(options.output);
 
   const int available = motion ? static_cast<int>(motion->frames.size()) : 1;

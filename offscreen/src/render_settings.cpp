@@ -11,6 +11,7 @@
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 
+#include "liondance/base/confined_path.h"
 #include "liondance/base/json.h"
 #include "liondance/offscreen/default_assets.h"
 
@@ -139,9 +140,25 @@ const IntField& intField(const char* key) {
   throw std::logic_error("no render field " + std::string(key));
 }
 
+// The render section's asset fields: key, member, shipped default ("": none).
+struct AssetField {
+  const char* key;
+  std::string AssetSettings::*member;
+  const char* default_file;
+};
+const AssetField kAssetFields[] = {
+    {"ground", &AssetSettings::ground, "ground.glb"},
+    {"pole", &AssetSettings::pole, "pole.glb"},
+    {"bone", &AssetSettings::bone, "bone.glb"},
+    {"lion_head", &AssetSettings::lion_head, "lion_head.glb"},
+    {"lion_body", &AssetSettings::lion_body, "lion_body.glb"},
+    {"body_material", &AssetSettings::body_material, ""},
+};
+
 std::string assetPath(ObjectReader& reader, const std::string& key, const std::string& scene_dir,
                       const std::string& default_file) {
   const std::string given = reader.string(key, "");
+  if (given.empty() && default_file.empty()) return "";
   if (given.empty()) return (std::filesystem::path(defaultAssetsDir()) / default_file).string();
   std::filesystem::path p(given);
   if (p.is_relative() && !scene_dir.empty()) p = std::filesystem::path(scene_dir) / p;
@@ -277,11 +294,8 @@ RenderSettings parseRenderSettings(const Scene& scene) {
   const nlohmann::json no_assets = nlohmann::json::object();  // outlives the reader, which keeps a reference
   const nlohmann::json* assets = r.raw("assets");
   ObjectReader a(assets ? *assets : no_assets, scene.file, r.pointerTo("assets"));
-  s.assets.ground = assetPath(a, "ground", scene_dir, "ground.glb");
-  s.assets.pole = assetPath(a, "pole", scene_dir, "pole.glb");
-  s.assets.bone = assetPath(a, "bone", scene_dir, "bone.glb");
-  s.assets.lion_head = assetPath(a, "lion_head", scene_dir, "lion_head.glb");
-  s.assets.lion_body = assetPath(a, "lion_body", scene_dir, "lion_body.glb");
+  for (const AssetField& f : kAssetFields)
+    s.assets.*f.member = assetPath(a, f.key, scene_dir, f.default_file);
   a.finish();
   r.finish();
   if (glm::length(s.light.direction) > 0.0) s.light.direction = glm::normalize(s.light.direction);
@@ -319,15 +333,11 @@ nlohmann::json renderSettingsToJson(const RenderSettings& s) {
   nlohmann::json light = nlohmann::json::object();
   writeFields(s, "light", light);
   nlohmann::json assets = nlohmann::json::object();
-  const std::pair<const char*, const std::string*> named[] = {{"ground", &s.assets.ground},
-                                                              {"pole", &s.assets.pole},
-                                                              {"bone", &s.assets.bone},
-                                                              {"lion_head", &s.assets.lion_head},
-                                                              {"lion_body", &s.assets.lion_body}};
-  for (const auto& [key, path] : named) {
+  for (const AssetField& f : kAssetFields) {
+    const std::string& path = s.assets.*f.member;
     const std::string fallback =
-        (std::filesystem::path(defaultAssetsDir()) / (std::string(key) + ".glb")).string();
-    if (*path != fallback) assets[key] = *path;
+        *f.default_file ? (std::filesystem::path(defaultAssetsDir()) / f.default_file).string() : "";
+    if (path != fallback) assets[f.key] = path;
   }
   nlohmann::json out = nlohmann::json::object();
   writeFields(s, "", out);
@@ -335,6 +345,34 @@ nlohmann::json renderSettingsToJson(const RenderSettings& s) {
   out["light"] = light;
   out["assets"] = assets;
   return out;
+}
+
+void confineSceneAssets(const Scene& scene, const RenderSettings& settings,
+                        const std::vector<std::string>& assets_roots) {
+  const auto render = scene.render.is_object() ? scene.render.find("assets") : scene.render.end();
+  if (!scene.render.is_object() || render == scene.render.end() || !render->is_object()) return;
+  std::filesystem::path scene_dir =
+      scene.file.empty() ? std::filesystem::path() : std::filesystem::path(scene.file).parent_path();
+  if (scene_dir.empty()) scene_dir = ".";
+  std::vector<std::filesystem::path> folders{scene_dir};
+  for (const std::string& root : assets_roots) folders.emplace_back(root);
+  for (const AssetField& f : kAssetFields) {
+    const auto given = render->find(f.key);
+    if (given == render->end() || !given->is_string() || given->get<std::string>().empty()) continue;
+    const std::string& path = settings.assets.*f.member;
+    if (folderHolding(path, folders) >= 0) continue;
+    std::string why = "\"" + given->get<std::string>() + "\" resolves to " + resolvedLocation(path).string() +
+                      ", outside the scene's folder " + resolvedLocation(scene_dir).string();
+    if (assets_roots.empty()) {
+      why += "; name a folder that holds it with --assets-root DIR";
+    } else {
+      why += " and outside every --assets-root (";
+      for (std::size_t i = 0; i < assets_roots.size(); ++i)
+        why += (i ? ", " : "") + resolvedLocation(assets_roots[i]).string();
+      why += ")";
+    }
+    throw InputError(scene.file, "/render/assets/" + std::string(f.key), why);
+  }
 }
 
 }  // namespace liondance

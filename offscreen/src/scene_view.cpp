@@ -79,7 +79,17 @@ SceneModels loadSceneModels(FrameRenderer& renderer, const AssetSettings& assets
     m.pole_coarse = renderer.addModel(makePoleMesh(kCoarsePoleSegments));
   m.bone = renderer.addModel(loadModel(assets.bone));
   addLionHead(renderer, loadModel(assets.lion_head), m);
-  m.lion_body = renderer.addModel(loadModel(assets.lion_body));
+  Model body = loadModel(assets.lion_body);
+  if (!assets.body_material.empty()) {
+    // The material file's first part dresses every part of the body; its
+    // texture shows where the body mesh has TEXCOORD_0.
+    const Model material = loadModel(assets.body_material);
+    for (MeshPart& part : body.parts) {
+      part.base_color = material.parts.front().base_color;
+      part.base_color_texture = material.parts.front().base_color_texture;
+    }
+  }
+  m.lion_body = renderer.addModel(body);
   return m;
 }
 

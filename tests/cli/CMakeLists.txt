@@ -85,6 +85,56 @@ foreach(case
 endforeach()
 cli_test(render_bad_field 2 "tiny_bad_fov.json: /render/camera/fov: unknown key" --absent ${r}/frame_0000.png
          -- ${bin} render ${data}/tiny_bad_fov.json --still -o ${r})
+# Assets stay in their folder (offscreen/README.md): make_asset_cases.py
+# writes a scene folder whose meshes' URIs escape it in every way, with a
+# decoy where ../../../../etc/passwd lands that holds valid mesh data (main
+# before the rule rendered it, exit 0), and scenes whose render.assets point
+# outside their folder. Each refusal names the asset, the field and the URI.
+set(ac ${out}/asset_cases)
+set(acs ${ac}/scenes/a/b/c/d)
+add_test(NAME cli.asset_cases_make COMMAND ${LIONDANCE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/make_asset_cases.py ${ac})
+set_tests_properties(cli.asset_cases_make PROPERTIES FIXTURES_SETUP asset_cases)
+set(asset_tests "")
+foreach(case
+        "passwd|passwd\\.glb: /buffers/0/uri: \"\\.\\./\\.\\./\\.\\./\\.\\./etc/passwd\": resolves to .*/scenes/etc/passwd, outside the asset's folder"
+        "symlink|symlink\\.glb: /buffers/0/uri: \"link/tri\\.bin\": resolves to .*/outside/tri\\.bin, outside the asset's folder"
+        "absolute|absolute\\.glb: /buffers/0/uri: \"/.*/outside/tri\\.bin\": an absolute path"
+        "http|http\\.glb: /buffers/0/uri: \"http://example\\.com/tri\\.bin\": only data: URIs and relative paths"
+        "byte_length|byte_length\\.glb: /buffers/0/byteLength: declares 1000000000000 bytes"
+        "image_size|image_size\\.glb: /images/0: the image is 100000x100000 pixels, more than the cap"
+        "image_escape|image_escape\\.glb: /images/0/uri: \"\\.\\./\\.\\./\\.\\./\\.\\./etc/passwd\": resolves to")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts 1 regex)
+  cli_test(render_asset_${name} 2 "${regex}" --absent ${ac}/out_${name}/frame_0000.png
+           -- ${bin} render ${acs}/${name}.json --still -o ${ac}/out_${name})
+  list(APPEND asset_tests cli.render_asset_${name})
+endforeach()
+# Inside the folder: a buffer file and a PNG texture beside the mesh render.
+cli_test(render_asset_inside 0 "rendered 1 frame" --present ${ac}/out_inside/frame_0000.png
+         -- ${bin} render ${acs}/inside.json --still -o ${ac}/out_inside)
+# The scene's own asset paths: outside its folder is refused, naming the
+# field; --assets-root names a folder that may hold them.
+cli_test(render_scene_asset_outside 2 "scene_outside\\.json: /render/assets/pole: \"\\.\\./\\.\\./\\.\\./\\.\\./\\.\\./outside/pole\\.glb\" resolves to .*/outside/pole\\.glb, outside the scene's folder .*. name a folder that holds it with --assets-root"
+         --absent ${ac}/out_so/frame_0000.png -- ${bin} render ${acs}/scene_outside.json --still -o ${ac}/out_so)
+cli_test(render_scene_asset_link 2 "scene_link\\.json: /render/assets/pole: \"link/pole\\.glb\" resolves to .*/outside/pole\\.glb"
+         --absent ${ac}/out_sl/frame_0000.png -- ${bin} render ${acs}/scene_link.json --still -o ${ac}/out_sl)
+cli_test(render_scene_asset_absolute 2 "scene_absolute\\.json: /render/assets/pole: .* outside the scene's folder"
+         --absent ${ac}/out_sa/frame_0000.png -- ${bin} render ${acs}/scene_absolute.json --still -o ${ac}/out_sa)
+cli_test(render_scene_asset_other_root 2 "/render/assets/pole: .* and outside every --assets-root \\(.*/scenes\\)"
+         --absent ${ac}/out_sr/frame_0000.png
+         -- ${bin} render ${acs}/scene_outside.json --still -o ${ac}/out_sr --assets-root ${ac}/scenes)
+cli_test(render_scene_asset_root_missing 2 "error: --assets-root: \".*/nowhere\" is not a folder"
+         -- ${bin} render ${acs}/scene_outside.json --still -o ${ac}/out_sm --assets-root ${ac}/nowhere)
+foreach(scene scene_outside scene_link scene_absolute)
+  cli_test(render_${scene}_with_root 0 "rendered 1 frame" --present ${ac}/out_${scene}_root/frame_0000.png
+           -- ${bin} render ${acs}/${scene}.json --still -o ${ac}/out_${scene}_root --assets-root ${ac}/scenes
+              --assets-root ${ac}/outside)
+  list(APPEND asset_tests cli.render_${scene}_with_root)
+endforeach()
+set_tests_properties(${asset_tests} cli.render_asset_inside cli.render_scene_asset_outside cli.render_scene_asset_link
+                     cli.render_scene_asset_absolute cli.render_scene_asset_other_root cli.render_scene_asset_root_missing
+                     PROPERTIES FIXTURES_REQUIRED asset_cases)
 cli_test(render_missing_egl_device 3 "EGL device 99 does not exist"
          -- ${bin} render ${tiny} --still --backend egl --device 99 -o ${out}/render_egl99)
 cli_test(render_plans_and_animates 0 "rendered 2 frame\\(s\\) 160x90" --present ${out}/render_pa/lion_0000.png

@@ -37,7 +37,8 @@ add_executable(liondance_offscreen_gltests
   frame_image_gltest.cpp
   render_job_test.cpp
   reference_image_test.cpp
-  lion_head_gltest.cpp)
+  lion_head_gltest.cpp
+  texture_gltest.cpp)
 add_dependencies(liondance_offscreen_gltests liondance liondance_assets)
 
 foreach(suite liondance_offscreen_tests liondance_offscreen_gltests)

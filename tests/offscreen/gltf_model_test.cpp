@@ -1,8 +1,10 @@
-// glTF through the thin wrapper: node transforms, base colours, flat normals
-// when NORMAL is missing, errors naming the file.
+// glTF through the thin wrapper: node transforms, base colours and textures,
+// flat normals when NORMAL is missing, errors naming the file, and the
+// confinement of what a file may name (URIs, declared sizes).
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 
 #include "liondance/base/input_error.h"
@@ -74,6 +76,167 @@ TEST(GltfModel, SavesAndLoadsBack) {
   EXPECT_EQ(back.parts[0].indices, part.indices);
   EXPECT_EQ(back.parts[0].base_color, part.base_color);
   EXPECT_TRUE(test::leftoverTemporaries(dir).empty());
+}
+
+// The triangle again, textured: TEXCOORD_0 (0,0) (1,0) (0,1) and a 2x1 PNG,
+// left texel sRGB (188, 0, 0), right (0, 188, 0), clamped; @BUFFER@ and
+// @IMAGE@ are replaced by each test.
+const char* const kTexturedGltf = R"({
+  "asset": {"version": "2.0"},
+  "meshes": [{"name": "tri", "primitives": [{"attributes": {"POSITION": 0, "TEXCOORD_0": 1}, "material": 0}]}],
+  "materials": [{"pbrMetallicRoughness": {"baseColorFactor": [0.5, 1, 1, 1], "baseColorTexture": {"index": 0}}}],
+  "textures": [{"source": 0, "sampler": 0}],
+  "samplers": [{"wrapS": 33071, "wrapT": 33648}],
+  "images": [{"uri": "@IMAGE@"}],
+  "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
+                {"bufferView": 1, "componentType": 5126, "count": 3, "type": "VEC2"}],
+  "bufferViews": [{"buffer": 0, "byteLength": 36}, {"buffer": 1, "byteLength": 24}],
+  "buffers": [{"byteLength": 36, "uri": "@BUFFER@"},
+              {"byteLength": 24, "uri": "data:application/octet-stream;base64,AAAAAAAAAAAAAIA/AAAAAAAAAAAAAIA/"}]
+})";
+const char* const kTriangleData =
+    "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA";
+const char* const kTwoTexelPng =
+    "data:image/"
+    "png;base64,"
+    "iVBORw0KGgoAAAANSUhEUgAAAAIAAAABCAIAAAB7QOjdAAAAD0lEQVR42mPYw8DAsIcBAAXnAXlrZHDNAAAAAElFTkSuQmCC";
+
+std::string replaced(std::string text, const std::string& key, const std::string& value) {
+  for (std::size_t at = text.find(key); at != std::string::npos; at = text.find(key, at + value.size()))
+    text.replace(at, key.size(), value);
+  return text;
+}
+
+std::string textured(const std::string& buffer, const std::string& image) {
+  return replaced(replaced(kTexturedGltf, "@BUFFER@", buffer), "@IMAGE@", image);
+}
+
+/// Loads `text` written as `dir/name`; the InputError's pointer and reason, or "" when it loads.
+std::string loadError(const std::filesystem::path& dir, const std::string& name, const std::string& text) {
+  std::ofstream(dir / name) << text;
+  try {
+    loadModel((dir / name).string());
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), (dir / name).string());
+    return e.pointer() + ": " + e.reason();
+  }
+  return "";
+}
+
+TEST(GltfModel, ReadsTheBaseColourTextureWithItsCoordinates) {
+  const auto dir = test::scratchDir();
+  std::ofstream(dir / "tex.gltf") << textured(kTriangleData, kTwoTexelPng);
+  const Model model = loadModel((dir / "tex.gltf").string());
+  ASSERT_EQ(model.parts.size(), 1u);
+  const MeshPart& part = model.parts[0];
+  EXPECT_EQ(part.base_color, glm::vec4(0.5f, 1.0f, 1.0f, 1.0f));
+  ASSERT_EQ(part.uvs.size(), part.positions.size());  // flat normals: one vertex per corner, uvs follow
+  EXPECT_EQ(part.uvs[0], glm::vec2(0.0f, 0.0f));
+  EXPECT_EQ(part.uvs[1], glm::vec2(1.0f, 0.0f));
+  EXPECT_EQ(part.uvs[2], glm::vec2(0.0f, 1.0f));
+  ASSERT_TRUE(part.base_color_texture);
+  const Texture& t = *part.base_color_texture;
+  EXPECT_EQ(t.width, 2);
+  EXPECT_EQ(t.height, 1);
+  // Stored as encoded (sRGB); the renderer decodes when sampling.
+  EXPECT_EQ(t.rgba, (std::vector<std::uint8_t>{188, 0, 0, 255, 0, 188, 0, 255}));
+  EXPECT_EQ(t.wrap_s, 33071);
+  EXPECT_EQ(t.wrap_t, 33648);
+}
+
+TEST(GltfModel, ReadsBufferAndImageFilesBesideIt) {
+  const auto dir = test::scratchDir();
+  std::filesystem::create_directories(dir / "sub");
+  const float tri[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  std::ofstream(dir / "sub" / "tri.bin", std::ios::binary).write(reinterpret_cast<const char*>(tri), sizeof tri);
+  EXPECT_EQ(loadError(dir, "files.gltf", textured("sub/../sub/tri.bin", kTwoTexelPng)), "");
+  EXPECT_NE(loadError(dir, "missing.gltf", textured("sub/nothing.bin", kTwoTexelPng)), "");
+  EXPECT_NE(loadError(dir, "no_image.gltf", textured(kTriangleData, "sub/nothing.png")).find("/images/0"),
+            std::string::npos);
+}
+
+TEST(GltfModelValidity, TextureErrorsNameTheField) {
+  const auto dir = test::scratchDir();
+  std::string no_uv = textured(kTriangleData, kTwoTexelPng);
+  no_uv = replaced(no_uv, R"(, "TEXCOORD_0": 1)", "");
+  EXPECT_EQ(loadError(dir, "no_uv.gltf", no_uv),
+            "/meshes/0/primitives/0/attributes: the material has a baseColorTexture but the primitive no "
+            "TEXCOORD_0");
+  EXPECT_NE(loadError(dir, "texcoord1.gltf",
+                      replaced(textured(kTriangleData, kTwoTexelPng), R"("index": 0})",
+                               R"("index": 0, "texCoord": 1})"))
+                .find("/materials/0/pbrMetallicRoughness/baseColorTexture/texCoord: only TEXCOORD_0"),
+            std::string::npos);
+  EXPECT_NE(loadError(dir, "not_png.gltf", textured(kTriangleData, "data:image/png;base64,AAAAAAAA"))
+                .find("/images/0"),
+            std::string::npos);
+}
+
+TEST(GltfModelConfinement, UrisMustStayInTheAssetsFolder) {
+  const auto dir = test::scratchDir();
+  std::filesystem::create_directories(dir / "assets");
+  std::filesystem::create_directories(dir / "outside");
+  std::ofstream(dir / "outside" / "tri.bin") << std::string(36, '\0');
+  std::filesystem::create_directory_symlink(dir / "outside", dir / "assets" / "link");
+  const auto assets = dir / "assets";
+  const std::string abs = (dir / "outside" / "tri.bin").string();
+  const std::pair<std::string, std::string> cases[] = {
+      {"../outside/tri.bin", "/buffers/0/uri: \"../outside/tri.bin\": resolves to "},
+      {"link/tri.bin", "/buffers/0/uri: \"link/tri.bin\": resolves to "},
+      {"%2e%2e/outside/tri.bin", "(once percent-decoded)"},
+      {abs, "/buffers/0/uri: \"" + abs + "\": an absolute path"},
+      {"http://example.com/tri.bin", "/buffers/0/uri: \"http://example.com/tri.bin\": only data: URIs"},
+      {"file:///etc/passwd", "only data: URIs"},
+      {"$HOME/tri.bin", "not expanded"},
+  };
+  for (const auto& [uri, expected] : cases) {
+    const std::string error = loadError(assets, "buffer.gltf", textured(uri, kTwoTexelPng));
+    EXPECT_NE(error.find(expected), std::string::npos) << uri << " -> " << error;
+    const std::string image_error = loadError(assets, "image.gltf", textured(kTriangleData, uri));
+    EXPECT_NE(image_error.find("/images/0/uri"), std::string::npos) << uri << " -> " << image_error;
+  }
+}
+
+TEST(GltfModelConfinement, DeclaredSizesAreCappedBeforeAllocating) {
+  const auto dir = test::scratchDir();
+  const std::string ok = textured(kTriangleData, kTwoTexelPng);
+  EXPECT_NE(loadError(dir, "length.gltf",
+                      replaced(ok, R"({"byteLength": 36, "uri")", R"({"byteLength": 1e15, "uri")"))
+                .find("/buffers/0/byteLength: declares 1000000000000000 bytes"),
+            std::string::npos);
+  EXPECT_NE(loadError(dir, "view.gltf",
+                      replaced(ok, R"({"buffer": 0, "byteLength": 36})",
+                               R"({"buffer": 0, "byteLength": 4294967296000})"))
+                .find("/bufferViews/0/byteLength"),
+            std::string::npos);
+  EXPECT_NE(loadError(dir, "count.gltf",
+                      replaced(ok, R"("count": 3, "type": "VEC3")", R"("count": 4000000000, "type": "VEC3")"))
+                .find("/accessors/0/count: declares more than the cap of 16777216 elements"),
+            std::string::npos);
+  // Within the cap but beyond the buffer: refused, not read past.
+  EXPECT_NE(loadError(dir, "past.gltf",
+                      replaced(ok, R"("count": 3, "type": "VEC3")", R"("count": 300, "type": "VEC3")"))
+                .find("accessor reads past its buffer view"),
+            std::string::npos);
+  // A PNG header declaring 20000x20000 pixels (its data is not there): refused from the header.
+  const std::string huge =
+      "data:image/"
+      "png;base64,"
+      "iVBORw0KGgoAAAANSUhEUgAATiAAAE4gCAIAAABsEtFuAAAADElEQVR4nGNgoAwAAABAAAG3NHzvAAAAAElFTkSuQmCC";
+  EXPECT_NE(loadError(dir, "huge.gltf", textured(kTriangleData, huge))
+                .find("/images/0: the image is 20000x20000 pixels, more than the cap"),
+            std::string::npos);
+}
+
+TEST(GltfModelConfinement, TheFileItselfIsCheckedBeforeReading) {
+  const auto dir = test::scratchDir();
+  std::filesystem::create_directories(dir / "folder.glb");
+  try {
+    loadModel((dir / "folder.glb").string());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(e.reason().find("is a directory"), std::string::npos);
+  }
 }
 
 }  // namespace

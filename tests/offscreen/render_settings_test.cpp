@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "liondance/base/input_error.h"
 #include "test_support.h"
 
@@ -92,6 +94,59 @@ TEST(RenderSettings, ReadsEveryField) {
   EXPECT_EQ(s.assets.pole, "scenes/meshes/pole.glb");  // relative to the scene file
   EXPECT_EQ(s.assets.ground, "/abs/ground.glb");
   EXPECT_NE(s.assets.bone.find("bone.glb"), std::string::npos);
+  EXPECT_EQ(s.assets.body_material, "");  // none: the body's own material
+}
+
+TEST(RenderSettings, BodyMaterialIsAnAssetLikeTheMeshes) {
+  const RenderSettings s = parseRenderSettings(withRender(R"({"assets": {"body_material": "silk.glb"}})"));
+  EXPECT_EQ(s.assets.body_material, "scenes/silk.glb");
+  EXPECT_EQ(renderSettingsToJson(s)["assets"], nlohmann::json({{"body_material", "scenes/silk.glb"}}));
+  EXPECT_EQ(renderSettingsToJson(parseRenderSettings(withRender("{}")))["assets"], nlohmann::json::object());
+}
+
+TEST(RenderSettingsConfinement, SceneAssetsStayInTheScenesFolderOrAnAssetsRoot) {
+  const auto dir = test::scratchDir();
+  std::filesystem::create_directories(dir / "scenes" / "meshes");
+  std::filesystem::create_directories(dir / "library");
+  std::filesystem::create_directory_symlink(dir / "library", dir / "scenes" / "lib_link");
+  auto scene = [&](const std::string& assets) {
+    Scene s = test::tinyScene();
+    s.file = (dir / "scenes" / "tiny.json").string();
+    s.render = nlohmann::json::parse(R"({"assets": )" + assets + "}");
+    return s;
+  };
+  auto error = [&](const Scene& s, const std::vector<std::string>& roots) -> std::string {
+    try {
+      confineSceneAssets(s, parseRenderSettings(s), roots);
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), s.file);
+      return e.pointer() + ": " + e.reason();
+    }
+    return "";
+  };
+  const std::string library = (dir / "library").string();
+  EXPECT_EQ(error(scene(R"({"pole": "meshes/pole.glb", "lion_head": "meshes/../head.glb"})"), {}), "");
+  EXPECT_EQ(error(scene("{}"), {}), "");  // the shipped defaults are not the scene's
+  const std::string escape = error(scene(R"({"lion_head": "../library/head.glb"})"), {});
+  EXPECT_NE(escape.find("/render/assets/lion_head: \"../library/head.glb\" resolves to " + library +
+                        "/head.glb, outside the scene's folder"),
+            std::string::npos)
+      << escape;
+  EXPECT_NE(escape.find("--assets-root"), std::string::npos);
+  EXPECT_NE(
+      error(scene(R"({"body_material": "lib_link/silk.glb"})"), {}).find("/render/assets/body_material"),
+      std::string::npos);
+  EXPECT_NE(error(scene(R"({"ground": ")" + library + R"(/ground.glb"})"), {}).find("/render/assets/ground"),
+            std::string::npos);
+  // An assets root holds them, however they are written.
+  EXPECT_EQ(
+      error(
+          scene(R"({"lion_head": "../library/head.glb", "body_material": "lib_link/silk.glb", "ground": ")" +
+                library + R"(/ground.glb"})"),
+          {library}),
+      "");
+  EXPECT_NE(error(scene(R"({"lion_head": "../../head.glb"})"), {library}).find("outside every --assets-root"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -33,7 +33,10 @@ struct RenderOptions {
   ExrCompression exr_compression = ExrCompression::kZip;
   int png_compression = 1;  ///< zlib level 0..9; 1 is fast
   RenderOverrides render;   ///< override the scene's render section (checked like it)
-  int encode_threads = 0;   ///< encoder threads; 0: one per hardware thread
+  /// Folders besides the scene's own that may hold the assets its render
+  /// section names (render --assets-root DIR, repeatable; confineSceneAssets).
+  std::vector<std::string> assets_roots;
+  int encode_threads = 0;  ///< encoder threads; 0: one per hardware thread
   /// The frames to render, in the grammar of base/frame_spec.h ("0-239x2",
   /// "0,5,9", "10:20"); "" for every frame of the motion.
   std::string frames;

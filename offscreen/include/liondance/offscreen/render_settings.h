@@ -6,6 +6,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <glm/vec3.hpp>
 #include <nlohmann/json.hpp>
@@ -67,6 +68,9 @@ struct LightSettings {
 /// Mesh files (.glb/.gltf); relative paths are relative to the scene file.
 struct AssetSettings {
   std::string ground, pole, bone, lion_head, lion_body;
+  /// A .glb whose first material (baseColorFactor and baseColorTexture)
+  /// dresses the lion's cloth body instead of lion_body's own; "": none.
+  std::string body_material;
 };
 
 struct RenderSettings {
@@ -99,6 +103,16 @@ void applyRenderOverrides(const RenderOverrides& overrides, RenderSettings& sett
 /// value is checked against one table of ranges (the README prints it);
 /// InputError names the scene file and the field's JSON pointer.
 RenderSettings parseRenderSettings(const Scene& scene);
+
+/// The confinement rule for the scene's own asset paths (`render.assets`,
+/// offscreen/README.md "Assets stay in their folder"): each one the scene
+/// names must, once `..` and symbolic links are resolved, lie inside the
+/// scene file's folder (the working directory for the built-in scene) or
+/// inside one of `assets_roots` (render --assets-root DIR). Otherwise
+/// InputError naming the scene file, the field's JSON pointer and the path.
+/// The shipped default assets are not the scene's and are not checked.
+void confineSceneAssets(const Scene& scene, const RenderSettings& settings,
+                        const std::vector<std::string>& assets_roots);
 
 /// The table of numeric fields as Markdown (field, range, unit), for the docs.
 std::string renderSettingsTable();

@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config git ca-certificates
   libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri
-  libglm-dev libtinygltf-dev nlohmann-json3-dev libcli11-dev
+  libglm-dev libtinygltf-dev libstb-dev nlohmann-json3-dev libcli11-dev
   libopenimageio-dev openimageio-tools libopenexr-dev libpng-dev time
   python3 python3-glad python3-jsonschema
   libgtest-dev libgmock-dev libbenchmark-dev

@@ -132,6 +132,14 @@ foreach(scene scene_outside scene_link scene_absolute)
               --assets-root ${ac}/outside)
   list(APPEND asset_tests cli.render_${scene}_with_root)
 endforeach()
+# render.assets.body_material dresses the cloth body (here in the red of
+# inside.glb's material): the frame differs from the default body's; set
+# from the command line, the path is the scene's and is confined like one.
+add_test(NAME cli.render_body_material
+         COMMAND bash -c "set -e; ${bin} render ${scenes}/default.json --frames 0 --size 160x90 -q -o ${ac}/body_default; ${bin} render ${scenes}/default.json --set /render/assets/body_material=${acs}/inside.glb --assets-root ${ac}/scenes --frames 0 --size 160x90 -q -o ${ac}/body_red; test -s ${ac}/body_red/frame_0000.png; ! cmp -s ${ac}/body_default/frame_0000.png ${ac}/body_red/frame_0000.png")
+cli_test(render_body_material_confined 2 "/render/assets/body_material: \".*/inside\\.glb\" resolves to .*, outside the scene's folder"
+         -- ${bin} render ${scenes}/default.json --set /render/assets/body_material=${acs}/inside.glb --frames 0 -o ${ac}/body_refused)
+list(APPEND asset_tests cli.render_body_material cli.render_body_material_confined)
 set_tests_properties(${asset_tests} cli.render_asset_inside cli.render_scene_asset_outside cli.render_scene_asset_link
                      cli.render_scene_asset_absolute cli.render_scene_asset_other_root cli.render_scene_asset_root_missing
                      PROPERTIES FIXTURES_REQUIRED asset_cases)

@@ -11,6 +11,7 @@
 #include <functional>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -473,6 +474,9 @@ void saveModel(const std::string& path, const Model& model) {
   GlbWriter writer("liondance_assets");
   std::vector<int> nodes;
   for (const MeshPart& part : model.parts) {
+    if (part.base_color_texture)  // would be lost without a word
+      throw std::invalid_argument("saveModel: part \"" + part.name +
+                                  "\" has a base-colour texture; the writer stores base colour factors only");
     std::vector<float> positions, normals;
     for (const glm::vec3& p : part.positions) positions.insert(positions.end(), {p.x, p.y, p.z});
     for (const glm::vec3& n : part.normals) normals.insert(normals.end(), {n.x, n.y, n.z});

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 
 #include "liondance/base/input_error.h"
 #include "liondance/offscreen/model.h"
@@ -144,11 +145,20 @@ TEST(GltfModel, ReadsTheBaseColourTextureWithItsCoordinates) {
   EXPECT_EQ(t.wrap_t, 33648);
 }
 
+TEST(GltfModel, SavingATextureIsRefusedNotDropped) {
+  const auto dir = test::scratchDir();
+  std::ofstream(dir / "tex.gltf") << textured(kTriangleData, kTwoTexelPng);
+  EXPECT_THROW(saveModel((dir / "tex.glb").string(), loadModel((dir / "tex.gltf").string())),
+               std::invalid_argument);
+  EXPECT_FALSE(std::filesystem::exists(dir / "tex.glb"));
+}
+
 TEST(GltfModel, ReadsBufferAndImageFilesBesideIt) {
   const auto dir = test::scratchDir();
   std::filesystem::create_directories(dir / "sub");
   const float tri[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
-  std::ofstream(dir / "sub" / "tri.bin", std::ios::binary).write(reinterpret_cast<const char*>(tri), sizeof tri);
+  std::ofstream(dir / "sub" / "tri.bin", std::ios::binary)
+      .write(reinterpret_cast<const char*>(tri), sizeof tri);
   EXPECT_EQ(loadError(dir, "files.gltf", textured("sub/../sub/tri.bin", kTwoTexelPng)), "");
   EXPECT_NE(loadError(dir, "missing.gltf", textured("sub/nothing.bin", kTwoTexelPng)), "");
   EXPECT_NE(loadError(dir, "no_image.gltf", textured(kTriangleData, "sub/nothing.png")).find("/images/0"),

@@ -1,6 +1,8 @@
 #pragma once
-// Triangle meshes with base colours: what the renderer draws, read from and
-// written to glTF 2.0 (.glb) through tinygltf, which no other file includes.
+// Triangle meshes with base colours and base-colour textures: what the
+// renderer draws, read from glTF 2.0 (.glb/.gltf) and written to .glb through
+// tinygltf, which no other file includes. saveModel writes the base colour
+// factors only (no default asset has a texture).
 
 #include <cstdint>
 #include <memory>
@@ -61,7 +63,8 @@ constexpr int kMaxGltfImageSide = 8192;                              ///< pixels
 constexpr std::size_t kMaxGltfImagePixels = std::size_t{1} << 24;  ///< pixels of one image (64 MiB as RGBA8)
 
 /// Writes `model` as a binary glTF (.glb), one node and mesh per part, through
-/// a temporary file. The bytes depend only on `model`.
+/// a temporary file. The bytes depend only on `model`. Base colour factors
+/// only: a part with a texture is std::invalid_argument, not dropped.
 void saveModel(const std::string& path, const Model& model);
 
 }  // namespace liondance

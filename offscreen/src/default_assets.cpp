@@ -1,5 +1,6 @@
 #include "liondance/offscreen/default_assets.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -24,23 +25,30 @@ void addQuad(MeshPart& part, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d)
   for (std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) part.indices.push_back(base + i);
 }
 
+/// Adds to `part` the side of a cylinder of `radius` about z from z0 to z1,
+/// smooth-shaded.
+void addCylinderSide(MeshPart& part, int segments, float radius, float z0, float z1) {
+  const auto base = static_cast<std::uint32_t>(part.positions.size());
+  for (int i = 0; i <= segments; ++i) {
+    const float a = 2.0f * kPi * static_cast<float>(i % segments) / static_cast<float>(segments);
+    const glm::vec3 n(std::cos(a), std::sin(a), 0.0f);
+    part.positions.push_back({radius * n.x, radius * n.y, z0});
+    part.normals.push_back(n);
+    part.positions.push_back({radius * n.x, radius * n.y, z1});
+    part.normals.push_back(n);
+  }
+  for (int i = 0; i < segments; ++i) {
+    const auto b = base + static_cast<std::uint32_t>(2 * i);
+    for (std::uint32_t k : {b, b + 2, b + 3, b, b + 3, b + 1}) part.indices.push_back(k);
+  }
+}
+
 /// The side of a unit cylinder (radius 1, z from 0 to 1), smooth-shaded.
 MeshPart cylinderSide(const std::string& name, int segments, glm::vec4 colour) {
   MeshPart part;
   part.name = name;
   part.base_color = colour;
-  for (int i = 0; i <= segments; ++i) {
-    const float a = 2.0f * kPi * static_cast<float>(i % segments) / static_cast<float>(segments);
-    const glm::vec3 n(std::cos(a), std::sin(a), 0.0f);
-    part.positions.push_back({n.x, n.y, 0.0f});
-    part.normals.push_back(n);
-    part.positions.push_back({n.x, n.y, 1.0f});
-    part.normals.push_back(n);
-  }
-  for (int i = 0; i < segments; ++i) {
-    const auto b = static_cast<std::uint32_t>(2 * i);
-    for (std::uint32_t k : {b, b + 2, b + 3, b, b + 3, b + 1}) part.indices.push_back(k);
-  }
+  addCylinderSide(part, segments, 1.0f, 0.0f, 1.0f);
   return part;
 }
 
@@ -68,15 +76,48 @@ MeshPart disc(const std::string& name, int segments, float z, bool up, glm::vec4
 }
 
 // Base colours are linear RGB (glTF baseColorFactor).
-Model makeGround() {
-  MeshPart part;
-  part.name = "ground";
-  part.base_color = {0.18f, 0.20f, 0.16f, 1.0f};
-  addQuad(part, {-1.0f, -1.0f, 0.0f}, {1.0f, -1.0f, 0.0f}, {1.0f, 1.0f, 0.0f}, {-1.0f, 1.0f, 0.0f});
-  return Model{{part}};
+
+// The stage (../shared/LOOK.md: competition poles are posts painted red with
+// round plates on top, standing on a stage floor).
+const glm::vec4 kBoardColour{0.24f, 0.13f, 0.065f, 1.0f};  ///< warm varnished wood
+const glm::vec4 kSeamColour{0.05f, 0.03f, 0.02f, 1.0f};    ///< the dark gaps between boards
+const glm::vec4 kPostRed{0.50f, 0.04f, 0.03f, 1.0f};
+const glm::vec4 kBandGold{0.85f, 0.58f, 0.10f, 1.0f};
+const glm::vec4 kPlateColour{0.55f, 0.34f, 0.13f, 1.0f};
+
+/// An axis-aligned rectangle [x0, x1] × [y0, y1] at z = 0 facing +z.
+void addFloorRect(MeshPart& part, float x0, float y0, float x1, float y1) {
+  addQuad(part, {x0, y0, 0.0f}, {x1, y0, 0.0f}, {x1, y1, 0.0f}, {x0, y1, 0.0f});
 }
 
-Model makePole() { return makePoleMesh(32); }
+Model makeGround() {
+  // One tile of a board floor, [-1, 1]^2 (2 m x 2 m as the renderer lays
+  // it): kFloorBoardRows rows of 2 m boards along x, each row's butt joint
+  // at a different place, with thin dark seams between rows and at the
+  // joints. The boards and the seams are separate parts and do not overlap
+  // (no depth fighting); a board runs on into the next tile.
+  MeshPart boards;
+  boards.name = "ground";
+  boards.base_color = kBoardColour;
+  MeshPart seams;
+  seams.name = "ground.seams";
+  seams.base_color = kSeamColour;
+  const float row = 2.0f / static_cast<float>(kFloorBoardRows);
+  const float seam = kFloorSeamWidth;  // tile units: 1 = 1 m at the shipped scale
+  for (int r = 0; r < kFloorBoardRows; ++r) {
+    const float y0 = -1.0f + row * static_cast<float>(r);
+    const float next = r + 1 == kFloorBoardRows ? 1.0f : y0 + row, y1 = next - seam;
+    addFloorRect(seams, -1.0f, y1, 1.0f, next);
+    // One joint per row, at a different place in each.
+    const float joint = -1.0f + (2.0f - seam) * std::fmod(0.37f * static_cast<float>(r), 1.0f);
+    if (joint > -1.0f) addFloorRect(boards, -1.0f, y0, joint, y1);
+    addFloorRect(seams, joint, y0, joint + seam, y1);
+    addFloorRect(boards, joint + seam, y0, 1.0f, y1);
+  }
+  return Model{{boards, seams}};
+}
+
+Model makePole() { return makePoleMesh(kPoleSegments); }
 
 Model makeBone() {
   return Model{{cylinderSide("bone", 12, {1.0f, 1.0f, 1.0f, 1.0f}),
@@ -318,8 +359,80 @@ Model makeLionHead() {
 }  // namespace
 
 Model makePoleMesh(int segments) {
-  return Model{{cylinderSide("pole", segments, {0.45f, 0.05f, 0.03f, 1.0f}),
-                disc("plate", segments, 1.0f, true, {0.62f, 0.42f, 0.18f, 1.0f})}};
+  // The post: red with gold bands at the foot and under the plate (heights
+  // are fractions of the pole's, as the pole is scaled).
+  MeshPart post;
+  post.name = "pole";
+  post.base_color = kPostRed;
+  MeshPart bands;
+  bands.name = "pole.bands";
+  bands.base_color = kBandGold;
+  const float top = 1.0f - kPlateThickness;
+  const float stripes[] = {0.0f, 0.05f, 0.90f, top};
+  for (int i = 0; i + 1 < 4; ++i)
+    addCylinderSide(i % 2 == 0 ? bands : post, segments, kPostRadius, stripes[i], stripes[i + 1]);
+  // The plate: its rim (gold, from the post's top to z = 1) and its top;
+  // seen from below, the top's back face stands for its underside.
+  MeshPart rim;
+  rim.name = "pole.plate_rim";
+  rim.base_color = kBandGold;
+  addCylinderSide(rim, segments, 1.0f, top, 1.0f);
+  MeshPart plate = disc("plate", segments, 1.0f, true, kPlateColour);
+  return Model{{post, bands, rim, plate}};
+}
+
+Model makePoleImpostor(bool banded) {
+  // Quads across the pole's axis (the post's width), turned by the renderer
+  // to face the camera (or the sun), whose edges' normals point left and
+  // right and towards the camera (-y), so the shading goes round as on the
+  // post; and the plate as a polygon (a fan from its first corner) on top.
+  MeshPart post;
+  post.name = "pole";
+  post.base_color = kPostRed;
+  MeshPart bands;
+  bands.name = "pole.bands";
+  bands.base_color = kBandGold;
+  const float top = 1.0f - kPlateThickness;
+  auto ribbon = [](MeshPart& part, float z0, float z1) {
+    const auto base = static_cast<std::uint32_t>(part.positions.size());
+    for (float side : {-1.0f, 1.0f})
+      for (float z : {z0, z1}) {
+        part.positions.push_back({side * kPostRadius, 0.0f, z});
+        part.normals.push_back(glm::normalize(glm::vec3(side, -1.0f, 0.0f)));
+      }
+    for (std::uint32_t k : {0u, 2u, 3u, 0u, 3u, 1u}) part.indices.push_back(base + k);
+  };
+  if (banded) {
+    ribbon(bands, 0.0f, 0.05f);
+    ribbon(post, 0.05f, 0.90f);
+    ribbon(bands, 0.90f, top);
+  } else {
+    ribbon(post, 0.0f, top);
+  }
+  MeshPart plate;
+  plate.name = "plate";
+  plate.base_color = kPlateColour;
+  const int corners = banded ? 10 : 6;
+  for (int i = 0; i < corners; ++i) {
+    const float a = 2.0f * kPi * static_cast<float>(i) / static_cast<float>(corners);
+    plate.positions.push_back({std::cos(a), std::sin(a), 1.0f});
+    plate.normals.push_back({0.0f, 0.0f, 1.0f});
+  }
+  for (int i = 1; i + 1 < corners; ++i)
+    for (int k : {0, i, i + 1}) plate.indices.push_back(static_cast<std::uint32_t>(k));
+  Model model;
+  model.parts.push_back(post);
+  if (banded) model.parts.push_back(bands);
+  model.parts.push_back(plate);
+  return model;
+}
+
+Model makeGroundCoarse() {
+  MeshPart boards;
+  boards.name = "ground";
+  boards.base_color = kBoardColour;
+  addFloorRect(boards, -1.0f, -1.0f, 1.0f, 1.0f);
+  return Model{{boards}};
 }
 
 const std::vector<DefaultAsset>& defaultAssets() {

@@ -66,13 +66,19 @@ uniform vec3 u_ground;
 uniform bool u_shadows;
 uniform sampler2DShadow u_shadow_map;
 uniform float u_shadow_texel;  // 1 / map size
+uniform float u_shadow_fade;   // where the map's edge fade starts (1: none), see kShadowReach
 layout(location = 0) out vec4 o_color;
 float sunVisible() {
   vec2 d = vec2(0.5 * u_shadow_texel);
-  return 0.25 * (texture(u_shadow_map, vec3(v_shadow.xy + vec2(-d.x, -d.y), v_shadow.z)) +
-                 texture(u_shadow_map, vec3(v_shadow.xy + vec2(d.x, -d.y), v_shadow.z)) +
-                 texture(u_shadow_map, vec3(v_shadow.xy + vec2(-d.x, d.y), v_shadow.z)) +
-                 texture(u_shadow_map, vec3(v_shadow.xy + vec2(d.x, d.y), v_shadow.z)));
+  float visible = 0.25 * (texture(u_shadow_map, vec3(v_shadow.xy + vec2(-d.x, -d.y), v_shadow.z)) +
+                          texture(u_shadow_map, vec3(v_shadow.xy + vec2(d.x, -d.y), v_shadow.z)) +
+                          texture(u_shadow_map, vec3(v_shadow.xy + vec2(-d.x, d.y), v_shadow.z)) +
+                          texture(u_shadow_map, vec3(v_shadow.xy + vec2(d.x, d.y), v_shadow.z)));
+  if (u_shadow_fade < 1.0) {
+    vec2 e = abs(v_shadow.xy - 0.5) * 2.0;
+    visible = mix(visible, 1.0, smoothstep(u_shadow_fade, 1.0, max(e.x, e.y)));
+  }
+  return visible;
 }
 void main() {
   vec3 n = normalize(v_normal);
@@ -208,6 +214,16 @@ constexpr float kShadowSlopeFactor = 2.0f;
 constexpr float kShadowUnits = 4.0f;
 constexpr double kShadowNormalOffsetTexels = 1.5;
 
+// How far the sun's shadows reach: the map is fitted to what the camera sees
+// within kShadowReach times the distance from the eye to the point it looks
+// at (the lion, for the framing cameras). Past it nothing is shadowed, so the
+// shadow pass costs what the near view holds, not the whole field; where the
+// reach cuts the view, the map is widened by kShadowFadePad of its side on
+// each side and the shadows fade out over that margin instead of ending on a
+// line. The default scene's views lie within the reach.
+constexpr double kShadowReach = 4.0;
+constexpr double kShadowFadePad = 0.125;
+
 /// Drawn items of a frame, grouped by model: one instanced draw per part.
 struct InstanceBatch {
   int model;
@@ -235,7 +251,7 @@ struct FrameRenderer::Gpu {
   GlProgram program;
   GLint u_base_color = -1, u_view_projection = -1, u_light_direction = -1, u_light_color = -1, u_ambient = -1;
   GLint u_ground = -1, u_shadows = -1, u_shadow_map = -1, u_shadow_texel = -1, u_shadow_matrix = -1,
-        u_normal_offset = -1;
+        u_normal_offset = -1, u_shadow_fade = -1;
   GlProgram depth_program;
   GLint depth_u_view_projection = -1;
   GlProgram sky_program;
@@ -311,6 +327,7 @@ FrameRenderer::FrameRenderer(GlContext& context, int width, int height, int samp
   g.u_shadow_texel = glGetUniformLocation(program, "u_shadow_texel");
   g.u_shadow_matrix = glGetUniformLocation(program, "u_shadow_matrix");
   g.u_normal_offset = glGetUniformLocation(program, "u_normal_offset");
+  g.u_shadow_fade = glGetUniformLocation(program, "u_shadow_fade");
   g.sky_program = link(kSkyVertexShader, kSkyFragmentShader);
   g.sky_u_inverse_view_projection = glGetUniformLocation(g.sky_program.id(), "u_inverse_view_projection");
   g.sky_u_horizon = glGetUniformLocation(g.sky_program.id(), "u_horizon");
@@ -495,7 +512,9 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
   std::vector<std::size_t> seen;
   for (std::size_t i = 0; i < scene.items.size(); ++i) {
     spheres[i] = itemSphere(scene.items[i], g.bounds.at(static_cast<std::size_t>(scene.items[i].model)));
-    if (!sphereOutsideFrustum(view_projection_d, glm::dvec3(spheres[i]), spheres[i].w)) seen.push_back(i);
+    if (scene.items[i].drawn &&
+        !sphereOutsideFrustum(view_projection_d, glm::dvec3(spheres[i]), spheres[i].w))
+      seen.push_back(i);
   }
   g.by_model.resize(g.models.size());
   auto upload = [&g, &scene](InstanceSet& set, const std::vector<std::size_t>& keep) {
@@ -521,21 +540,32 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
   // extended towards the sun over every item whose sphere overlaps it (a
   // caster out of view still shades what is in view).
   glm::mat4 shadow_matrix(1.0f);
-  float texel_world = 0.0f;
-  const bool shadows = light.shadows && !seen.empty();
+  float texel_world = 0.0f, shadow_fade = 1.0f;
+  const double reach = kShadowReach * glm::length(scene.camera.target - scene.camera.eye);
+  std::vector<std::size_t> shaded;  // seen within the shadows' reach
+  for (std::size_t i : seen)
+    if (glm::length(glm::dvec3(spheres[i]) - scene.camera.eye) - spheres[i].w <= reach) shaded.push_back(i);
+  const bool shadows = light.shadows && !shaded.empty();
   if (shadows) {
     const glm::dvec3 towards_sun = glm::normalize(glm::dvec3(light.direction));
     const glm::dvec3 up =
         std::abs(towards_sun.z) > 0.999 ? glm::dvec3(0.0, 1.0, 0.0) : glm::dvec3(0.0, 0.0, 1.0);
     const glm::dmat4 light_view = glm::lookAt(glm::dvec3(0.0), -towards_sun, up);  // view z = towards the sun
     glm::dvec3 lo(1e300), hi(-1e300);
-    for (std::size_t i : seen) {
+    for (std::size_t i : shaded) {
       const glm::dvec3 c(light_view * glm::dvec4(glm::dvec3(spheres[i]), 1.0));
       lo = glm::min(lo, c - spheres[i].w);
       hi = glm::max(hi, c + spheres[i].w);
     }
+    if (shaded.size() < seen.size()) {
+      const glm::dvec2 pad = kShadowFadePad * glm::dvec2(hi - lo);
+      lo -= glm::dvec3(pad, 0.0);
+      hi += glm::dvec3(pad, 0.0);
+      shadow_fade = static_cast<float>(1.0 / (1.0 + 2.0 * kShadowFadePad));
+    }
     std::vector<std::size_t> casters;
     for (std::size_t i = 0; i < scene.items.size(); ++i) {
+      if (!scene.items[i].casts_shadow) continue;
       const glm::dvec3 c(light_view * glm::dvec4(glm::dvec3(spheres[i]), 1.0));
       const double r = spheres[i].w;
       if (c.x + r < lo.x || c.x - r > hi.x || c.y + r < lo.y || c.y - r > hi.y || c.z + r < lo.z) continue;
@@ -611,6 +641,7 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
   glUniform1f(g.u_shadow_texel, shadows ? 1.0f / static_cast<float>(light.shadow_map_size) : 0.0f);
   glUniformMatrix4fv(g.u_shadow_matrix, 1, GL_FALSE, glm::value_ptr(shadow_matrix));
   glUniform1f(g.u_normal_offset, static_cast<float>(kShadowNormalOffsetTexels) * texel_world);
+  glUniform1f(g.u_shadow_fade, shadow_fade);
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, shadows ? g.shadow_map.id() : 0);
   drawBatches(g.camera_items, true);

@@ -69,14 +69,116 @@ glm::dmat4 hinge(const glm::vec3& pivot, double degrees) {
          glm::translate(glm::dmat4(1.0), -p);
 }
 
+/// The floor, laid in tiles of the ground mesh ([-1, 1]^2, about 2 m as laid)
+/// over the layout's bounding box plus `ground_margin`: the tiles are scaled
+/// to cover the rectangle exactly, so each is culled on its own and the far
+/// ones get the seamless level of detail. The floor receives shadows but
+/// casts none (nothing is under it).
+void addFloor(const Scene& scene, const RenderSettings& settings, const SceneModels& models,
+              const Camera& camera, double pixels_per_metre, std::vector<DrawItem>& items) {
+  glm::dvec2 lo(0.0), hi(0.0);
+  if (!scene.poles.empty()) {
+    lo = glm::dvec2(1e300);
+    hi = glm::dvec2(-1e300);
+    for (const Pole& p : scene.poles) {
+      lo = glm::min(lo, glm::dvec2(p.x - p.radius, p.y - p.radius));
+      hi = glm::max(hi, glm::dvec2(p.x + p.radius, p.y + p.radius));
+    }
+  }
+  const glm::dvec2 centre = 0.5 * (lo + hi);
+  const glm::dvec2 half = glm::max(0.5 * (hi - lo) + glm::dvec2(settings.ground_margin), glm::dvec2(0.5));
+  const glm::ivec2 tiles(std::max(1, static_cast<int>(std::lround(half.x / kFloorTileHalf))),
+                         std::max(1, static_cast<int>(std::lround(half.y / kFloorTileHalf))));
+  const glm::dvec2 tile_half = half / glm::dvec2(tiles);
+  const double reach = glm::length(tile_half);
+  for (int j = 0; j < tiles.y; ++j)
+    for (int i = 0; i < tiles.x; ++i) {
+      const glm::dvec2 c = centre - half + tile_half * glm::dvec2(2 * i + 1, 2 * j + 1);
+      int model = models.ground;
+      if (models.ground_coarse >= 0) {
+        // The tile's nearest point is at least this far from the eye.
+        const double distance = std::max(glm::length(glm::dvec3(c, 0.0) - camera.eye) - reach, 1e-6);
+        if (kFloorSeamWidth * tile_half.x * pixels_per_metre < kFloorSeamBelowPixels * distance)
+          model = models.ground_coarse;
+      }
+      DrawItem tile{model,
+                    glm::mat4(glm::scale(glm::translate(glm::dmat4(1.0), glm::dvec3(c, 0.0)),
+                                         glm::dvec3(tile_half, 1.0))),
+                    glm::vec4(1.0f)};
+      tile.casts_shadow = false;
+      items.push_back(tile);
+    }
+}
+
+/// The transform turning a pole's impostor (facing -y) about its axis so
+/// that it faces `towards` (horizontal; any way when that is zero).
+glm::dmat4 facing(const Pole& p, glm::dvec2 towards) {
+  towards = glm::length(towards) > 1e-9 ? glm::normalize(towards) : glm::dvec2(0.0, -1.0);
+  glm::dmat4 m = glm::translate(glm::dmat4(1.0), glm::dvec3(p.x, p.y, 0.0));
+  glm::dmat4 turn(1.0);
+  turn[0] = glm::dvec4(-towards.y, towards.x, 0.0, 0.0);
+  turn[1] = glm::dvec4(-towards.x, -towards.y, 0.0, 0.0);
+  return glm::scale(m * turn, glm::dvec3(p.radius, p.radius, p.height));
+}
+
+/// Every pole at its real height, scaled to its plate radius, with the
+/// level of detail its plate's projected radius calls for: the full mesh
+/// near, the banded impostor, and the bare one farthest. An impostor faces
+/// the camera and casts no shadow; a second, bare one turned to the sun
+/// (which the camera does not draw) casts the post's shadow instead.
+void addPoles(const Scene& scene, const RenderSettings& settings, const SceneModels& models,
+              const Camera& camera, double pixels_per_metre, std::vector<DrawItem>& items) {
+  const glm::dvec2 sun(settings.light.direction);
+  for (const Pole& p : scene.poles) {
+    const glm::dvec3 top(p.x, p.y, p.height);
+    const double distance = std::max(glm::length(top - camera.eye), 1e-6);
+    const double plate_pixels = p.radius * pixels_per_metre / distance;
+    int impostor = -1;
+    if (models.pole_far >= 0 && plate_pixels < kFarPoleBelowPixels)
+      impostor = models.pole_far;
+    else if (models.pole_coarse >= 0 && plate_pixels < kCoarsePoleBelowPixels)
+      impostor = models.pole_coarse;
+    if (impostor < 0) {
+      items.push_back({models.pole,
+                       glm::mat4(glm::scale(glm::translate(glm::dmat4(1.0), glm::dvec3(p.x, p.y, 0.0)),
+                                            glm::dvec3(p.radius, p.radius, p.height))),
+                       glm::vec4(1.0f)});
+      continue;
+    }
+    DrawItem seen{impostor, glm::mat4(facing(p, glm::dvec2(camera.eye) - glm::dvec2(p.x, p.y))),
+                  glm::vec4(1.0f)};
+    seen.casts_shadow = false;
+    items.push_back(seen);
+    DrawItem shadow{models.pole_far, glm::mat4(facing(p, sun)), glm::vec4(1.0f)};
+    shadow.drawn = false;
+    items.push_back(shadow);
+  }
+}
+
+/// The stage: the poles, then the floor under them (drawn after the poles,
+/// so the floor behind them fails the depth test before it is shaded).
+void addStage(const Scene& scene, const RenderSettings& settings, const SceneModels& models,
+              const Camera& camera, std::vector<DrawItem>& items) {
+  // Pixels per metre at unit distance, for the levels of detail.
+  const double pixels_per_metre = 0.5 * settings.height / std::tan(glm::radians(camera.fov_deg) / 2.0);
+  addPoles(scene, settings, models, camera, pixels_per_metre, items);
+  addFloor(scene, settings, models, camera, pixels_per_metre, items);
+}
+
 }  // namespace
 
 SceneModels loadSceneModels(FrameRenderer& renderer, const AssetSettings& assets) {
   SceneModels m;
   m.ground = renderer.addModel(loadModel(assets.ground));
   m.pole = renderer.addModel(loadModel(assets.pole));
-  if (std::filesystem::path(assets.pole) == std::filesystem::path(defaultAssetsDir()) / "pole.glb")
-    m.pole_coarse = renderer.addModel(makePoleMesh(kCoarsePoleSegments));
+  // Levels of detail only for the shipped meshes (a scene's own are drawn as they are).
+  const std::filesystem::path shipped(defaultAssetsDir());
+  if (std::filesystem::path(assets.pole) == shipped / "pole.glb") {
+    m.pole_coarse = renderer.addModel(makePoleImpostor(true));
+    m.pole_far = renderer.addModel(makePoleImpostor(false));
+  }
+  if (std::filesystem::path(assets.ground) == shipped / "ground.glb")
+    m.ground_coarse = renderer.addModel(makeGroundCoarse());
   m.bone = renderer.addModel(loadModel(assets.bone));
   addLionHead(renderer, loadModel(assets.lion_head), m);
   m.lion_body = renderer.addModel(loadModel(assets.lion_body));
@@ -230,34 +332,7 @@ FrameScene buildFrame(const Scene& scene, const RenderSettings& settings, const 
   out.lighting.shadow_map_size = settings.light.shadow_map_size;
   out.lighting.exposure = static_cast<float>(settings.light.exposure);
 
-  glm::dvec2 lo(0.0), hi(0.0);
-  if (!scene.poles.empty()) {
-    lo = glm::dvec2(1e300);
-    hi = glm::dvec2(-1e300);
-    for (const Pole& p : scene.poles) {
-      lo = glm::min(lo, glm::dvec2(p.x - p.radius, p.y - p.radius));
-      hi = glm::max(hi, glm::dvec2(p.x + p.radius, p.y + p.radius));
-    }
-  }
-  const glm::dvec2 centre = 0.5 * (lo + hi);
-  const glm::dvec2 half = 0.5 * (hi - lo) + glm::dvec2(settings.ground_margin);
-  out.items.push_back({models.ground,
-                       glm::mat4(glm::scale(glm::translate(glm::dmat4(1.0), glm::dvec3(centre, 0.0)),
-                                            glm::dvec3(std::max(half.x, 0.5), std::max(half.y, 0.5), 1.0))),
-                       glm::vec4(1.0f)});
-  // Pixels per metre at unit distance, for the poles' level of detail.
-  const double pixels_per_metre = 0.5 * settings.height / std::tan(glm::radians(camera.fov_deg) / 2.0);
-  for (const Pole& p : scene.poles) {
-    int model = models.pole;
-    if (models.pole_coarse >= 0) {
-      const double distance = glm::length(glm::dvec3(p.x, p.y, p.height) - camera.eye);
-      if (p.radius * pixels_per_metre < kCoarsePoleBelowPixels * distance) model = models.pole_coarse;
-    }
-    out.items.push_back({model,
-                         glm::mat4(glm::scale(glm::translate(glm::dmat4(1.0), glm::dvec3(p.x, p.y, 0.0)),
-                                              glm::dvec3(p.radius, p.radius, p.height))),
-                         glm::vec4(1.0f)});
-  }
+  addStage(scene, settings, models, camera, out.items);
   if (!frame) return out;
 
   addDancer(frame->head, models, kHeadDancerTint, out.items);

@@ -4,8 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
+
+#include <glm/geometric.hpp>
 
 #include "test_support.h"
 
@@ -35,18 +39,49 @@ TEST(DefaultAssets, EachLoadsWithNormalsAndColours) {
   }
 }
 
-TEST(DefaultAssets, PoleIsAUnitCylinderWithAPlateOnTop) {
+TEST(DefaultAssets, PoleIsAPaintedPostUnderAPlateOfRadiusOne) {
   const Model pole = defaultAssets()[1].make();
   ASSERT_EQ(defaultAssets()[1].file, "pole.glb");
-  float max_radius = 0.0f, max_z = 0.0f;
+  float max_radius = 0.0f, max_z = 0.0f, post_radius = 0.0f;
   for (const MeshPart& part : pole.parts)
     for (const glm::vec3& p : part.positions) {
-      max_radius = std::max(max_radius, std::sqrt(p.x * p.x + p.y * p.y));
+      const float r = std::sqrt(p.x * p.x + p.y * p.y);
+      max_radius = std::max(max_radius, r);
       max_z = std::max(max_z, p.z);
+      if (p.z < 1.0f - kPlateThickness - 1e-6f) post_radius = std::max(post_radius, r);
     }
-  EXPECT_NEAR(max_radius, 1.0f, 1e-6f);
-  EXPECT_NEAR(max_z, 1.0f, 1e-6f);
+  EXPECT_NEAR(max_radius, 1.0f, 1e-6f);  // the plate: the scene's radius
+  EXPECT_NEAR(max_z, 1.0f, 1e-6f);       // its top: the scene's height
+  EXPECT_NEAR(post_radius, kPostRadius, 1e-6f);
   EXPECT_EQ(pole.parts.back().name, "plate");
+  ASSERT_EQ(pole.parts.size(), 4u);
+  EXPECT_EQ(pole.parts[1].name, "pole.bands");
+  EXPECT_GT(pole.parts[1].base_color.g, pole.parts[0].base_color.g);  // gold bands on a red post
+}
+
+TEST(DefaultAssets, FloorTileIsBoardsAndSeamsWithoutOverlap) {
+  const Model ground = defaultAssets()[0].make();
+  ASSERT_EQ(defaultAssets()[0].file, "ground.glb");
+  ASSERT_EQ(ground.parts.size(), 2u);
+  EXPECT_EQ(ground.parts[0].name, "ground");
+  EXPECT_EQ(ground.parts[1].name, "ground.seams");
+  // Every quad lies in z = 0 inside [-1, 1]^2 and together they cover the
+  // tile once: the areas add up to 4.
+  double area = 0.0;
+  for (const MeshPart& part : ground.parts)
+    for (std::size_t t = 0; t + 2 < part.indices.size(); t += 3) {
+      const glm::vec3 a = part.positions[part.indices[t]], b = part.positions[part.indices[t + 1]],
+                      c = part.positions[part.indices[t + 2]];
+      const glm::vec3 n = glm::cross(b - a, c - a);
+      EXPECT_GT(n.z, 0.0f);  // facing up
+      area += 0.5 * n.z;
+      for (const glm::vec3& p : {a, b, c}) {
+        EXPECT_EQ(p.z, 0.0f);
+        EXPECT_LE(std::abs(p.x), 1.0f);
+        EXPECT_LE(std::abs(p.y), 1.0f);
+      }
+    }
+  EXPECT_NEAR(area, 4.0, 1e-4);
 }
 
 }  // namespace

@@ -180,7 +180,7 @@ TEST_P(RendererOnBackend, CullsPolesOutsideTheView) {
   far.model = models.pole;
   view.items.push_back(far);
   renderer.render(view, false, with, &t_with);
-  EXPECT_EQ(view.items.size(), 2 + scene.poles.size());
+  EXPECT_EQ(view.items.size(), plain.items.size() + 1);
   EXPECT_GT(t_with.triangles, 0u);
   EXPECT_EQ(t_with.triangles, t_without.triangles);
   EXPECT_EQ(with.rgba, without.rgba);
@@ -194,9 +194,11 @@ Scene tinyWithLight(const nlohmann::json& light) {
 }
 
 TEST_P(RendererOnBackend, ShadowsFallBehindThePole) {
-  // Sun at 45 degrees from -x: pole A (1.5 m, radius 0.4) throws its shadow
-  // along +x over x in [-0.4, 1.9], |y| < 0.4; the floor at (1, -0.2) lies in
-  // it and in view, the floor at (-1.5, -2) is open. Open: fill 0.2 + sun
+  // Sun at 45 degrees from -x: pole A (1.5 m, plate radius 0.4, post 0.16)
+  // throws its plate's shadow along +x over x in [1.1, 1.9], |y| < 0.4 (its
+  // post's over |y| < 0.16); the floor at (1.5, -0.2) lies in the plate's
+  // shadow and in view, the floor at (-1.5, -2) is open. At 160x90 pole A is
+  // an impostor: the shadow comes from its sun-facing twin. Open: fill 0.2 + sun
   // 0.707; shadowed: the fill only, 0.22 of it. Measured on llvmpipe: 0.2205
   // of it in every channel (the floor is uniformly shadowed there, no
   // leaks); asserted below 0.4 of it, and equal to the fill-only colour.
@@ -204,7 +206,7 @@ TEST_P(RendererOnBackend, ShadowsFallBehindThePole) {
   const Rendered on = renderTiny(GetParam(), 4, tinyWithLight(sun));
   const glm::vec3 base(on.ground.parts[0].base_color);
   const glm::vec3 open = linearAt(on, project(on, {-1.5, -2.0, 0.0}));
-  const glm::vec3 under = linearAt(on, project(on, {1.0, -0.2, 0.0}));
+  const glm::vec3 under = linearAt(on, project(on, {1.5, -0.2, 0.0}));
   expectColour(open, base * (0.2f + 0.70711f), "open floor");
   for (int c = 0; c < 3; ++c) EXPECT_LT(under[c], 0.4f * open[c]) << "channel " << c;
   expectColour(under, base * 0.2f, "shadowed floor (fill only)");
@@ -212,7 +214,7 @@ TEST_P(RendererOnBackend, ShadowsFallBehindThePole) {
   nlohmann::json plain = sun;
   plain["shadows"] = false;
   const Rendered off = renderTiny(GetParam(), 4, tinyWithLight(plain));
-  expectColour(linearAt(off, project(off, {1.0, -0.2, 0.0})), open, "floor with shadows off");
+  expectColour(linearAt(off, project(off, {1.5, -0.2, 0.0})), open, "floor with shadows off");
 }
 
 TEST_P(RendererOnBackend, NoShadowAcneOnALitPlane) {

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 
 #include "liondance/animator/animator.h"
@@ -113,26 +115,102 @@ TEST(Culling, SphereOutsideTheFrustum) {
   EXPECT_FALSE(sphereOutsideFrustum(vp, {0.0, -8.0, 4.0}, 1.0));  // around the eye
 }
 
-TEST(LevelOfDetail, FarPolesGetTheCoarseMesh) {
+/// The items of `view` drawn with one of `models`.
+std::vector<DrawItem> itemsOf(const FrameScene& view, std::initializer_list<int> models) {
+  std::vector<DrawItem> out;
+  for (const DrawItem& item : view.items)
+    if (std::find(models.begin(), models.end(), item.model) != models.end()) out.push_back(item);
+  return out;
+}
+
+TEST(LevelOfDetail, FarPolesGetImpostorsThatFaceTheCamera) {
   Scene scene = test::tinyScene();
   scene.poles.resize(1);
   scene.poles[0].x = 0.0;
   scene.poles[0].y = 0.0;
+  scene.poles[0].radius = 0.15;
   RenderSettings s = parseRenderSettings(scene);
   s.width = 640;
   s.height = 360;
+  s.light.direction = {-0.4, -0.6, 0.7};
   SceneModels models;
   models.ground = 0;
   models.pole = 1;
   models.pole_coarse = 2;
+  models.pole_far = 3;
   Camera camera;
   camera.target = {0.0, 0.0, scene.poles[0].height};
-  camera.eye = camera.target + glm::dvec3(0.0, -5.0, 2.0);
-  EXPECT_EQ(buildFrame(scene, s, models, nullptr, camera).items[1].model, models.pole);
-  camera.eye = camera.target + glm::dvec3(0.0, -150.0, 40.0);
-  EXPECT_EQ(buildFrame(scene, s, models, nullptr, camera).items[1].model, models.pole_coarse);
-  models.pole_coarse = -1;  // a scene's own pole mesh: no level of detail
-  EXPECT_EQ(buildFrame(scene, s, models, nullptr, camera).items[1].model, models.pole);
+  // 360 px high, 45 degrees: a 0.15 m plate is 65 px wide over the distance in metres.
+  auto poles = [&](const glm::dvec3& offset) {
+    camera.eye = camera.target + offset;
+    return itemsOf(buildFrame(scene, s, models, nullptr, camera), {1, 2, 3});
+  };
+  std::vector<DrawItem> near = poles({0.0, -4.0, 1.0});  // ~16 px
+  ASSERT_EQ(near.size(), 1u);
+  EXPECT_EQ(near[0].model, models.pole);
+  EXPECT_TRUE(near[0].casts_shadow && near[0].drawn);
+
+  std::vector<DrawItem> middle = poles({-8.0, -8.0, 3.0});  // ~5.5 px
+  ASSERT_EQ(middle.size(), 2u);
+  EXPECT_EQ(middle[0].model, models.pole_coarse);
+  EXPECT_TRUE(middle[0].drawn);
+  EXPECT_FALSE(middle[0].casts_shadow);
+  // Its face (local -y) turned towards the eye, seen from above.
+  const glm::dvec3 face = -glm::normalize(glm::dvec3(glm::dmat4(middle[0].transform)[1]));
+  EXPECT_NEAR(glm::dot(face, glm::normalize(glm::dvec3(-1.0, -1.0, 0.0))), 1.0, 1e-6);
+  // Its shadow: the bare impostor facing the sun, not drawn by the camera.
+  EXPECT_EQ(middle[1].model, models.pole_far);
+  EXPECT_FALSE(middle[1].drawn);
+  EXPECT_TRUE(middle[1].casts_shadow);
+  const glm::dvec3 sun = glm::normalize(glm::dvec3(s.light.direction.x, s.light.direction.y, 0.0));
+  EXPECT_NEAR(glm::dot(-glm::normalize(glm::dvec3(glm::dmat4(middle[1].transform)[1])), sun), 1.0, 1e-6);
+
+  std::vector<DrawItem> far = poles({0.0, -60.0, 10.0});  // ~1 px
+  ASSERT_EQ(far.size(), 2u);
+  EXPECT_EQ(far[0].model, models.pole_far);
+  EXPECT_TRUE(far[0].drawn);
+
+  models.pole_coarse = models.pole_far = -1;  // a scene's own pole mesh: no level of detail
+  far = poles({0.0, -60.0, 10.0});
+  ASSERT_EQ(far.size(), 1u);
+  EXPECT_EQ(far[0].model, models.pole);
+}
+
+TEST(Floor, TilesCoverTheLayoutAndMarginExactly) {
+  Scene scene = test::tinyScene();  // poles at (0, 0) r 0.4 and (2, 1) r 0.3
+  RenderSettings s = parseRenderSettings(scene);
+  s.ground_margin = 3.0;
+  SceneModels models;
+  models.ground = 0;
+  models.pole = 1;
+  models.ground_coarse = 2;
+  Camera camera;
+  camera.target = {1.0, 0.5, 0.0};
+  camera.eye = {1.0, -3.0, 2.0};
+  const std::vector<DrawItem> tiles = itemsOf(buildFrame(scene, s, models, nullptr, camera), {0, 2});
+  // The layout spans x -0.4..2.3, y -0.4..1.3; plus 3 m: 8.7 x 7.7 m, in
+  // tiles of about 2 m: 4 x 4.
+  ASSERT_EQ(tiles.size(), 16u);
+  glm::dvec2 lo(1e9), hi(-1e9);
+  double area = 0.0;
+  int near = 0;
+  for (const DrawItem& t : tiles) {
+    const glm::dmat4 m(t.transform);
+    const glm::dvec2 c(m[3]), half(m[0][0], m[1][1]);
+    lo = glm::min(lo, c - half);
+    hi = glm::max(hi, c + half);
+    area += 4.0 * half.x * half.y;
+    EXPECT_FALSE(t.casts_shadow);  // the floor receives shadows, casts none
+    if (t.model == models.ground) ++near;
+  }
+  EXPECT_NEAR(lo.x, -3.4, 1e-5);
+  EXPECT_NEAR(lo.y, -3.4, 1e-5);
+  EXPECT_NEAR(hi.x, 5.3, 1e-5);
+  EXPECT_NEAR(hi.y, 4.3, 1e-5);
+  EXPECT_NEAR(area, 8.7 * 7.7, 1e-3);  // no overlaps, no gaps
+  // At 160x90 the seams fade within a few metres: near tiles keep them, far ones not.
+  EXPECT_GT(near, 0);
+  EXPECT_LT(near, 16);
 }
 
 // The jaw turns about its hinge and the eyelids about their eyes, in the

@@ -2,8 +2,11 @@
 // The default meshes (scenes/assets/*.glb), built in code so that the asset
 // tool writes them reproducibly and tests can regenerate and compare them.
 // Each is in its own unit frame; the renderer scales and places it:
-//   ground.glb     square [-1, 1]^2 at z = 0, facing +z
-//   pole.glb       cylinder of radius 1 from z = 0 to z = 1; "plate" is its top cap
+//   ground.glb     one floor tile, square [-1, 1]^2 at z = 0, facing +z: boards
+//                  ("ground") and the seams between them ("ground.seams")
+//   pole.glb       a pole of unit height under a plate of radius 1: the post
+//                  (kPostRadius, red with gold bands at the foot and the top), the plate's rim and its
+//                  top cap "plate" at z = 1, the last part
 //   bone.glb       cylinder of radius 1 from z = 0 to z = 1 (a limb between two joints)
 //   lion_head.glb  the lion's head around its origin, facing +y (x right, z up:
 //                  the animator's body frame), about 0.6 m wide; its parts are
@@ -41,9 +44,27 @@ struct DefaultAsset {
   Model (*make)();
 };
 
-/// pole.glb with `segments` around (the shipped file has 32): the far poles'
-/// level of detail.
+/// The stage's proportions, in the meshes' unit frames.
+constexpr float kPostRadius = 0.4f;        ///< post radius / plate radius
+constexpr float kPlateThickness = 0.015f;  ///< plate rim / pole height
+constexpr int kPoleSegments = 16;          ///< around the shipped pole
+constexpr int kFloorBoardRows = 10;        ///< boards across a 2 m tile (0.2 m each)
+constexpr float kFloorSeamWidth = 0.012f;  ///< tile units (m at the shipped 2 m tile)
+
+/// pole.glb with `segments` around (the shipped file has kPoleSegments):
+/// the middle distance's level of detail.
 Model makePoleMesh(int segments);
+
+/// The far poles' levels of detail, for a renderer that turns them to face
+/// the camera: the post as quads across its axis (in the x-z plane, facing
+/// -y), and the plate as a polygon on top. `banded`: the gold bands and an
+/// octagonal plate (12 triangles); else the red post and a hexagonal plate
+/// (6 triangles).
+Model makePoleImpostor(bool banded);
+
+/// A floor tile without seams, the boards' colour: the far floor's level of
+/// detail (where a seam would be under half a pixel wide).
+Model makeGroundCoarse();
 
 /// Every default asset, in a fixed order.
 const std::vector<DefaultAsset>& defaultAssets();

@@ -42,9 +42,11 @@ struct Lighting {
 
 /// A model placed in the world.
 struct DrawItem {
-  int model = 0;           ///< index returned by FrameRenderer::addModel
-  glm::mat4 transform{1};  ///< model to world
-  glm::vec4 tint{1.0f};    ///< multiplies every part's base colour
+  int model = 0;             ///< index returned by FrameRenderer::addModel
+  glm::mat4 transform{1};    ///< model to world
+  glm::vec4 tint{1.0f};      ///< multiplies every part's base colour
+  bool casts_shadow = true;  ///< drawn into the sun's depth map (the floor and impostors are not)
+  bool drawn = true;         ///< drawn by the camera (false: it only casts a shadow)
 };
 
 struct FrameScene {

@@ -12,22 +12,33 @@
 
 namespace liondance {
 
-/// Model indices in a FrameRenderer, one per asset; `pole_coarse` is the
-/// far poles' level of detail (-1: none, when the scene names its own pole).
+/// Model indices in a FrameRenderer, one per asset. Levels of detail, made
+/// only when the scene uses the shipped mesh (-1: none): `pole_coarse` (the
+/// banded impostor) and `pole_far` (the bare one) for the poles,
+/// `ground_coarse` (the floor tile without seams) for the far floor.
 /// The lion head's moving parts (default_assets.h: the jaw, the eyelids) are
 /// models of their own when its file has them (-1: none; `lion_head` is then
 /// the whole head, drawn as one piece).
 struct SceneModels {
   int ground = -1, pole = -1, pole_coarse = -1, bone = -1, lion_head = -1, lion_body = -1;
   int lion_jaw = -1, lion_eyelid_left = -1, lion_eyelid_right = -1;
+  int pole_far = -1, ground_coarse = -1;
 };
 
-/// Segments of the coarse pole (the shipped pole.glb has 32).
-constexpr int kCoarsePoleSegments = 8;
 /// A pole whose plate projects to a radius below this many pixels is drawn
-/// with the coarse mesh: its outline then differs from the full pole's by at
-/// most radius × (1 - cos(π / 8)) < 0.16 px.
-constexpr double kCoarsePoleBelowPixels = 2.0;
+/// as the banded impostor (default_assets.h), turned to face the camera: the
+/// post's outline is exact (a cylinder's silhouette is a band of its width),
+/// the octagonal plate's within radius × (1 - cos(π / 8)) < 0.8 px of the
+/// circle's.
+constexpr double kCoarsePoleBelowPixels = 14.0;
+/// Below this, the bare impostor: no bands, a hexagonal plate (within
+/// radius × (1 - cos(π / 6)) < 0.4 px).
+constexpr double kFarPoleBelowPixels = 3.0;
+/// Half the side of a floor tile as laid (m): tiles are about 2 m square.
+constexpr double kFloorTileHalf = 1.0;
+/// A floor tile whose nearest point is so far that its seams project under
+/// this many pixels wide is drawn without them.
+constexpr double kFloorSeamBelowPixels = 1.0;
 
 /// Loads the assets named by `settings` (InputError naming a bad file) and
 /// uploads them, with the coarse pole when the pole is the default asset.

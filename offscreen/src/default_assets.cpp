@@ -80,7 +80,7 @@ MeshPart disc(const std::string& name, int segments, float z, bool up, glm::vec4
 // The stage (../shared/LOOK.md: competition poles are posts painted red with
 // round plates on top, standing on a stage floor).
 const glm::vec4 kBoardColour{0.24f, 0.13f, 0.065f, 1.0f};  ///< warm varnished wood
-const glm::vec4 kSeamColour{0.05f, 0.03f, 0.02f, 1.0f};    ///< the dark gaps between boards
+const glm::vec4 kSeamColour{0.13f, 0.07f, 0.035f, 1.0f};   ///< the gaps between boards, darker
 const glm::vec4 kPostRed{0.50f, 0.04f, 0.03f, 1.0f};
 const glm::vec4 kBandGold{0.85f, 0.58f, 0.10f, 1.0f};
 const glm::vec4 kPlateColour{0.55f, 0.34f, 0.13f, 1.0f};

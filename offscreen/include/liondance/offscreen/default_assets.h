@@ -51,14 +51,13 @@ constexpr int kPoleSegments = 16;          ///< around the shipped pole
 constexpr int kFloorBoardRows = 10;        ///< boards across a 2 m tile (0.2 m each)
 constexpr float kFloorSeamWidth = 0.012f;  ///< tile units (m at the shipped 2 m tile)
 
-/// pole.glb with `segments` around (the shipped file has kPoleSegments):
-/// the middle distance's level of detail.
+/// pole.glb with `segments` around (the shipped file has kPoleSegments).
 Model makePoleMesh(int segments);
 
 /// The far poles' levels of detail, for a renderer that turns them to face
 /// the camera: the post as quads across its axis (in the x-z plane, facing
-/// -y), and the plate as a polygon on top. `banded`: the gold bands and an
-/// octagonal plate (12 triangles); else the red post and a hexagonal plate
+/// -y), and the plate as a polygon on top. `banded`: the gold bands and a
+/// 10-sided plate (14 triangles); else the red post and a hexagonal plate
 /// (6 triangles).
 Model makePoleImpostor(bool banded);
 

@@ -28,7 +28,7 @@ struct SceneModels {
 /// A pole whose plate projects to a radius below this many pixels is drawn
 /// as the banded impostor (default_assets.h), turned to face the camera: the
 /// post's outline is exact (a cylinder's silhouette is a band of its width),
-/// the octagonal plate's within radius × (1 - cos(π / 8)) < 0.8 px of the
+/// the 10-sided plate's within radius × (1 - cos(π / 10)) < 0.7 px of the
 /// circle's.
 constexpr double kCoarsePoleBelowPixels = 14.0;
 /// Below this, the bare impostor: no bands, a hexagonal plate (within

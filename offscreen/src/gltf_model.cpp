@@ -4,6 +4,7 @@
 // program's one tinygltf implementation.
 #include <tiny_gltf.h>
 
+#include <algorithm>
 #include <cstring>
 #include <functional>
 #include <sstream>
@@ -181,15 +182,11 @@ class Reader {
 
 }  // namespace
 
-Model loadModel(const std::string& path) {
-  tinygltf::TinyGLTF loader;
-  tinygltf::Model gltf;
-  std::string error, warning;
-  const bool binary = path.size() >= 4 && path.compare(path.size() - 4, 4, ".glb") == 0;
-  const bool ok = binary ? loader.LoadBinaryFromFile(&gltf, &error, &warning, path)
-                         : loader.LoadASCIIFromFile(&gltf, &error, &warning, path);
-  if (!ok) throw InputError(path, "", "cannot read glTF: " + (error.empty() ? warning : error));
-  Reader reader(gltf, path);
+namespace {
+
+/// The default scene's meshes of a parsed glTF (or every mesh where there is no scene).
+Model modelFromGltf(const tinygltf::Model& gltf, const std::string& name) {
+  Reader reader(gltf, name);
   Model model;
   if (!gltf.scenes.empty()) {
     const std::size_t scene = gltf.defaultScene >= 0 ? static_cast<std::size_t>(gltf.defaultScene) : 0;
@@ -199,8 +196,50 @@ Model loadModel(const std::string& path) {
     for (std::size_t m = 0; m < gltf.meshes.size(); ++m)
       reader.addMesh(static_cast<int>(m), glm::dmat4(1.0), model);
   }
-  if (model.parts.empty()) throw InputError(path, "", "glTF has no triangle meshes");
+  if (model.parts.empty()) throw InputError(name, "", "glTF has no triangle meshes");
   return model;
+}
+
+}  // namespace
+
+Model loadModel(const std::string& path) {
+  tinygltf::TinyGLTF loader;
+  tinygltf::Model gltf;
+  std::string error, warning;
+  const bool binary = path.size() >= 4 && path.compare(path.size() - 4, 4, ".glb") == 0;
+  const bool ok = binary ? loader.LoadBinaryFromFile(&gltf, &error, &warning, path)
+                         : loader.LoadASCIIFromFile(&gltf, &error, &warning, path);
+  if (!ok) throw InputError(path, "", "cannot read glTF: " + (error.empty() ? warning : error));
+  return modelFromGltf(gltf, path);
+}
+
+Model loadModelFromBytes(const std::string& bytes, const std::string& name) {
+  tinygltf::TinyGLTF loader;
+  // Bytes have no folder: a buffer or image that names a file is refused
+  // (tinygltf reports it as a load error) instead of being read from the
+  // working directory.
+  tinygltf::FsCallbacks no_files{};
+  no_files.FileExists = [](const std::string&, void*) { return false; };
+  no_files.ExpandFilePath = [](const std::string& path, void*) { return path; };
+  no_files.ReadWholeFile = [](std::vector<unsigned char>*, std::string* err, const std::string& path, void*) {
+    if (err) *err += "a model read from memory cannot refer to the file \"" + path + "\"\n";
+    return false;
+  };
+  no_files.WriteWholeFile = [](std::string* err, const std::string&, const std::vector<unsigned char>&,
+                               void*) {
+    if (err) *err += "no files are written\n";
+    return false;
+  };
+  loader.SetFsCallbacks(no_files);
+  tinygltf::Model gltf;
+  std::string error, warning;
+  const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
+  const auto size = static_cast<unsigned int>(std::min<std::size_t>(bytes.size(), 0xFFFFFFFFu));
+  const bool binary = bytes.size() >= 4 && bytes.compare(0, 4, "glTF") == 0;
+  const bool ok = binary ? loader.LoadBinaryFromMemory(&gltf, &error, &warning, data, size, "")
+                         : loader.LoadASCIIFromString(&gltf, &error, &warning, bytes.data(), size, "");
+  if (!ok) throw InputError(name, "", "cannot read glTF: " + (error.empty() ? warning : error));
+  return modelFromGltf(gltf, name);
 }
 
 void saveModel(const std::string& path, const Model& model) {

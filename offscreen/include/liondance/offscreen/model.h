@@ -32,6 +32,12 @@ struct Model {
 /// primitive's baseColorFactor. Throws InputError naming the file.
 Model loadModel(const std::string& path);
 
+/// The same from a .glb's bytes (starting "glTF") or a .gltf's text, read
+/// from memory (the fuzz target's entry point): buffers and images must be
+/// inside (the GLB chunk or data: URIs); one naming a file is an error.
+/// `name` stands for the file in errors.
+Model loadModelFromBytes(const std::string& bytes, const std::string& name);
+
 /// Writes `model` as a binary glTF (.glb), one node and mesh per part, through
 /// a temporary file. The bytes depend only on `model`.
 void saveModel(const std::string& path, const Model& model);

@@ -10,6 +10,7 @@ add_library(liondance_offscreen_test_support STATIC test_support.cpp)
 target_link_libraries(liondance_offscreen_test_support
   PUBLIC liondance_offscreen GTest::gtest
   PRIVATE liondance_warnings)
+target_compile_definitions(liondance_offscreen_test_support PRIVATE LIONDANCE_SCENES_DIR="${LIONDANCE_SCENES_DIR}")
 
 set(offscreen_test_definitions
   LIONDANCE_SCENES_DIR="${LIONDANCE_SCENES_DIR}"
@@ -37,6 +38,7 @@ add_executable(liondance_offscreen_gltests
   frame_image_gltest.cpp
   render_job_test.cpp
   reference_image_test.cpp
+  shadow_gltest.cpp
   lion_head_gltest.cpp)
 add_dependencies(liondance_offscreen_gltests liondance liondance_assets)
 

@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
-# Accepts the current renders as the offscreen reference images, after you
+# Accepts the current renders as the offscreen reference images (the tiny
+# still, the sliding lion, and the demo through the side, front and top
+# presets: every test whose name has "Reference"), after you
 # have looked at them (a failing run leaves them, with diffs, under
 # BUILD/tests/offscreen/offscreen_reference_failures/). Usage:
 #   tests/offscreen/accept_references.sh [BUILD_DIR]   (default build/release)

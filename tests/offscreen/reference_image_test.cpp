@@ -1,12 +1,14 @@
-// Regression images: the tiny scene (still) and the made-up sliding lion against reviewed references in
-// tests/offscreen/reference. A failing run writes the actual image and a diff (|actual - reference|, x8)
-// under the build tree's offscreen_reference_failures/. To accept reviewed images as the new references, run
-// accept_references.sh.
+// Regression images: the tiny scene (still), the made-up sliding lion and three shots of the demo
+// (scenes/default.json as the program plans and animates it, through the side, front and top camera
+// presets at 640x360) against reviewed references in tests/offscreen/reference. A failing run writes the
+// actual image and a diff (|actual - reference|, x8) under the build tree's offscreen_reference_failures/. To
+// accept reviewed images as the new references, run accept_references.sh.
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -117,6 +119,42 @@ TEST(Reference, SlidingLionLastFrame) {
   renderSequence(scene, &motion, o, nullptr);
   compareWithReference(dir / "frame_0002.png", "sliding_lion_0002.png");
 }
+
+// The demo through the framing presets: frames picked where the lion is mid-move
+// and its head, cloth and both dancers' legs show (the look of the whole
+// pipeline: plans, motion, meshes, light). A change to the planner, animator
+// or look moves these on purpose; re-accept them with accept_references.sh.
+struct DemoShot {
+  CameraMode camera;
+  int frame;
+};
+
+class DemoReference : public ::testing::TestWithParam<DemoShot> {};
+
+TEST_P(DemoReference, Frame) {
+  const DemoShot shot = GetParam();
+  const auto dir = test::scratchDir();
+  const Motion& motion = test::demoMotion();
+  ASSERT_LT(static_cast<std::size_t>(shot.frame), motion.frames.size());
+  RenderOptions o;
+  o.context.backend = Backend::kEgl;
+  o.output = dir.string();
+  o.frames = std::to_string(shot.frame);
+  o.render.width = 640;
+  o.render.height = 360;
+  o.render.camera = shot.camera;
+  renderSequence(test::demoScene(), &motion, o, nullptr);
+  char frame[32];
+  std::snprintf(frame, sizeof frame, "frame_%04d.png", shot.frame);
+  compareWithReference(dir / frame, std::string("demo_") + toString(shot.camera) + ".png");
+}
+
+INSTANTIATE_TEST_SUITE_P(Offscreen, DemoReference,
+                         ::testing::Values(DemoShot{CameraMode::kSide, 160}, DemoShot{CameraMode::kFront, 40},
+                                           DemoShot{CameraMode::kTop, 110}),
+                         [](const ::testing::TestParamInfo<DemoShot>& shot) {
+                           return std::string(toString(shot.param.camera));
+                         });
 
 }  // namespace
 }  // namespace liondance

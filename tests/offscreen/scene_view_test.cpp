@@ -1,16 +1,21 @@
-// What a frame shows, without GL: the camera presets keep the lion in frame
-// over the default scene's whole motion, the culling test, and the far
-// poles' level of detail.
+// What a frame shows, without GL: the follow camera keeps the lion in frame
+// over every frame of every shipped scene (and the side, front and top
+// presets over the demo's), the culling test, and the far poles' level of
+// detail.
 
 #include "liondance/offscreen/scene_view.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 
 #include "liondance/animator/animator.h"
 #include "liondance/base/input_error.h"
 #include "liondance/offscreen/default_assets.h"
+#include "liondance/offscreen/model.h"
 #include "liondance/planner/search.h"
 #include "test_support.h"
 
@@ -60,37 +65,145 @@ TEST(Camera, PresetsParseFromTheSceneFileAndTheCommandLine) {
   }
 }
 
-// Every lion point of every frame, projected with the frame's camera, lies
-// inside the image, and the lion is at least a quarter of the image high.
+// Every shipped scene with a path, planned and animated once (as the program does).
+struct Shipped {
+  std::string file;
+  Scene scene;
+  Motion motion;
+};
+
+const std::vector<Shipped>& shippedScenes() {
+  static const std::vector<Shipped> all = [] {
+    std::vector<std::string> files;
+    for (const auto& entry : std::filesystem::directory_iterator(LIONDANCE_SCENES_DIR))
+      if (entry.path().extension() == ".json" &&
+          entry.path().filename().string().find("schema") == std::string::npos)
+        files.push_back(entry.path().filename().string());
+    std::sort(files.begin(), files.end());
+    std::vector<Shipped> out;
+    for (const std::string& file : files) {
+      Shipped s;
+      s.file = file;
+      s.scene = loadScene(std::string(LIONDANCE_SCENES_DIR) + "/" + file);
+      const Plan plan = planScene(s.scene);
+      if (plan.status != SearchStatus::kFound) continue;
+      s.motion = animate(s.scene, plan, parseAnimationSettings(s.scene));
+      out.push_back(std::move(s));
+    }
+    return out;
+  }();
+  return all;
+}
+
+// What must be in the picture: not only the points the camera frames (the
+// joints, the head's origin, the cloth's centre line) but the lion's extent
+// around them: the corners of the head mesh's bounding box where the head
+// is, a cube of 0.35 m half-side around each cloth point (the tube is at most
+// 0.30 m thick about its centre line today) and of 0.10 m around each joint
+// (limbs, shoes).
+std::vector<glm::dvec3> lionExtent(const MotionFrame& frame, const Model& head) {
+  std::vector<glm::dvec3> out;
+  auto cube = [&](const glm::dvec3& c, double h) {
+    for (int k = 0; k < 8; ++k)
+      out.push_back(c + h * glm::dvec3(k & 1 ? 1.0 : -1.0, k & 2 ? 1.0 : -1.0, k & 4 ? 1.0 : -1.0));
+  };
+  for (const DancerPose* d : {&frame.head, &frame.tail})
+    for (const glm::dvec3& j : d->joints) cube(j, 0.10);
+  for (const glm::dvec3& b : frame.body) cube(b, 0.35);
+  glm::vec3 lo(1e30f), hi(-1e30f);
+  for (const MeshPart& part : head.parts)
+    for (const glm::vec3& p : part.positions) {
+      lo = glm::min(lo, p);
+      hi = glm::max(hi, p);
+    }
+  for (int k = 0; k < 8; ++k) {
+    const glm::dvec3 corner(k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z);
+    out.push_back(frame.lion_head.position + frame.lion_head.rotation * corner);
+  }
+  return out;
+}
+
+// The lion's extent projected with `mode`'s camera in every frame of `motion`
+// lies inside the image; with `min_half_height`, the framed points span at
+// least that fraction of the image's height; the eye never jumps.
+void expectLionInEveryFrame(const Scene& scene, const Motion& motion, CameraMode mode, double min_half_height,
+                            const std::string& what) {
+  RenderSettings s = parseRenderSettings(scene);
+  s.camera.mode = mode;
+  const Model head = loadModel(s.assets.lion_head);
+  const std::vector<Camera> track = cameraTrack(s, &motion);
+  ASSERT_EQ(track.size(), motion.frames.size()) << what;
+  const double aspect = static_cast<double>(s.width) / s.height;
+  int failures = 0;
+  double widest = 0.0, smallest = 1e300;
+  for (std::size_t i = 0; i < track.size() && failures < 5; ++i) {
+    const glm::dmat4 vp = projectionMatrix(track[i], aspect) * viewMatrix(track[i]);
+    auto ndc = [&](const glm::dvec3& p) {
+      const glm::dvec4 clip = vp * glm::dvec4(p, 1.0);
+      return clip.w > 0.0 ? glm::dvec3(clip) / clip.w : glm::dvec3(1e9);
+    };
+    double worst = 0.0;
+    for (const glm::dvec3& p : lionExtent(motion.frames[i], head)) {
+      const glm::dvec3 q = ndc(p);
+      worst = std::max({worst, std::abs(q.x), std::abs(q.y)});
+    }
+    double lo = 1e300, hi = -1e300;
+    for (const glm::dvec3& p : lionPoints(motion.frames[i])) {
+      lo = std::min(lo, ndc(p).y);
+      hi = std::max(hi, ndc(p).y);
+    }
+    EXPECT_LT(worst, 1.0) << what << " frame " << i << ": the lion reaches past the image's edge";
+    EXPECT_GE((hi - lo) / 2.0, min_half_height) << what << " frame " << i << ": the lion is too small";
+    // Smooth: no cut between frames.
+    if (i > 0) {
+      EXPECT_LT(glm::length(track[i].eye - track[i - 1].eye), 0.2) << what << " frame " << i;
+    }
+    if (worst >= 1.0 || (hi - lo) / 2.0 < min_half_height) ++failures;
+    widest = std::max(widest, worst);
+    smallest = std::min(smallest, (hi - lo) / 2.0);
+  }
+  std::printf(
+      "%s: %zu frames, the lion reaches %.2f of the way to the edge at most, spans %.2f of the height at "
+      "least\n",
+      what.c_str(), track.size(), widest, smallest);
+}
+
+TEST(Camera, FollowKeepsTheWholeLionInEveryFrameOfEveryShippedScene) {
+  ASSERT_GE(shippedScenes().size(), 5u);
+  for (const Shipped& s : shippedScenes()) {
+    ASSERT_GT(s.motion.frames.size(), 30u) << s.file;
+    // At least a quarter of the image's height: half of NDC's [-1, 1] span is 0.25.
+    expectLionInEveryFrame(s.scene, s.motion, CameraMode::kFollow, 0.25, s.file + " follow");
+  }
+}
+
 TEST(Camera, FramingPresetsKeepTheWholeLionInEveryFrame) {
   const Motion& motion = defaultMotion();
   ASSERT_GT(motion.frames.size(), 100u);
-  for (CameraMode mode : {CameraMode::kFollow, CameraMode::kSide, CameraMode::kFront, CameraMode::kTop}) {
-    const RenderSettings s = defaultSettings(mode);
-    const std::vector<Camera> track = cameraTrack(s, &motion);
-    ASSERT_EQ(track.size(), motion.frames.size());
-    const double aspect = static_cast<double>(s.width) / s.height;
-    for (std::size_t i = 0; i < track.size(); ++i) {
-      const glm::dmat4 vp = projectionMatrix(track[i], aspect) * viewMatrix(track[i]);
-      double lo = 1e300, hi = -1e300;
-      for (const glm::dvec3& p : lionPoints(motion.frames[i])) {
-        const glm::dvec4 clip = vp * glm::dvec4(p, 1.0);
-        ASSERT_GT(clip.w, 0.0) << toString(mode) << " frame " << i;
-        const glm::dvec3 ndc = glm::dvec3(clip) / clip.w;
-        ASSERT_LT(std::abs(ndc.x), 1.0) << toString(mode) << " frame " << i;
-        ASSERT_LT(std::abs(ndc.y), 1.0) << toString(mode) << " frame " << i;
-        lo = std::min(lo, ndc.y);
-        hi = std::max(hi, ndc.y);
-      }
-      if (mode == CameraMode::kFollow) {
-        EXPECT_GE((hi - lo) / 2.0, 0.25) << "frame " << i;
-      }
-      // Smooth: no cut between frames.
-      if (i > 0) {
-        EXPECT_LT(glm::length(track[i].eye - track[i - 1].eye), 0.2) << toString(mode) << " " << i;
-      }
-    }
+  const Scene scene = loadScene(std::string(LIONDANCE_SCENES_DIR) + "/default.json");
+  for (CameraMode mode : {CameraMode::kSide, CameraMode::kFront, CameraMode::kTop})
+    expectLionInEveryFrame(scene, motion, mode, 0.0, std::string("default.json ") + toString(mode));
+}
+
+// The check sees a lion that leaves the picture: the fixed camera looking
+// away from the lion, and a follow camera pulled in too close.
+TEST(Camera, TheFramingCheckFailsOnALionOutOfFrame) {
+  const Scene scene = loadScene(std::string(LIONDANCE_SCENES_DIR) + "/default.json");
+  RenderSettings s = parseRenderSettings(scene);
+  s.camera.fill = 1.0;
+  s.camera.fov_deg = 20.0;
+  const Model head = loadModel(s.assets.lion_head);
+  const Motion& motion = defaultMotion();
+  const std::vector<Camera> track = cameraTrack(s, &motion);
+  Camera close = track[100];
+  close.eye = close.target + 0.3 * (close.eye - close.target);
+  const glm::dmat4 vp = projectionMatrix(close, static_cast<double>(s.width) / s.height) * viewMatrix(close);
+  double worst = 0.0;
+  for (const glm::dvec3& p : lionExtent(motion.frames[100], head)) {
+    const glm::dvec4 clip = vp * glm::dvec4(p, 1.0);
+    worst = std::max(worst, clip.w > 0.0 ? std::max(std::abs(clip.x), std::abs(clip.y)) / clip.w : 1e9);
   }
+  EXPECT_GT(worst, 1.0);
 }
 
 TEST(Camera, SideLooksAcrossTheTravelAndTopFromAbove) {

@@ -5,7 +5,20 @@
 #include <fstream>
 #include <sstream>
 
+#include "liondance/animator/animator.h"
+#include "liondance/planner/search.h"
+
 namespace liondance::test {
+
+Scene demoScene() { return loadScene(std::string(LIONDANCE_SCENES_DIR) + "/default.json"); }
+
+const Motion& demoMotion() {
+  static const Motion motion = [] {
+    const Scene scene = demoScene();
+    return animate(scene, planScene(scene), parseAnimationSettings(scene));
+  }();
+  return motion;
+}
 
 Scene tinyScene() {
   Scene scene;

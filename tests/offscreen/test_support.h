@@ -23,6 +23,11 @@ Scene tinyScene();
 /// +x over the tiny scene's pole A: independent of the planner and animator.
 Motion slidingLion();
 
+/// The demo: scenes/default.json, and its motion as the program makes it
+/// (planned and animated once per test process).
+Scene demoScene();
+const Motion& demoMotion();
+
 /// A four-pole scene file in `dir` (start = goal, facing +y) with `render_json`
 /// as its render section; for command-line tests with --still.
 std::string writeTinySceneFile(const std::filesystem::path& dir, const std::string& render_json = "{}");

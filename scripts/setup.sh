@@ -10,6 +10,7 @@ packages=(
   libopenimageio-dev openimageio-tools libopenexr-dev libpng-dev time
   python3 python3-glad python3-jsonschema
   libgtest-dev libgmock-dev libbenchmark-dev
+  clang libclang-rt-14-dev
   nodejs ffmpeg parallel
   imagemagick fonts-dejavu-core
   munge slurmctld slurmd slurm-client

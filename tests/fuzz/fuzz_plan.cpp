@@ -1,0 +1,12 @@
+// libFuzzer target: liondance::fuzz::readPlan (readers.h) on every input.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "readers.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  std::string error;
+  liondance::fuzz::readPlan(std::string(reinterpret_cast<const char*>(data), size), error);
+  return 0;
+}

@@ -61,9 +61,14 @@ class Reader {
     if (components <= 0 || component_size <= 0) fail(pointer, "unsupported accessor component type");
     const std::size_t element = static_cast<std::size_t>(components * component_size);
     const std::size_t stride = view.byteStride ? view.byteStride : element;
+    // The bounds without wrapping around: a count, offset or stride as large
+    // as a size_t can hold is an error here, not an allocation below.
+    if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset)
+      fail(pointer, "its buffer view reads past its buffer");
+    if (a.byteOffset > view.byteLength) fail(pointer, "accessor starts past its buffer view");
     const std::size_t begin = view.byteOffset + a.byteOffset;
-    if (a.count > 0 && (begin + stride * (a.count - 1) + element > data.size() ||
-                        begin + stride * (a.count - 1) + element > view.byteOffset + view.byteLength))
+    const std::size_t room = view.byteLength - a.byteOffset;  // bytes from begin to the view's end
+    if (a.count > 0 && (element > room || (a.count - 1) > (room - element) / stride))
       fail(pointer, "accessor reads past its buffer");
     std::vector<Out> out;
     out.reserve(a.count * static_cast<std::size_t>(components));

@@ -170,10 +170,17 @@ class Reader {
     }
   }
 
-  void addNode(int node_index, const glm::dmat4& parent, Model& out, int depth) const {
+  void addNode(int node_index, const glm::dmat4& parent, Model& out, int depth) {
     if (node_index < 0 || static_cast<std::size_t>(node_index) >= model_.nodes.size())
       fail("/nodes", "node index " + std::to_string(node_index) + " out of range");
     if (depth > 64) fail("/nodes", "node tree deeper than 64 (a cycle?)");
+    // glTF nodes form disjoint trees: a node listed twice (two parents, or a
+    // child listed twice) would be drawn once per path, which doubles per
+    // level: 40 levels of it are a trillion meshes from a few hundred bytes.
+    if (visited_.size() != model_.nodes.size()) visited_.assign(model_.nodes.size(), false);
+    if (visited_[static_cast<std::size_t>(node_index)])
+      fail("/nodes/" + std::to_string(node_index), "is reached twice in the scene (a node has one parent)");
+    visited_[static_cast<std::size_t>(node_index)] = true;
     const tinygltf::Node& node = model_.nodes[static_cast<std::size_t>(node_index)];
     const glm::dmat4 transform = parent * nodeMatrix(node);
     if (node.mesh >= 0) addMesh(node.mesh, transform, out);
@@ -183,6 +190,7 @@ class Reader {
  private:
   const tinygltf::Model& model_;
   const std::string& file_;
+  std::vector<bool> visited_;  ///< nodes already placed
 };
 
 }  // namespace

@@ -1,7 +1,11 @@
 #include "liondance/planner/layout.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <map>
+#include <utility>
+#include <vector>
 
 #include "liondance/base/json.h"
 
@@ -138,6 +142,15 @@ void random(ObjectReader& r, std::vector<Pole>& out) {
   checkRoom(r, out, count);
   SplitMix64 rng{seed};
   std::vector<Pole> placed;
+  // Placed poles by square cell of side >= min_gap: a pole closer than
+  // min_gap to a new one lies in the 3x3 cells around it. (Testing against
+  // every placed pole made 100 000 poles take minutes; the layout is the same.)
+  const double cell = std::max({min_gap, (area[2] - area[0]) / 1048576.0, (area[3] - area[1]) / 1048576.0});
+  auto cellOf = [&](double v, double from) {
+    const double q = std::floor((v - from) / cell);
+    return q >= 0.0 ? static_cast<std::int64_t>(std::min(q, 1048577.0)) : std::int64_t{0};  // NaN: 0
+  };
+  std::map<std::pair<std::int64_t, std::int64_t>, std::vector<std::size_t>> cells;
   const std::int64_t max_tries = count * 200;
   for (std::int64_t tries = 0; static_cast<std::int64_t>(placed.size()) < count && tries < max_tries;
        ++tries) {
@@ -146,13 +159,24 @@ void random(ObjectReader& r, std::vector<Pole>& out) {
     p.y = rng.uniform(area[1], area[3]);
     p.height = rng.uniform(heights[0], heights[1]);
     p.radius = radius;
+    const std::int64_t cx = cellOf(p.x, area[0]), cy = cellOf(p.y, area[1]);
     bool fits = true;
-    for (const Pole& q : placed)
-      if ((q.x - p.x) * (q.x - p.x) + (q.y - p.y) * (q.y - p.y) < min_gap * min_gap) {
-        fits = false;
-        break;
+    for (std::int64_t i = cx - 1; fits && i <= cx + 1; ++i)
+      for (std::int64_t j = cy - 1; fits && j <= cy + 1; ++j) {
+        const auto near = cells.find({i, j});
+        if (near == cells.end()) continue;
+        for (std::size_t k : near->second) {
+          const Pole& q = placed[k];
+          if ((q.x - p.x) * (q.x - p.x) + (q.y - p.y) * (q.y - p.y) < min_gap * min_gap) {
+            fits = false;
+            break;
+          }
+        }
       }
-    if (fits) placed.push_back(p);
+    if (fits) {
+      cells[{cx, cy}].push_back(placed.size());
+      placed.push_back(p);
+    }
   }
   if (static_cast<std::int64_t>(placed.size()) < count)
     r.fail("count", "only " + std::to_string(placed.size()) + " of " + std::to_string(count) +

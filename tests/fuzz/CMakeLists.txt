@@ -21,5 +21,6 @@ if(LIONDANCE_BUILD_TESTS)
                                                                 liondance_warnings)
   target_compile_definitions(liondance_fuzz_regression_tests
                              PRIVATE LIONDANCE_FUZZ_REGRESSIONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/regressions")
-  gtest_discover_tests(liondance_fuzz_regression_tests DISCOVERY_TIMEOUT 60)
+  # A timeout, since some regressions are hangs (each replays in well under a second now).
+  gtest_discover_tests(liondance_fuzz_regression_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 endif()

@@ -236,7 +236,10 @@ std::int64_t ObjectReader::integer(const std::string& key, std::int64_t fallback
   if (!v) return fallback;
   const double d = finiteNumber(key, *v, pointerTo(key));
   if (std::floor(d) != d) fail(key, "must be an integer (got " + describe(*v) + ")");
-  if (d < static_cast<double>(min) || d > static_cast<double>(max))
+  // In range of an int64 before the cast (2^63 itself is not: double(INT64_MAX)
+  // rounds up to it), then against the bounds exactly.
+  const bool representable = d >= -9223372036854775808.0 && d < 9223372036854775808.0;
+  if (!representable || static_cast<std::int64_t>(d) < min || static_cast<std::int64_t>(d) > max)
     fail(key,
          "must be in [" + std::to_string(min) + ", " + std::to_string(max) + "] (got " + describe(*v) + ")");
   return static_cast<std::int64_t>(d);

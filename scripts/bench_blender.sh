@@ -14,7 +14,9 @@
 # Prints both sets of per-frame times and the ratio Blender / liondance per
 # frame: Blender's median frame (its first frame, which compiles shaders,
 # excluded; favours Blender) over liondance's end-to-end wall / N (favours
-# Blender too). Issue 9 asks for >= 12x.
+# Blender too). Issue 9 asks for >= 12x. The same ratio in CPU time (user +
+# system over all threads) follows: on a loaded machine wall times measure
+# the load as much as the work.
 #
 #   scripts/bench_blender.sh [LIONDANCE] [FRAMES] [WxH]   (default build/release/cli/liondance 30 1280x720)
 #   BENCH_SCENE=scenes/default.json  BENCH_OUT=build/bench_blender
@@ -46,8 +48,10 @@ fps=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["fps"])' "
 # liondance, end to end (plans and animates again, as a user's render does).
 load_start=$(cut -d' ' -f1-3 /proc/loadavg)
 start=$(date +%s.%N)
-"$bin" render "$scene" --frames "0-$((frames - 1))" --size "$size" --quiet -o "$out/liondance/" >"$out/liondance.log"
+/usr/bin/time -f '%U %S' -o "$out/liondance.cpu" \
+  "$bin" render "$scene" --frames "0-$((frames - 1))" --size "$size" --quiet -o "$out/liondance/" >"$out/liondance.log"
 end=$(date +%s.%N)
+ld_cpu=$(awk '{print $1 + $2}' "$out/liondance.cpu")
 ld_total=$(python3 -c "print(f'{$end - $start:.3f}')")
 
 cat >"$out/blender_bench.py" <<'PY'
@@ -89,15 +93,16 @@ scene.display.render_aa = '5'
 scene.render.resolution_x, scene.render.resolution_y = width, height
 scene.render.resolution_percentage = 100
 scene.render.image_settings.file_format = 'PNG'
-times = []
+times, cpu = [], []
 for f in range(frames):
     scene.frame_set(f)
     scene.render.filepath = f'{outdir}/frame_{f:04d}.png'
-    t = time.perf_counter()
+    t, c = time.perf_counter(), time.process_time()  # wall; CPU of all the process's threads
     bpy.ops.render.render(write_still=True)
     times.append(time.perf_counter() - t)
+    cpu.append(time.process_time() - c)
 with open(f'{outdir}/times.json', 'w') as fh:
-    json.dump({'import_s': import_s, 'frames': times, 'meshes': len(meshes)}, fh)
+    json.dump({'import_s': import_s, 'frames': times, 'cpu': cpu, 'meshes': len(meshes)}, fh)
 PY
 mkdir -p "$out/blender"
 blender -b --factory-startup --python "$out/blender_bench.py" -- "$out/lion.glb" "$out/blender" "$frames" \
@@ -105,7 +110,7 @@ blender -b --factory-startup --python "$out/blender_bench.py" -- "$out/lion.glb"
 
 load_end=$(cut -d' ' -f1-3 /proc/loadavg)
 python3 - "$out/blender/times.json" "$ld_total" "$frames" "$size" "$(nproc)" "$load_start" "$load_end" \
-  "$(grep -o 'in [0-9.]* s ([0-9.]* fps)' "$out/liondance.log" || true)" <<'PY'
+  "$(grep -o 'in [0-9.]* s ([0-9.]* fps)' "$out/liondance.log" || true)" "$ld_cpu" <<'PY'
 import json, statistics, sys
 b = json.load(open(sys.argv[1]))
 ld_total, n, size = float(sys.argv[2]), int(sys.argv[3]), sys.argv[4]
@@ -119,4 +124,9 @@ print("blender workbench per frame (s): " + " ".join(f"{t:.2f}" for t in times))
 print(f"blender: import {b['import_s']:.2f} s; first frame {times[0]:.2f} s; median of the rest "
       f"{statistics.median(warm):.3f} s, mean {statistics.mean(warm):.3f} s")
 print(f"ratio (blender median frame / liondance frame): {statistics.median(warm) / ld:.1f}x (issue 9 asks >= 12x)")
+# CPU time (user + system, every thread) is the fairer measure on a loaded machine.
+ld_cpu = float(sys.argv[9]) / n
+warm_cpu = b['cpu'][1:] if len(b['cpu']) > 1 else b['cpu']
+print(f"cpu per frame: liondance {ld_cpu * 1000:.1f} ms (end to end / {n}); blender median {statistics.median(warm_cpu) * 1000:.1f} ms; "
+      f"ratio {statistics.median(warm_cpu) / ld_cpu:.1f}x")
 PY

@@ -6,6 +6,7 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <functional>
@@ -94,7 +95,7 @@ bool readCapped(const std::string& path, std::vector<unsigned char>& out, std::s
 // and nothing is expanded (the default expands ~ and $VARIABLES).
 bool fileExists(const std::string& path, void* user) {
   const auto* context = static_cast<const LoadContext*>(user);
-  if (!isInside(path, context->folder)) return false;
+  if (context->folder.empty() || !isInside(path, context->folder)) return false;
   std::error_code error;
   return std::filesystem::is_regular_file(path, error);
 }
@@ -102,7 +103,9 @@ std::string expandFilePath(const std::string& path, void*) { return path; }
 bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
   auto* context = static_cast<LoadContext*>(user);
   std::string why;
-  if (!isInside(path, context->folder)) {
+  if (context->folder.empty()) {
+    why = "refused to open " + path + ": a model read from memory may name no file";
+  } else if (!isInside(path, context->folder)) {
     why = "refused to open " + path + ": outside the asset's folder";
   } else if (readCapped(path, *out, why)) {
     return true;
@@ -170,6 +173,9 @@ void checkDeclarations(const std::string& json_text, const std::string& file,
     const auto uri = item.find("uri");
     if (uri == item.end() || !uri->is_string()) return;
     const std::string text = uri->get<std::string>();
+    if (folder.empty() && text.rfind("data:", 0) != 0)
+      refuse(file, pointer + "/uri",
+             "\"" + text + "\": a model read from memory may name no file, only data: URIs");
     if (const std::string why = uriOutsideFolder(text, folder); !why.empty())
       refuse(file, pointer + "/uri", "\"" + text + "\": " + why);
   };
@@ -232,14 +238,15 @@ class Reader {
     const std::size_t element = static_cast<std::size_t>(components * component_size);
     const std::size_t stride = view.byteStride ? view.byteStride : element;
     if (stride > 252 || stride < element) fail(pointer, "byteStride out of range");
-    // Every size is capped (the buffer by kMaxGltfBufferBytes, count, stride),
-    // so the sums below cannot overflow once the offsets are inside it.
+    // The bounds without wrapping around: a count, offset or stride as large
+    // as a size_t can hold is an error here, not an allocation below.
     if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset)
-      fail(pointer, "the accessor's buffer view reaches past its buffer");
-    if (a.byteOffset > view.byteLength) fail(pointer, "accessor reads past its buffer view");
+      fail(pointer, "its buffer view reads past its buffer");
+    if (a.byteOffset > view.byteLength) fail(pointer, "accessor starts past its buffer view");
     const std::size_t begin = view.byteOffset + a.byteOffset;
-    if (a.count > 0 && begin + stride * (a.count - 1) + element > view.byteOffset + view.byteLength)
-      fail(pointer, "accessor reads past its buffer view");
+    const std::size_t room = view.byteLength - a.byteOffset;  // bytes from begin to the view's end
+    if (a.count > 0 && (element > room || (a.count - 1) > (room - element) / stride))
+      fail(pointer, "accessor reads past its buffer");
     const double scale = !a.normalized                                               ? 1.0
                          : a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE  ? 1.0 / 255.0
                          : a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ? 1.0 / 65535.0
@@ -408,10 +415,17 @@ class Reader {
     }
   }
 
-  void addNode(int node_index, const glm::dmat4& parent, Model& out, int depth) const {
+  void addNode(int node_index, const glm::dmat4& parent, Model& out, int depth) {
     if (node_index < 0 || static_cast<std::size_t>(node_index) >= model_.nodes.size())
       fail("/nodes", "node index " + std::to_string(node_index) + " out of range");
     if (depth > 64) fail("/nodes", "node tree deeper than 64 (a cycle?)");
+    // glTF nodes form disjoint trees: a node listed twice (two parents, or a
+    // child listed twice) would be drawn once per path, which doubles per
+    // level: 40 levels of it are a trillion meshes from a few hundred bytes.
+    if (visited_.size() != model_.nodes.size()) visited_.assign(model_.nodes.size(), false);
+    if (visited_[static_cast<std::size_t>(node_index)])
+      fail("/nodes/" + std::to_string(node_index), "is reached twice in the scene (a node has one parent)");
+    visited_[static_cast<std::size_t>(node_index)] = true;
     const tinygltf::Node& node = model_.nodes[static_cast<std::size_t>(node_index)];
     const glm::dmat4 transform = parent * nodeMatrix(node);
     if (node.mesh >= 0) addMesh(node.mesh, transform, out);
@@ -422,16 +436,36 @@ class Reader {
   const tinygltf::Model& model_;
   const std::string& file_;
   mutable std::map<int, std::shared_ptr<const Texture>> textures_;
+  std::vector<bool> visited_;  ///< nodes already placed
 };
 
 }  // namespace
 
-Model loadModel(const std::string& path) {
-  std::vector<unsigned char> bytes;
-  if (std::string why; !readCapped(path, bytes, why)) throw InputError(path, "", why);
-  LoadContext context;
-  context.folder = std::filesystem::path(path).parent_path();
-  if (context.folder.empty()) context.folder = ".";
+namespace {
+
+/// The default scene's meshes of a parsed glTF (or every mesh where there is no scene).
+Model modelFromGltf(const tinygltf::Model& gltf, const std::string& name) {
+  Reader reader(gltf, name);
+  Model model;
+  if (!gltf.scenes.empty()) {
+    const std::size_t scene = gltf.defaultScene >= 0 ? static_cast<std::size_t>(gltf.defaultScene) : 0;
+    if (scene >= gltf.scenes.size()) reader.fail("/scene", "default scene out of range");
+    for (int node : gltf.scenes[scene].nodes) reader.addNode(node, glm::dmat4(1.0), model, 0);
+  } else {
+    for (std::size_t m = 0; m < gltf.meshes.size(); ++m)
+      reader.addMesh(static_cast<int>(m), glm::dmat4(1.0), model);
+  }
+  if (model.parts.empty()) throw InputError(name, "", "glTF has no triangle meshes");
+  return model;
+}
+
+}  // namespace
+
+namespace {
+
+/// A .glb's bytes or a .gltf's text, confined by `context` (an empty folder:
+/// read from memory, so no buffer or image may name a file).
+Model loadConfined(const std::vector<unsigned char>& bytes, const std::string& name, LoadContext& context) {
   // A binary glTF: "glTF", version, length, then the JSON chunk (length, "JSON").
   const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
   std::string json_text;
@@ -442,7 +476,7 @@ Model loadModel(const std::string& path) {
     std::memcpy(&chunk, bytes.data() + 12, 4);
     if (chunk <= bytes.size() - 20) json_text.assign(bytes.begin() + 20, bytes.begin() + 20 + chunk);
   }
-  checkDeclarations(json_text, path, context.folder);
+  checkDeclarations(json_text, name, context.folder);
 
   tinygltf::TinyGLTF loader;
   loader.SetFsCallbacks({&fileExists, &expandFilePath, &readWholeFile, &writeWholeFile, &context});
@@ -450,24 +484,31 @@ Model loadModel(const std::string& path) {
   tinygltf::Model gltf;
   std::string error, warning;
   const std::string base_dir = context.folder.string();
-  const bool ok = binary ? loader.LoadBinaryFromMemory(&gltf, &error, &warning, bytes.data(),
-                                                       static_cast<unsigned int>(bytes.size()), base_dir)
+  const auto size = static_cast<unsigned int>(std::min<std::size_t>(bytes.size(), 0xFFFFFFFFu));
+  const bool ok = binary ? loader.LoadBinaryFromMemory(&gltf, &error, &warning, bytes.data(), size, base_dir)
                          : loader.LoadASCIIFromString(&gltf, &error, &warning, json_text.data(),
                                                       static_cast<unsigned int>(json_text.size()), base_dir);
-  if (!context.why.empty()) throw InputError(path, context.pointer, context.why);
-  if (!ok) throw InputError(path, "", "cannot read glTF: " + (error.empty() ? warning : error));
-  Reader reader(gltf, path);
-  Model model;
-  if (!gltf.scenes.empty()) {
-    const std::size_t scene = gltf.defaultScene >= 0 ? static_cast<std::size_t>(gltf.defaultScene) : 0;
-    if (scene >= gltf.scenes.size()) reader.fail("/scene", "default scene out of range");
-    for (int node : gltf.scenes[scene].nodes) reader.addNode(node, glm::dmat4(1.0), model, 0);
-  } else {
-    for (std::size_t m = 0; m < gltf.meshes.size(); ++m)
-      reader.addMesh(static_cast<int>(m), glm::dmat4(1.0), model);
-  }
-  if (model.parts.empty()) throw InputError(path, "", "glTF has no triangle meshes");
-  return model;
+  if (!context.why.empty()) throw InputError(name, context.pointer, context.why);
+  if (!ok) throw InputError(name, "", "cannot read glTF: " + (error.empty() ? warning : error));
+  return modelFromGltf(gltf, name);
+}
+
+}  // namespace
+
+Model loadModel(const std::string& path) {
+  std::vector<unsigned char> bytes;
+  if (std::string why; !readCapped(path, bytes, why)) throw InputError(path, "", why);
+  LoadContext context;
+  context.folder = std::filesystem::path(path).parent_path();
+  if (context.folder.empty()) context.folder = ".";
+  return loadConfined(bytes, path, context);
+}
+
+Model loadModelFromBytes(const std::string& bytes, const std::string& name) {
+  if (bytes.size() > kMaxGltfFileBytes)
+    throw InputError(name, "", "holds more than the cap of " + std::to_string(kMaxGltfFileBytes) + " bytes");
+  LoadContext context;  // no folder: every file URI is refused
+  return loadConfined(std::vector<unsigned char>(bytes.begin(), bytes.end()), name, context);
 }
 
 void saveModel(const std::string& path, const Model& model) {

@@ -55,6 +55,12 @@ struct Model {
 /// InputError naming the file, the JSON pointer and, for a URI, the URI.
 Model loadModel(const std::string& path);
 
+/// The same from a .glb's bytes (starting "glTF") or a .gltf's text, read
+/// from memory (the fuzz target's entry point): buffers and images must be
+/// inside (the GLB chunk or data: URIs); one naming a file is an error.
+/// `name` stands for the file in errors.
+Model loadModelFromBytes(const std::string& bytes, const std::string& name);
+
 /// The caps loadModel enforces.
 constexpr std::size_t kMaxGltfFileBytes = std::size_t{256} << 20;  ///< the .glb/.gltf, and each file it names
 constexpr std::size_t kMaxGltfBufferBytes = std::size_t{256} << 20;  ///< all buffers' byteLength together

@@ -246,7 +246,7 @@ class Reader {
     const std::size_t begin = view.byteOffset + a.byteOffset;
     const std::size_t room = view.byteLength - a.byteOffset;  // bytes from begin to the view's end
     if (a.count > 0 && (element > room || (a.count - 1) > (room - element) / stride))
-      fail(pointer, "accessor reads past its buffer");
+      fail(pointer, "accessor reads past its buffer view");
     const double scale = !a.normalized                                               ? 1.0
                          : a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE  ? 1.0 / 255.0
                          : a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ? 1.0 / 65535.0

@@ -14,7 +14,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <optional>
@@ -64,8 +63,8 @@ bool validId(const std::string& id) {
 }
 
 std::vector<Variant> readVariants(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file, "", "cannot open the file for reading");
+  // A directory or an unreadable file is named as such (readInputFile).
+  std::istringstream in(readInputFile(file));
   const fs::path base = fs::path(file).parent_path();
   std::vector<Variant> variants;
   std::set<std::string> ids;
@@ -98,7 +97,6 @@ std::vector<Variant> readVariants(const std::string& file) {
     r.finish();
     variants.push_back(std::move(v));
   }
-  if (in.bad()) throw InputError(file, "", "cannot read the file");
   return variants;
 }
 

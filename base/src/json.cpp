@@ -1,8 +1,15 @@
 #include "liondance/base/json.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
-#include <fstream>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
 #include <limits>
 #include <sstream>
 #include <vector>
@@ -54,34 +61,192 @@ std::string lineColumn(const std::string& text, std::size_t position) {
 
 }  // namespace
 
-nlohmann::json parseJsonText(const std::string& text, const std::string& file) {
-  try {
-    return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    // e.byte is 1-based and points just past the offending character.
-    const std::size_t at = e.byte > 0 ? e.byte - 1 : 0;
-    std::string reason = "malformed JSON at " + lineColumn(text, at);
-    const std::size_t begin = at >= 8 ? at - 8 : 0;
-    const std::string near = text.substr(begin, 16);
-    if (near.find("NaN") != std::string::npos || near.find("Infinity") != std::string::npos)
-      reason += ": NaN and Infinity are not JSON numbers";
-    else
-      reason += std::string(": ") + e.what();
-    throw InputError(file, "", reason);
-  } catch (const nlohmann::json::out_of_range& e) {
-    // nlohmann rejects numbers that overflow a double, such as 1e999.
-    throw InputError(file, "", std::string("a number is not finite: ") + e.what());
+namespace {
+
+/// Byte offset of the first byte that does not begin a well-formed UTF-8
+/// sequence (RFC 3629: no overlong forms, no surrogates, nothing past
+/// U+10FFFF), or npos when the whole text is UTF-8.
+std::size_t firstNonUtf8Byte(const std::string& text) {
+  const std::size_t n = text.size();
+  std::size_t i = 0;
+  while (i < n) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
+    std::size_t length = 0;
+    std::uint32_t code = 0;
+    if (c >= 0xC2 && c <= 0xDF) {
+      length = 2;
+      code = c & 0x1Fu;
+    } else if (c >= 0xE0 && c <= 0xEF) {
+      length = 3;
+      code = c & 0x0Fu;
+    } else if (c >= 0xF0 && c <= 0xF4) {
+      length = 4;
+      code = c & 0x07u;
+    } else {
+      return i;
+    }
+    if (n - i < length) return i;
+    for (std::size_t k = 1; k < length; ++k) {
+      const auto d = static_cast<unsigned char>(text[i + k]);
+      if ((d & 0xC0u) != 0x80u) return i;
+      code = (code << 6) | (d & 0x3Fu);
+    }
+    if ((length == 3 && (code < 0x800 || (code >= 0xD800 && code <= 0xDFFF))) ||
+        (length == 4 && (code < 0x10000 || code > 0x10FFFF)))
+      return i;
+    i += length;
   }
+  return std::string::npos;
 }
 
-nlohmann::json readJsonFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot open the file for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path, "", "cannot read the file");
-  return parseJsonText(text.str(), path);
+/// Builds the document like nlohmann's own DOM parser and keeps, for an
+/// error, where the parser was: the byte offset, the token, and the JSON
+/// pointer of the value being read (nlohmann's out_of_range error for a
+/// number such as 1e999 carries neither).
+class LocatingParser {
+ public:
+  using json = nlohmann::json;
+  explicit LocatingParser(json& result) : dom_(result, false) {}
+
+  bool null() { return value(dom_.null()); }
+  bool boolean(bool v) { return value(dom_.boolean(v)); }
+  bool number_integer(json::number_integer_t v) { return value(dom_.number_integer(v)); }
+  bool number_unsigned(json::number_unsigned_t v) { return value(dom_.number_unsigned(v)); }
+  bool number_float(json::number_float_t v, const json::string_t& s) {
+    return value(dom_.number_float(v, s));
+  }
+  bool string(json::string_t& v) { return value(dom_.string(v)); }
+  bool binary(json::binary_t& v) { return value(dom_.binary(v)); }
+  bool start_object(std::size_t n) {
+    levels_.push_back(Level{false, 0, std::string()});
+    return dom_.start_object(n);
+  }
+  bool key(json::string_t& k) {
+    levels_.back().key = k;
+    return dom_.key(k);
+  }
+  bool end_object() {
+    levels_.pop_back();
+    return value(dom_.end_object());
+  }
+  bool start_array(std::size_t n) {
+    levels_.push_back(Level{true, 0, std::string()});
+    return dom_.start_array(n);
+  }
+  bool end_array() {
+    levels_.pop_back();
+    return value(dom_.end_array());
+  }
+  bool parse_error(std::size_t position, const std::string& token, const nlohmann::detail::exception& e) {
+    position_ = position;
+    token_ = token;
+    id_ = e.id;
+    what_ = e.what();
+    for (const Level& level : levels_)
+      pointer_ = level.array ? childPointer(pointer_, level.index) : childPointer(pointer_, level.key);
+    return false;
+  }
+
+  std::size_t position() const { return position_; }  ///< bytes read when the error was found
+  const std::string& token() const { return token_; }
+  int id() const { return id_; }  ///< nlohmann's exception id: 101.. syntax, 406 number overflow
+  const std::string& what() const { return what_; }
+  const std::string& pointer() const { return pointer_; }
+
+ private:
+  struct Level {
+    bool array;
+    std::size_t index;  ///< of the next element (arrays)
+    std::string key;    ///< the last key read (objects)
+  };
+  /// A value is complete: the next one in an array has the next index.
+  bool value(bool ok) {
+    if (!levels_.empty() && levels_.back().array) ++levels_.back().index;
+    return ok;
+  }
+
+  nlohmann::detail::json_sax_dom_parser<json> dom_;
+  std::vector<Level> levels_;
+  std::size_t position_ = 0;
+  std::string token_;
+  int id_ = 0;
+  std::string what_;
+  std::string pointer_;
+};
+
+}  // namespace
+
+nlohmann::json parseJsonText(const std::string& text, const std::string& file) {
+  if (text.empty()) throw InputError(file, "", "is empty");
+  const std::size_t bad = firstNonUtf8Byte(text);
+  if (bad != std::string::npos) {
+    char byte[8];
+    std::snprintf(byte, sizeof byte, "0x%02x", static_cast<unsigned>(static_cast<unsigned char>(text[bad])));
+    std::string reason =
+        "is not UTF-8 at byte " + std::to_string(bad) + " (" + lineColumn(text, bad) + ": " + byte + ")";
+    const auto first = static_cast<unsigned char>(text[0]);
+    const auto second = text.size() > 1 ? static_cast<unsigned char>(text[1]) : 0;
+    if ((first == 0xFF && second == 0xFE) || (first == 0xFE && second == 0xFF))
+      reason += "; it starts with a UTF-16 byte order mark: save it as UTF-8";
+    throw InputError(file, "", reason);
+  }
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+    throw InputError(file, "", "holds only white space, no JSON value");
+  nlohmann::json result;
+  LocatingParser parser(result);
+  if (nlohmann::json::sax_parse(text, &parser)) return result;
+  if (parser.id() == 406) {
+    // Overflow is found once the whole number is read: it starts one
+    // token's length back.
+    const std::size_t length = parser.token().size();
+    const std::size_t at = parser.position() >= length ? parser.position() - length : 0;
+    throw InputError(file, parser.pointer(),
+                     "the number " + parser.token() + " at " + lineColumn(text, at) +
+                         " is too large for a double (beyond +-1.8e308)");
+  }
+  // The position is just past the offending character.
+  const std::size_t at = parser.position() > 0 ? parser.position() - 1 : 0;
+  std::string reason = "malformed JSON at " + lineColumn(text, at);
+  const std::size_t begin = at >= 8 ? at - 8 : 0;
+  const std::string near = text.substr(begin, 16);
+  if (near.find("NaN") != std::string::npos || near.find("Infinity") != std::string::npos)
+    reason += ": NaN and Infinity are not JSON numbers";
+  else
+    reason += ": " + parser.what();
+  throw InputError(file, "", reason);
 }
+
+std::string readInputFile(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0)
+    throw InputError(path, "", std::string("cannot open the file for reading: ") + std::strerror(errno));
+  struct stat status {};
+  if (::fstat(fd, &status) == 0 && S_ISDIR(status.st_mode)) {
+    ::close(fd);
+    throw InputError(path, "", "is a directory, not a file");
+  }
+  std::string text;
+  char buffer[1 << 16];
+  for (;;) {
+    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      const int error = errno;
+      ::close(fd);
+      throw InputError(path, "", std::string("cannot read the file: ") + std::strerror(error));
+    }
+    if (n == 0) break;
+    text.append(buffer, static_cast<std::size_t>(n));
+  }
+  ::close(fd);
+  return text;
+}
+
+nlohmann::json readJsonFile(const std::string& path) { return parseJsonText(readInputFile(path), path); }
 
 namespace {
 

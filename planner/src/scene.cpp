@@ -159,6 +159,9 @@ SceneOverride parseSceneOverride(const std::string& text, const std::string& opt
     o.value = nlohmann::json::parse(value);
   } catch (const nlohmann::json::parse_error&) {
     o.value = value;  // a bare string: --set /name=demo
+  } catch (const nlohmann::json::out_of_range&) {
+    throw InputError::option(
+        option, "\"" + text + "\": the number " + value + " is too large for a double (beyond +-1.8e308)");
   }
   try {
     (void)nlohmann::json::json_pointer(o.pointer);

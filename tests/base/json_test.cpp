@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <limits>
 
 namespace liondance {
@@ -34,10 +35,73 @@ TEST(JsonFields, NanLiteralIsExplained) {
   EXPECT_NE(message.find("NaN and Infinity are not JSON numbers"), std::string::npos) << message;
 }
 
-TEST(JsonFields, OverflowingNumberIsNotFinite) {
+TEST(JsonFields, OverflowingNumberNamesItsFieldLineAndColumn) {
+  EXPECT_EQ(errorOf([] { parseJsonText("{\"x\": 1e999}", "n.json"); }),
+            "n.json: /x: the number 1e999 at line 1, column 7 is too large for a double (beyond +-1.8e308)");
+  // Nested in objects and arrays, on a later line, negative.
+  EXPECT_EQ(errorOf([] {
+              parseJsonText("{\"a\": [1, {\"b\": 2}],\n \"p\": [{\"q\": [0, {}, -2e400]}]}", "n.json");
+            }),
+            "n.json: /p/0/q/2: the number -2e400 at line 2, column 22 is too large for a double (beyond "
+            "+-1.8e308)");
+  // At the top level: no field.
+  EXPECT_EQ(errorOf([] { parseJsonText("  1E+309", "n.json"); }),
+            "n.json: the number 1E+309 at line 1, column 3 is too large for a double (beyond +-1.8e308)");
+  // A key with "/" and "~" is escaped in the pointer (RFC 6901).
+  EXPECT_EQ(errorOf([] { parseJsonText("{\"a/b~\": 9e9999}", "n.json"); }),
+            "n.json: /a~1b~0: the number 9e9999 at line 1, column 10 is too large for a double (beyond "
+            "+-1.8e308)");
+  // Underflow is not an error: it is zero.
+  EXPECT_EQ(parseJsonText("{\"x\": 1e-999}", "n.json")["x"].get<double>(), 0.0);
+}
+
+TEST(JsonFields, TheParsedDocumentIsNlohmannsOwn) {
+  const std::string text =
+      R"({"a": [1, -2, 3.5, "s", true, null, {"b": []}], "c": {"d": {}}, "e": 18446744073709551615})";
+  EXPECT_EQ(parseJsonText(text, "t.json"), nlohmann::json::parse(text));
+}
+
+TEST(JsonFields, AnEmptyTextIsNamedSo) {
+  EXPECT_EQ(errorOf([] { parseJsonText("", "e.json"); }), "e.json: is empty");
+  EXPECT_EQ(errorOf([] { parseJsonText(" \n\t\r\n", "e.json"); }),
+            "e.json: holds only white space, no JSON value");
+}
+
+TEST(JsonFields, TextThatIsNotUtf8NamesTheByte) {
+  // Latin-1 "e acute" (0xe9) where UTF-8 needs two bytes.
+  EXPECT_EQ(errorOf([] { parseJsonText("{\"name\":\n \"caf\xe9\"}", "l.json"); }),
+            "l.json: is not UTF-8 at byte 14 (line 2, column 6: 0xe9)");
+  // Outside strings too.
+  EXPECT_EQ(errorOf([] { parseJsonText("\x80{}", "l.json"); }),
+            "l.json: is not UTF-8 at byte 0 (line 1, column 1: 0x80)");
+  // A UTF-16 file says so.
   EXPECT_EQ(
-      errorOf([] { parseJsonText("{\"x\": 1e999}", "n.json"); }),
-      "n.json: a number is not finite: [json.exception.out_of_range.406] number overflow parsing '1e999'");
+      errorOf([] { parseJsonText(std::string("\xff\xfe{\0}\0", 6), "w.json"); }),
+      "w.json: is not UTF-8 at byte 0 (line 1, column 1: 0xff); it starts with a UTF-16 byte order mark: "
+      "save it as UTF-8");
+  // Overlong forms, surrogates, past U+10FFFF and cut-off sequences are not UTF-8.
+  for (const char* bad : {"\"\xc0\xaf\"", "\"\xe0\x80\xaf\"", "\"\xed\xa0\x80\"", "\"\xf4\x90\x80\x80\"",
+                          "\"\xe2\x82\"", "\"\xf0\x9f\x98"})
+    EXPECT_NE(errorOf([&] { parseJsonText(bad, "b.json"); }).find("b.json: is not UTF-8 at byte 1 "),
+              std::string::npos)
+        << bad;
+  // Two, three and four byte sequences and a UTF-8 byte order mark are.
+  EXPECT_EQ(
+      parseJsonText("\xef\xbb\xbf\"\xc3\xa9\xe2\x82\xac\xf0\x9f\xa6\x81\"", "u.json").get<std::string>(),
+      "\xc3\xa9\xe2\x82\xac\xf0\x9f\xa6\x81");
+}
+
+TEST(JsonFiles, ADirectoryAMissingFileAndAnEmptyFileAreNamedSo) {
+  const std::string dir = ::testing::TempDir();
+  EXPECT_EQ(errorOf([&] { readJsonFile(dir); }), dir + ": is a directory, not a file");
+  EXPECT_EQ(errorOf([&] { readJsonFile(dir + "/no-such.json"); }),
+            dir + "/no-such.json: cannot open the file for reading: No such file or directory");
+  const std::string empty = dir + "/empty.json";
+  { std::ofstream touch(empty); }
+  EXPECT_EQ(errorOf([&] { readJsonFile(empty); }), empty + ": is empty");
+  const std::string good = dir + "/good.json";
+  { std::ofstream(good) << "{\"a\": 1}\n"; }
+  EXPECT_EQ(readJsonFile(good)["a"], 1);
 }
 
 TEST(JsonFields, InfinityBuiltInCodeIsNotFinite) {

@@ -56,6 +56,30 @@ add_test(NAME cli.resolved_fixed_point
 # A file that cannot be written is a runtime failure (exit 3) naming it.
 cli_test(plan_unwritable 3 "cannot write /nonexistent/dir/p.json: No such file or directory"
          -- ${bin} plan ${scenes}/default.json -o /nonexistent/dir/p.json)
+# Errors with a place: a directory, an empty file, a file that is not UTF-8,
+# a number too large for a double, each named as such (exit 2, nothing written).
+cli_test(scene_is_a_directory 2 "error: .*/data: is a directory, not a file" -- ${bin} scene ${data})
+cli_test(plan_scene_is_a_directory 2 "error: .*/data: is a directory, not a file" --absent ${out}/dir.plan.json
+         -- ${bin} plan ${data} -o ${out}/dir.plan.json)
+cli_test(scene_empty 2 "error: .*/empty\\.json: is empty$" -- ${bin} scene ${data}/empty.json)
+cli_test(scene_not_utf8 2 "error: .*/latin1\\.json: is not UTF-8 at byte 13 \\(line 1, column 14: 0xe9\\)"
+         -- ${bin} scene ${data}/latin1.json)
+cli_test(scene_utf16 2 "error: .*/utf16\\.json: is not UTF-8 at byte 0 .*it starts with a UTF-16 byte order mark"
+         -- ${bin} scene ${data}/utf16.json)
+cli_test(scene_number_overflow 2 "error: .*/overflow\\.json: /dancer/leg_length: the number 1e999 at line 2, column 27 is too large for a double"
+         -- ${bin} scene ${data}/overflow.json)
+cli_test(set_number_overflow 2 "error: --set: \"/dancer/leg_length=1e999\": the number 1e999 is too large for a double"
+         -- ${bin} scene --set /dancer/leg_length=1e999)
+cli_test(animate_plan_is_a_directory 2 "error: .*/data: is a directory, not a file" --absent ${out}/dir.motion.json
+         -- ${bin} animate --plan ${data} -o ${out}/dir.motion.json)
+cli_test(animate_plan_empty 2 "error: .*/empty\\.json: is empty$" --absent ${out}/empty.motion.json
+         -- ${bin} animate --plan ${data}/empty.json -o ${out}/empty.motion.json)
+cli_test(render_motion_is_a_directory 2 "error: .*/data: is a directory, not a file" --absent ${out}/render_dir/frame_0000.png
+         -- ${bin} render --motion ${data} -o ${out}/render_dir)
+cli_test(render_motion_not_utf8 2 "error: .*/latin1\\.json: is not UTF-8 at byte 13" --absent ${out}/render_l1/frame_0000.png
+         -- ${bin} render --motion ${data}/latin1.json -o ${out}/render_l1)
+cli_test(batch_variants_is_a_directory 2 "error: .*/data: is a directory, not a file" -- ${bin} batch ${data} ${out}/batch_dir)
+
 # `cmake --install` gives a program that works with the build and source trees out of reach.
 add_test(NAME cli.installed_program_runs_alone
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR})

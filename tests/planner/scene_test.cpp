@@ -66,8 +66,8 @@ std::vector<BadInput> badInputs() {
                    "bad.json: /dancer/leg_length: must be a number (got \"tall\")"});
   cases.push_back({"infinite",
                    R"({"poles": [{"x": 1e999, "y": 0, "height": 1}], "start": [0,0,0,0], "goal": [0,0,0,0]})",
-                   "bad.json: a number is not finite: [json.exception.out_of_range.406] number overflow "
-                   "parsing '1e999'"});
+                   "bad.json: /poles/0/x: the number 1e999 at line 1, column 18 is too large for a double "
+                   "(beyond +-1.8e308)"});
   cases.push_back({"zero height", edit([](auto& j) { j["poles"][2]["height"] = 0; }),
                    "bad.json: /poles/2/height: must be > 0 (got 0)"});
   cases.push_back({"negative height", edit([](auto& j) { j["poles"][1]["height"] = -1.5; }),
@@ -168,7 +168,8 @@ TEST(Scene, UnreadableFile) {
     loadScene("/nonexistent/scene.json");
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "/nonexistent/scene.json: cannot open the file for reading");
+    EXPECT_STREQ(e.what(),
+                 "/nonexistent/scene.json: cannot open the file for reading: No such file or directory");
   }
 }
 

@@ -18,9 +18,15 @@
 
 namespace liondance {
 
-/// Parses a whole JSON document; a syntax error names line and column.
+/// Parses a whole JSON document. InputError for an empty text ("is empty"),
+/// one that is not UTF-8 ("is not UTF-8 at byte N", from 0, with its line
+/// and column), a syntax error (line and column), and a number too large for
+/// a double such as 1e999 (its line, column and JSON pointer).
 nlohmann::json parseJsonText(const std::string& text, const std::string& file);
-/// Reads and parses a JSON file; an unreadable file is an InputError too.
+/// The whole of an input file. InputError for a directory ("is a
+/// directory"), a file that cannot be opened or read (the system's reason).
+std::string readInputFile(const std::string& path);
+/// Reads and parses a JSON file (readInputFile, then parseJsonText).
 nlohmann::json readJsonFile(const std::string& path);
 
 /// Serialises `value` for people and diffs: objects one key a line (a

@@ -31,6 +31,7 @@
 #include "liondance/base/frame_spec.h"
 #include "liondance/base/input_error.h"
 #include "liondance/base/json.h"
+#include "liondance/base/stop_signal.h"
 #include "liondance/offscreen/render_job.h"
 #include "liondance/planner/plan.h"
 #include "liondance/planner/scene.h"
@@ -154,6 +155,7 @@ struct Result {
   int frames = 0;
   double render_s = 0.0, fps = 0.0;
   std::string backend;
+  int stopped_by = 0;  ///< the signal that stopped its render
 };
 
 double millisecondsSince(std::chrono::steady_clock::time_point start) {
@@ -189,8 +191,10 @@ void renderFrames(const Scene& scene, const Motion& motion, const RenderRequest&
   }
   fs::create_directories(dir);
   options.output = dir.string();
+  options.stop = stopSignal;
   std::ostringstream log;
   const RenderReport report = renderSequence(scene, &motion, options, &log);
+  result.stopped_by = report.stopped_by;
   result.frames = report.frames;
   result.render_s = report.wall;
   result.fps = report.fps();
@@ -219,8 +223,9 @@ nlohmann::json resultToJson(const Variant& v, const Result& r) {
 }
 
 /// Runs one variant; false when a write failed or a back end did not start.
-bool runVariant(const Variant& v, const fs::path& out, SceneCache& scenes,
-                std::map<std::string, int>& counts) {
+/// `stopped`: a stop signal cut its render short (no result.json is written).
+bool runVariant(const Variant& v, const fs::path& out, SceneCache& scenes, std::map<std::string, int>& counts,
+                bool& stopped) {
   const fs::path dir = out / v.id;
   Result r;
   bool ok = true;
@@ -228,6 +233,7 @@ bool runVariant(const Variant& v, const fs::path& out, SceneCache& scenes,
     fs::create_directories(dir);
     // What an earlier run of this variant left is replaced, never mixed in.
     fs::remove(dir / "plan.json");
+    fs::remove(dir / "result.json");
     fs::remove_all(dir / "frames");
     const Scene scene = scenes.load(v);
     const auto start = std::chrono::steady_clock::now();
@@ -252,6 +258,12 @@ bool runVariant(const Variant& v, const fs::path& out, SceneCache& scenes,
     r.status = "failed";
     r.message = e.what();
     ok = false;
+  }
+  stopped = r.stopped_by != 0;
+  if (stopped) {
+    // No result.json: the variant is not done.
+    std::printf("%s stopped by %s\n", v.id.c_str(), stopSignalName(r.stopped_by));
+    return ok;
   }
   ++counts[r.status];
   std::printf("%s %s", v.id.c_str(), r.status.c_str());
@@ -293,7 +305,8 @@ CommandRun addBatchCommand(CLI::App& app) {
       "failed).\n"
       "Exit codes: 0 every variant ran (whatever its status, bad_input included), 2 a malformed variants "
       "file "
-      "or option, 3 a write failed or a back end did not start.");
+      "or option, 3 a write failed or a back end did not start, 143 / 130 stopped by SIGTERM / SIGINT (the "
+      "variant in hand gets no result.json).");
   return [o]() {
     const std::vector<Variant> variants = readVariants(o->variants);
     const std::vector<const Variant*> chosen = selectVariants(variants, o->only, o->shard, o->variants);
@@ -303,14 +316,26 @@ CommandRun addBatchCommand(CLI::App& app) {
     if (error) throw std::runtime_error("cannot create " + o->output + ": " + error.message());
     SceneCache scenes;
     std::map<std::string, int> counts;
+    // SIGTERM / SIGINT: the variant in hand stops between frames, no later one starts.
+    installStopHandlers();
     bool ok = true;
+    std::size_t done = 0;
     for (const Variant* v : chosen) {
-      ok = runVariant(*v, out, scenes, counts) && ok;
+      if (stopSignal() != 0) break;
+      bool stopped = false;
+      ok = runVariant(*v, out, scenes, counts, stopped) && ok;
       std::fflush(stdout);
+      if (!stopped) ++done;
     }
     std::string tally;
     for (const auto& [status, n] : counts) tally += ", " + std::to_string(n) + " " + status;
     std::printf("batch: %zu of %zu variant(s)%s\n", chosen.size(), variants.size(), tally.c_str());
+    if (const int signal = stopSignal(); signal != 0 && done < chosen.size()) {
+      std::fflush(stdout);
+      std::fprintf(stderr, "liondance: batch: stopped by %s after %zu of %zu variant(s)\n",
+                   stopSignalName(signal), done, chosen.size());
+      return 128 + signal;
+    }
     return ok ? kExitOk : kExitRuntime;
   };
 }

@@ -18,6 +18,7 @@
 #include "liondance/animator/motion_io.h"
 #include "liondance/base/enum_names.h"
 #include "liondance/base/input_error.h"
+#include "liondance/base/stop_signal.h"
 #include "liondance/offscreen/render_job.h"
 #include "liondance/offscreen/render_settings.h"
 #include "liondance/planner/scene.h"
@@ -139,7 +140,8 @@ CommandRun addRenderCommand(CLI::App& app) {
   sub->add_flag("--timings", o->timings, "Print the draw / resolve / read-back / encode split");
   sub->footer(
       "Exit codes: 0 rendered, 1 the scene has no plan, 2 bad input, 3 no back end could start or a write "
-      "failed.\n"
+      "failed, 143 / 130 stopped by SIGTERM / SIGINT (the frames written are whole; --skip-existing "
+      "finishes).\n"
       "See offscreen/README.md for the scene file's \"render\" section.");
   return [o]() {
     RenderOptions options;
@@ -165,6 +167,9 @@ CommandRun addRenderCommand(CLI::App& app) {
     if (!o->camera.empty()) options.render.camera = parseName(kCameraModeNames, o->camera, "", "--camera");
     if (!o->quiet) options.progress = ProgressReport(isatty(STDERR_FILENO) != 0, o->progress_every);
     options.validate();
+    // SIGTERM / SIGINT: finish or drop the frames in hand and say how far it got.
+    installStopHandlers();
+    options.stop = stopSignal;
 
     const Scene scene = loadSceneInput(o->input);
     std::optional<Motion> motion;
@@ -190,6 +195,14 @@ CommandRun addRenderCommand(CLI::App& app) {
         report.frames, report.width, report.height, report.samples, report.triangles, report.files.size(),
         report.wall, report.fps(),
         report.skipped ? ("; " + std::to_string(report.skipped) + " kept from an earlier run").c_str() : "");
+    if (report.stopped_by != 0) {
+      if (!o->quiet && isatty(STDERR_FILENO)) std::fputc('\n', stderr);  // end the bar's line
+      std::fprintf(stderr,
+                   "liondance: render: stopped by %s after %d of %d frames; rerun with --skip-existing to "
+                   "finish\n",
+                   stopSignalName(report.stopped_by), report.frames + report.skipped, report.selected);
+      return 128 + report.stopped_by;
+    }
     if (o->timings) {
       const double n = report.frames > 0 ? report.frames : 1;
       std::printf(

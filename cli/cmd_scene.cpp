@@ -32,7 +32,7 @@ CommandRun addSceneCommand(CLI::App& app) {
       if (!o->input.path.empty() || o->resolved || !o->input.sets.empty())
         throw InputError::option("--default",
                                  "prints the built-in scene as it is; give no SCENE, --resolved or --set");
-      std::fputs(defaultSceneText().c_str(), stdout);
+      writeStandardOutput(defaultSceneText());
       return kExitOk;
     }
     const Scene scene = loadSceneInput(o->input);
@@ -44,7 +44,7 @@ CommandRun addSceneCommand(CLI::App& app) {
       nlohmann::json resolved = sceneToJson(scene);
       resolved["animation"] = animationSettingsToJson(animation);
       resolved["render"] = renderSettingsToJson(render);
-      std::fputs(formatJson(resolved).c_str(), stdout);
+      writeStandardOutput(formatJson(resolved));
     } else {
       std::printf("%s: valid scene \"%s\" with %zu poles\n", sceneLabel(o->input).c_str(), scene.name.c_str(),
                   scene.poles.size());

@@ -7,6 +7,7 @@
 // that cannot start, an I/O error while writing).
 
 #include <functional>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
@@ -20,6 +21,11 @@ CommandRun addAnimateCommand(CLI::App& app);
 CommandRun addRenderCommand(CLI::App& app);
 CommandRun addCompareCommand(CLI::App& app);  // execs liondance-compare; its own exit codes, 0..6
 CommandRun addBatchCommand(CLI::App& app);
+
+/// Prints `text` on stdout and flushes it, checked: std::runtime_error
+/// "cannot write standard output: <the system's reason>" (a full disk, a
+/// closed pipe) when it or anything printed before did not get out.
+void writeStandardOutput(const std::string& text);
 
 constexpr int kExitOk = 0;
 constexpr int kExitNegative = 1;

@@ -1,15 +1,33 @@
 // liondance: plans, animates and renders a Chinese lion dance on
 // plum-blossom poles, headless, frame by frame.
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <exception>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "commands.h"
 #include "liondance/base/input_error.h"
+#include "liondance/base/stop_signal.h"
 #include "liondance/base/version.h"
+
+namespace liondance::cli {
+
+void writeStandardOutput(const std::string& text) {
+  errno = 0;
+  if ((text.empty() || std::fputs(text.c_str(), stdout) >= 0) && std::fflush(stdout) == 0 &&
+      !std::ferror(stdout))
+    return;
+  const int error = errno;
+  throw std::runtime_error(std::string("cannot write standard output: ") +
+                           (error != 0 ? std::strerror(error) : "write error"));
+}
+
+}  // namespace liondance::cli
 
 int main(int argc, char** argv) {
   using namespace liondance::cli;
@@ -36,9 +54,17 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? kExitOk : kExitBadInput;
   }
+  // SIGTERM and SIGINT remove the temporaries of writes in progress and exit
+  // 128 + the signal; render and batch poll for them instead (stop_signal.h).
+  liondance::installExitHandlers();
+  int code = kExitBadInput;
   try {
     for (auto& [sub, run] : commands)
-      if (sub->parsed()) return run();
+      if (sub->parsed()) {
+        code = run();
+        break;
+      }
+    writeStandardOutput("");  // what is still buffered: a full disk or a closed pipe is a failed write
   } catch (const liondance::InputError& e) {
     std::fprintf(stderr, "liondance: error: %s\n", e.what());
     return kExitBadInput;
@@ -46,5 +72,5 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "liondance: failed: %s\n", e.what());
     return kExitRuntime;
   }
-  return kExitBadInput;
+  return code;
 }

@@ -24,7 +24,48 @@ namespace {
   throw std::runtime_error("cannot write " + path + ": " + std::strerror(error));
 }
 
+/// This process's temporaries being written, for a signal handler to
+/// remove: a fixed table of slots, each claimed with one atomic exchange,
+/// its path copied, then marked ready. No locks and no allocation, so
+/// removeOwnTemporaries() may run in a signal handler. One slot per write in
+/// progress (writes are synchronous: one per thread at most).
+constexpr int kSlots = 288;  // --threads allows 256 encoders, plus the main thread
+constexpr std::size_t kPathBytes = 4096;
+struct Slot {
+  std::atomic<int> state{0};  // 0 free, 1 being filled, 2 ready (path valid)
+  char path[kPathBytes];
+};
+Slot g_slots[kSlots];
+
+/// Claims a slot for `temporary`; -1 when none is free or the path is too
+/// long (the write still happens; a handler only cannot remove it).
+int registerTemporary(const std::string& temporary) {
+  if (temporary.size() >= kPathBytes) return -1;
+  for (int i = 0; i < kSlots; ++i) {
+    int expected = 0;
+    if (!g_slots[i].state.compare_exchange_strong(expected, 1)) continue;
+    std::memcpy(g_slots[i].path, temporary.c_str(), temporary.size() + 1);
+    g_slots[i].state.store(2, std::memory_order_release);
+    return i;
+  }
+  return -1;
+}
+
+void unregisterTemporary(int slot) {
+  if (slot >= 0) g_slots[slot].state.store(0, std::memory_order_release);
+}
+
 }  // namespace
+
+TemporaryRegistration::TemporaryRegistration(const std::string& temporary)
+    : slot_(registerTemporary(temporary)) {}
+
+TemporaryRegistration::~TemporaryRegistration() { unregisterTemporary(slot_); }
+
+void removeOwnTemporaries() {
+  for (Slot& slot : g_slots)
+    if (slot.state.load(std::memory_order_acquire) == 2) ::unlink(slot.path);
+}
 
 const std::string& hostName() {
   static const std::string name = [] {
@@ -108,6 +149,7 @@ void commitTemporary(const std::string& temporary, const std::string& path) {
 
 void writeFileAtomically(const std::string& path, const void* data, std::size_t size) {
   const std::string temporary = temporaryPathFor(path);
+  const TemporaryRegistration registration(temporary);
   const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
   // Name the file the user asked for; the temporary beside it is ours.
   if (fd < 0) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));

@@ -7,7 +7,9 @@
 #include <fstream>
 #include <stdexcept>
 #include <utility>
+#include <vector>
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
@@ -106,15 +108,20 @@ void writeHeatMap(const OIIO::ImageBuf& a, const OIIO::ImageBuf& b, const Metric
     out[3 * i + 2] = static_cast<float>(std::clamp(3.0 * t - 2.0, 0.0, 1.0));
   }
 
+  // Encoded in memory, then written with checked writes and fsync'ed before
+  // the rename (writeFileAtomically): a full disk cannot go unnoticed.
   const std::string extension = path.size() >= 4 ? path.substr(path.size() - 4) : std::string();
-  heat.set_write_format(extension == ".exr" || extension == ".EXR" ? OIIO::TypeHalf : OIIO::TypeUInt8);
-  const std::string temporary = temporaryPathFor(path);
-  if (!heat.write(temporary)) {
-    const std::string error = heat.geterror();
-    std::remove(temporary.c_str());
-    throw std::runtime_error("cannot write " + path + ": " + error);
-  }
-  commitTemporary(temporary, path);
+  const OIIO::ImageSpec file_spec(
+      spec.width, spec.height, 3,
+      extension == ".exr" || extension == ".EXR" ? OIIO::TypeHalf : OIIO::TypeUInt8);
+  std::vector<unsigned char> bytes;
+  OIIO::Filesystem::IOVecOutput memory(bytes);
+  auto output = OIIO::ImageOutput::create(path);
+  if (!output) throw std::runtime_error("cannot write " + path + ": " + oneLine(OIIO::geterror()));
+  if (!output->set_ioproxy(&memory) || !output->open(path, file_spec) ||
+      !output->write_image(OIIO::TypeFloat, heat.localpixels()) || !output->close())
+    throw std::runtime_error("cannot write " + path + ": " + oneLine(output->geterror()));
+  writeFileAtomically(path, bytes.data(), bytes.size());
 }
 
 }  // namespace

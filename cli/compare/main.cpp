@@ -6,13 +6,16 @@
 // Exit codes (compare's own; the worst pair wins, 4 > 3 > 2 > 1 > 0):
 // 0 pass, 1 warn, 2 fail, 3 different sizes or channel counts, 4 a file
 // missing on one side, truncated or unreadable, 5 a usage error, 6 a --diff
-// or --json output that could not be written.
+// or --json output (or the report on stdout) that could not be written.
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <filesystem>
 #include <iostream>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -23,6 +26,7 @@
 #include "liondance/base/atomic_file.h"
 #include "liondance/base/input_error.h"
 #include "liondance/base/json.h"
+#include "liondance/base/stop_signal.h"
 #include "liondance/base/version.h"
 #include "report.h"
 
@@ -46,6 +50,8 @@ int main(int argc, char** argv) {
       argc > 0 && std::string(argv[0]) == "liondance compare"
           ? std::string(argv[0])
           : std::filesystem::path(argc > 0 ? argv[0] : "liondance-compare").filename().string();
+  // SIGTERM / SIGINT remove the temporary of a write in progress.
+  installExitHandlers();
   CLI::App app{
       "Compare rendered frames: two images, two folders (every *.png and *.exr, matched by name) "
       "or two frame patterns (out/lion_####.png, every frame number in either)",
@@ -116,6 +122,13 @@ int main(int argc, char** argv) {
     printSummary(std::cout, results);
     if (!json.empty())
       writeFileAtomically(json, formatJson(reportJson(a, b, frames.kind, thresholds, results)));
+    // The report itself: a full disk or a closed pipe is a failed write too.
+    errno = 0;
+    if (!std::cout.flush() || std::fflush(stdout) != 0 || std::ferror(stdout)) {
+      const int error = errno;
+      throw std::runtime_error(std::string("cannot write standard output: ") +
+                               (error != 0 ? std::strerror(error) : "write error"));
+    }
   } catch (const std::exception& e) {
     std::cout.flush();
     std::fprintf(stderr, "%s: error: %s\n", program.c_str(), e.what());

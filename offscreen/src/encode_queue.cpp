@@ -1,10 +1,11 @@
 #include "liondance/offscreen/encode_queue.h"
 
 #include <algorithm>
+#include <utility>
 
 namespace liondance {
 
-EncodeQueue::EncodeQueue(int workers, int buffers) {
+EncodeQueue::EncodeQueue(int workers, int buffers, std::function<bool()> stop) : stop_(std::move(stop)) {
   for (int i = 0; i < std::max(1, buffers); ++i) {
     storage_.push_back(std::make_unique<FramePixels>());
     free_.push_back(storage_.back().get());
@@ -55,6 +56,11 @@ int EncodeQueue::peakInUse() const {
   return peak_in_use_;
 }
 
+int EncodeQueue::dropped() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return dropped_;
+}
+
 void EncodeQueue::work() {
   std::unique_lock<std::mutex> lock(mutex_);
   for (;;) {
@@ -65,12 +71,18 @@ void EncodeQueue::work() {
     ++running_;
     lock.unlock();
     std::exception_ptr failure;
+    bool dropped = false;
     try {
-      job(*frame);
+      // Told to stop: a frame not begun is dropped (a later run draws it).
+      if (stop_ && stop_())
+        dropped = true;
+      else
+        job(*frame);
     } catch (...) {
       failure = std::current_exception();
     }
     lock.lock();
+    if (dropped) ++dropped_;
     --running_;
     if (failure && !error_) error_ = failure;
     if (error_) jobs_.clear();  // stop early: the sequence failed

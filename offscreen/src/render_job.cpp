@@ -5,8 +5,11 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <mutex>
 #include <ostream>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include "liondance/base/atomic_file.h"
 #include "liondance/base/format_version.h"
@@ -123,14 +126,18 @@ RenderReport renderSequence(const Scene& scene, const Motion* motion, const Rend
                             ? options.encode_threads
                             : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
     std::mutex encode_mutex;
+    std::vector<std::pair<int, std::vector<std::string>>> written;  // (frame, its files), as they complete
+    auto stopSignal = [&options] { return options.stop ? options.stop() : 0; };
     const double cpu_start = processCpuSeconds();
     const auto wall_start = std::chrono::steady_clock::now();
     RenderProgress progress;
     progress.total = static_cast<int>(frames.size());
+    report.selected = progress.total;
     if (options.progress) options.progress(progress);
     {
-      EncodeQueue queue(threads, threads + 1);
+      EncodeQueue queue(threads, threads + 1, [&stopSignal] { return stopSignal() != 0; });
       for (int f : frames) {
+        if (stopSignal() != 0) break;
         if (options.skip_existing && frameIsComplete(naming, options.formats, f, settings)) {
           ++report.skipped;
           ++progress.skipped;
@@ -151,8 +158,7 @@ RenderReport renderSequence(const Scene& scene, const Motion* motion, const Rend
         report.read_back += timings.read_back;
         std::vector<std::string> paths;
         for (ImageFormat format : options.formats) paths.push_back(naming.path(f, format));
-        report.files.insert(report.files.end(), paths.begin(), paths.end());
-        queue.submit(pixels, [&, paths, formats = options.formats](const FramePixels& p) {
+        queue.submit(pixels, [&, f, paths, formats = options.formats](const FramePixels& p) {
           const auto start = std::chrono::steady_clock::now();
           for (std::size_t i = 0; i < formats.size(); ++i) {
             if (formats[i] == ImageFormat::kPng)
@@ -163,14 +169,20 @@ RenderReport renderSequence(const Scene& scene, const Motion* motion, const Rend
           const double spent = since(start);
           std::lock_guard<std::mutex> lock(encode_mutex);
           report.encode += spent;
+          written.emplace_back(f, paths);
         });
-        ++report.frames;
         ++progress.done;
         progress.elapsed = since(wall_start);
         if (options.progress) options.progress(progress);
       }
       queue.finish();
     }
+    std::sort(written.begin(), written.end());
+    report.frames = static_cast<int>(written.size());
+    for (const auto& frame : written)
+      report.files.insert(report.files.end(), frame.second.begin(), frame.second.end());
+    // A signal that came after the last frame was written stopped nothing.
+    if (report.frames + report.skipped < report.selected) report.stopped_by = stopSignal();
     report.wall = since(wall_start);
     report.cpu = processCpuSeconds() - cpu_start;
   }

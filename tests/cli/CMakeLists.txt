@@ -80,6 +80,20 @@ cli_test(render_motion_not_utf8 2 "error: .*/latin1\\.json: is not UTF-8 at byte
          -- ${bin} render --motion ${data}/latin1.json -o ${out}/render_l1)
 cli_test(batch_variants_is_a_directory 2 "error: .*/data: is a directory, not a file" -- ${bin} batch ${data} ${out}/batch_dir)
 
+# Faults (faults_test.sh): a full disk (a 200 KiB tmpfs; skipped where mounting
+# is refused), stdout on a full device, renders at once into one folder,
+# SIGTERM / SIGINT (exit 143 / 130, whole frames, --skip-existing completes).
+foreach(case disk_full_frames disk_full_files stdout_full concurrent sigterm sigint second_signal batch_sigterm
+             plan_sigterm)
+  add_test(NAME cli.faults_${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/faults_test.sh ${bin} ${out}/faults ${case})
+  set_tests_properties(cli.faults_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  if(LIONDANCE_SANITIZE)
+    # Many renders while other tests load both cores, as the pipeline tests above.
+    set_tests_properties(cli.faults_${case} PROPERTIES ENVIRONMENT
+                         "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+  endif()
+endforeach()
+
 # `cmake --install` gives a program that works with the build and source trees out of reach.
 add_test(NAME cli.installed_program_runs_alone
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR})

@@ -70,6 +70,11 @@ resume)
   wait $pid 2>/dev/null || true
   before=$(ls "$scratch/resumed" | grep -c '^frame_.*png$' || true)
   [ "$before" -lt 60 ] || fail "the render finished before it was killed"
+  # The kill left only whole frames: every frame file is the uninterrupted
+  # render's, byte for byte (a cut-off write can only be a temporary).
+  for f in "$scratch/resumed"/frame_*; do
+    cmp -s "$f" "$scratch/reference/$(basename "$f")" || fail "the kill left $(basename "$f") incomplete"
+  done
   # A temporary of this dead run (as a kill mid-write leaves one).
   touch "$scratch/resumed/.frame_0059.png.tmp-$(hostname)-$pid-99.png"
   out=$("$bin" render "${args[@]}" --skip-existing -o "$scratch/resumed" 2>&1)

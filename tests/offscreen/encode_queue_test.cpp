@@ -53,5 +53,29 @@ TEST(EncodeQueue, FirstErrorStopsTheSequence) {
   }
 }
 
+TEST(EncodeQueue, AStopDropsTheJobsNotBegunAndFinishesTheOneRunning) {
+  std::atomic<bool> stop{false};
+  std::atomic<int> started{0}, finished{0};
+  std::atomic<bool> release{false};
+  EncodeQueue queue(1, 4, [&] { return stop.load(); });
+  for (int i = 0; i < 4; ++i) {
+    FramePixels* frame = queue.acquire();
+    queue.submit(frame, [&](const FramePixels&) {
+      ++started;
+      while (!release.load()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      ++finished;
+    });
+  }
+  while (started.load() == 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  stop = true;  // one job running, three queued
+  release = true;
+  queue.finish();
+  EXPECT_EQ(started.load(), 1);
+  EXPECT_EQ(finished.load(), 1) << "the job in hand was cut short";
+  EXPECT_EQ(queue.dropped(), 3);
+  // The buffers came back: acquiring does not block.
+  for (int i = 0; i < 4; ++i) EXPECT_NE(queue.acquire(), nullptr);
+}
+
 }  // namespace
 }  // namespace liondance

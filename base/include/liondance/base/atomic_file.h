@@ -49,4 +49,23 @@ void writeFileAtomically(const std::string& path, const void* data, std::size_t 
 /// The same for text or bytes held in a string.
 void writeFileAtomically(const std::string& path, const std::string& contents);
 
+/// Removes the temporaries of the writes this process has in progress (each
+/// writeFileAtomically registers its temporary while it runs).
+/// Async-signal-safe: for a signal handler that ends the process at once.
+void removeOwnTemporaries();
+
+/// Registers `temporary` for removeOwnTemporaries() while it lives (what
+/// writeFileAtomically does for its own). A fixed table without locks
+/// backs it; when the table is full the file is simply not registered.
+class TemporaryRegistration {
+ public:
+  explicit TemporaryRegistration(const std::string& temporary);
+  ~TemporaryRegistration();
+  TemporaryRegistration(const TemporaryRegistration&) = delete;
+  TemporaryRegistration& operator=(const TemporaryRegistration&) = delete;
+
+ private:
+  int slot_;
+};
+
 }  // namespace liondance

@@ -22,8 +22,10 @@ class EncodeQueue {
   using Job = std::function<void(const FramePixels&)>;
 
   /// `workers` >= 1 threads; `buffers` >= 1 frames in flight (drawn, queued
-  /// or being encoded).
-  EncodeQueue(int workers, int buffers);
+  /// or being encoded). When `stop` is given and returns true (a stop signal),
+  /// a worker drops each queued job instead of starting it (a job already
+  /// running finishes): the frames in hand are finished or dropped, never cut.
+  EncodeQueue(int workers, int buffers, std::function<bool()> stop = {});
   /// Waits for the workers; pending jobs are dropped after an error.
   ~EncodeQueue();
   EncodeQueue(const EncodeQueue&) = delete;
@@ -39,6 +41,8 @@ class EncodeQueue {
 
   /// Most buffers ever in use at once (for tests of the bound).
   int peakInUse() const;
+  /// Jobs dropped because `stop` said so.
+  int dropped() const;
 
  private:
   void work();
@@ -51,6 +55,8 @@ class EncodeQueue {
   std::deque<std::pair<FramePixels*, Job>> jobs_;
   int running_ = 0;
   int peak_in_use_ = 0;
+  int dropped_ = 0;
+  std::function<bool()> stop_;
   bool stopping_ = false;
   std::exception_ptr error_;
   std::vector<std::thread> threads_;

@@ -41,6 +41,11 @@ struct RenderOptions {
   bool skip_existing = false;  ///< keep frames whose files exist and decode; clear dead runs' temporaries
   /// Called after each frame is drawn (and once before the first), from the drawing thread.
   std::function<void(const RenderProgress&)> progress;
+  /// Polled before each frame and by the encoders before each frame's files:
+  /// nonzero (a signal number, base/stop_signal.h) stops the run. Frames being
+  /// written are finished, frames drawn but not begun are dropped; the report
+  /// says how far it got. Empty: never stop.
+  std::function<int()> stop;
 
   /// Checks the options that are not render-section overrides (those are
   /// checked by applyRenderOverrides); InputError naming the option.
@@ -52,11 +57,13 @@ struct RenderReport {
   std::string backend;   ///< GlContext::name()
   std::string renderer;  ///< GL_RENDERER
   int width = 0, height = 0, samples = 0;
-  int frames = 0;                              ///< drawn by this run
+  int frames = 0;                              ///< drawn and written by this run
   int skipped = 0;                             ///< already complete (--skip-existing)
   std::vector<std::string> stale_temporaries;  ///< dead runs' temporaries removed (--skip-existing)
   std::size_t triangles = 0;                   ///< drawn in the last frame
-  std::vector<std::string> files;
+  std::vector<std::string> files;              ///< written by this run, in frame order
+  int selected = 0;                            ///< frames this run was to draw or skip
+  int stopped_by = 0;                          ///< the signal that stopped the run, 0 if none
   double draw = 0.0, resolve = 0.0, read_back = 0.0;
   double encode = 0.0;  ///< summed over worker threads
   double wall = 0.0;    ///< whole sequence, context creation excluded

@@ -245,16 +245,18 @@ batch_sigterm)
   ;;
 plan_sigterm)
   # A short command stops at once: exit 143, nothing written. The scene is a
-  # FIFO no one writes, so the signal surely comes while plan is running.
+  # FIFO: opening it for writing returns once plan has opened it (its handlers
+  # are in place by then), and plan then waits for text that never comes.
   mkfifo "$scratch/scene.json"
   "$bin" plan "$scratch/scene.json" -o "$scratch/p.json" >/dev/null 2>"$scratch/err.log" &
   pid=$!
-  sleep 0.3
+  exec 3>"$scratch/scene.json"
   kill -TERM $pid
   wait $pid
   code=$?
   [ $code -eq 143 ] || fail "plan: exit $code: $(cat "$scratch/err.log")"
   grep -q "stopped by SIGTERM" "$scratch/err.log" || fail "plan: $(cat "$scratch/err.log")"
+  exec 3>&-
   [ ! -e "$scratch/p.json" ] || fail "a plan was written"
   no_leftovers "$scratch"
   echo "plan: exit 143, nothing written"

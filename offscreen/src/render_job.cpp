@@ -126,7 +126,10 @@ RenderReport renderSequence(const Scene& scene, const Motion* motion, const Rend
                             ? options.encode_threads
                             : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
     std::mutex encode_mutex;
-    std::vector<std::pair<int, std::vector<std::string>>> written;  // (frame, its files), as they complete
+    // The frames whose files are all written, as they complete: 4 bytes a
+    // frame while the run lasts (the file names are made at the end), so
+    // memory stays flat over any sequence length.
+    std::vector<int> written;
     auto stopSignal = [&options] { return options.stop ? options.stop() : 0; };
     const double cpu_start = processCpuSeconds();
     const auto wall_start = std::chrono::steady_clock::now();
@@ -169,7 +172,7 @@ RenderReport renderSequence(const Scene& scene, const Motion* motion, const Rend
           const double spent = since(start);
           std::lock_guard<std::mutex> lock(encode_mutex);
           report.encode += spent;
-          written.emplace_back(f, paths);
+          written.push_back(f);
         });
         ++progress.done;
         progress.elapsed = since(wall_start);
@@ -179,8 +182,8 @@ RenderReport renderSequence(const Scene& scene, const Motion* motion, const Rend
     }
     std::sort(written.begin(), written.end());
     report.frames = static_cast<int>(written.size());
-    for (const auto& frame : written)
-      report.files.insert(report.files.end(), frame.second.begin(), frame.second.end());
+    for (int f : written)
+      for (ImageFormat format : options.formats) report.files.push_back(naming.path(f, format));
     // A signal that came after the last frame was written stopped nothing.
     if (report.frames + report.skipped < report.selected) report.stopped_by = stopSignal();
     report.wall = since(wall_start);

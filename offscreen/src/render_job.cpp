@@ -8,7 +8,6 @@
 #include <mutex>
 #include <ostream>
 #include <thread>
-#include <utility>
 #include <vector>
 
 #include "liondance/base/atomic_file.h"

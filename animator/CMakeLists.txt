@@ -12,6 +12,7 @@ add_library(liondance_animator
   src/lion_head.cpp
   src/expression.cpp
   src/cloth.cpp
+  src/lion_skin.cpp
   src/animate.cpp
   src/gltf_export.cpp)
 add_library(liondance::animator ALIAS liondance_animator)

@@ -1,5 +1,6 @@
 // The cloth body: control points evenly along a line from the back of the
-// lion's head over both dancers' backs to the tail, sagging within each span.
+// lion's head over the head dancer's shoulders, the tail dancer's head, upper
+// back and hips to the tail, sagging within each span.
 
 #include <vector>
 
@@ -15,12 +16,20 @@ std::vector<glm::dvec3> clothPoints(const Rig& rig, const MotionFrame& f, double
   const ClothDimensions& c = rig.cloth;
   const auto& h = f.head.joints;
   const auto& t = f.tail.joints;
+  // The lion head's facing, level: the cloth leaves the head dancer's shoulders behind him.
+  glm::dvec3 ahead = f.lion_head.rotation * glm::dvec3(0.0, 1.0, 0.0);
+  ahead.z = 0.0;
+  ahead = glm::length(ahead) > 1e-9 ? glm::normalize(ahead) : glm::dvec3(0.0, 1.0, 0.0);
+  // Out of the tail dancer's back (he bends forward): square to his spine, up and back.
+  const glm::dvec3 spine = t[kChest] - t[kPelvis];
+  glm::dvec3 tail_back = glm::cross(rightOf(tail_torso_yaw), spine);
+  tail_back = glm::length(tail_back) > 1e-9 ? glm::normalize(tail_back) : kUp;
   const glm::dvec3 anchors[] = {
       f.lion_head.position + f.lion_head.rotation * glm::dvec3(0.0, -c.head_back_behind, c.head_back_above),
-      h[kChest] + kUp * c.above_head_chest,
-      h[kPelvis] + kUp * c.above_head_pelvis,
-      t[kChest] + kUp * c.above_tail_chest,
-      t[kPelvis] + kUp * c.above_tail_pelvis,
+      h[kChest] + kUp * c.above_head_chest - ahead * c.behind_head_chest,
+      t[kHeadJoint] + kUp * c.above_tail_head,
+      t[kChest] + tail_back * c.above_tail_chest,
+      t[kPelvis] + tail_back * c.above_tail_pelvis,
       t[kPelvis] - forwardOf(tail_torso_yaw) * c.tail_behind + kUp * c.tail_above,
   };
   constexpr int kAnchors = 6;

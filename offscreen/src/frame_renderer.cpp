@@ -364,6 +364,48 @@ FrameRenderer::~FrameRenderer() {
   glUseProgram(0);
 }
 
+namespace {
+
+/// Interleaved position and normal of each vertex.
+std::vector<float> vertexData(const MeshPart& part) {
+  std::vector<float> vertices;
+  vertices.reserve(part.positions.size() * 6);
+  for (std::size_t i = 0; i < part.positions.size(); ++i) {
+    const glm::vec3 n = i < part.normals.size() ? part.normals[i] : glm::vec3(0.0f, 0.0f, 1.0f);
+    vertices.insert(vertices.end(),
+                    {part.positions[i].x, part.positions[i].y, part.positions[i].z, n.x, n.y, n.z});
+  }
+  return vertices;
+}
+
+void uploadPart(const MeshPart& part, GLenum usage) {
+  const std::vector<float> vertices = vertexData(part);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)),
+               vertices.empty() ? nullptr : vertices.data(), usage);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(part.indices.size() * sizeof(std::uint32_t)),
+               part.indices.empty() ? nullptr : part.indices.data(), usage);
+}
+
+glm::vec4 boundingSphere(const std::vector<MeshPart>& parts) {
+  glm::vec3 lo(1e30f), hi(-1e30f);
+  for (const MeshPart& part : parts)
+    for (const glm::vec3& p : part.positions) {
+      lo = glm::min(lo, p);
+      hi = glm::max(hi, p);
+    }
+  glm::vec4 sphere(0.0f);
+  if (lo.x <= hi.x) {
+    const glm::vec3 centre = 0.5f * (lo + hi);
+    float radius = 0.0f;
+    for (const MeshPart& part : parts)
+      for (const glm::vec3& p : part.positions) radius = std::max(radius, glm::length(p - centre));
+    sphere = glm::vec4(centre, radius);
+  }
+  return sphere;
+}
+
+}  // namespace
+
 int FrameRenderer::addModel(const Model& model) {
   std::vector<GpuPart> parts;
   std::size_t triangles = 0;
@@ -371,24 +413,13 @@ int FrameRenderer::addModel(const Model& model) {
     GpuPart g;
     g.base_color = part.base_color;
     g.index_count = static_cast<GLsizei>(part.indices.size());
-    std::vector<float> vertices;
-    vertices.reserve(part.positions.size() * 6);
-    for (std::size_t i = 0; i < part.positions.size(); ++i) {
-      const glm::vec3 n = i < part.normals.size() ? part.normals[i] : glm::vec3(0.0f, 0.0f, 1.0f);
-      vertices.insert(vertices.end(),
-                      {part.positions[i].x, part.positions[i].y, part.positions[i].z, n.x, n.y, n.z});
-    }
     g.vao = GlVertexArray::create();
     glBindVertexArray(g.vao.id());
     g.vertices = GlBuffer::create();
     glBindBuffer(GL_ARRAY_BUFFER, g.vertices.id());
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)), vertices.data(),
-                 GL_STATIC_DRAW);
     g.indices = GlBuffer::create();
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.indices.id());
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER,
-                 static_cast<GLsizeiptr>(part.indices.size() * sizeof(std::uint32_t)), part.indices.data(),
-                 GL_STATIC_DRAW);
+    uploadPart(part, GL_STATIC_DRAW);
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
     glEnableVertexAttribArray(1);
@@ -404,24 +435,32 @@ int FrameRenderer::addModel(const Model& model) {
     parts.push_back(std::move(g));
   }
   checkGl("mesh upload");  // on failure `parts` deletes what was uploaded
-  glm::vec3 lo(1e30f), hi(-1e30f);
-  for (const MeshPart& part : model.parts)
-    for (const glm::vec3& p : part.positions) {
-      lo = glm::min(lo, p);
-      hi = glm::max(hi, p);
-    }
-  glm::vec4 sphere(0.0f);
-  if (lo.x <= hi.x) {
-    const glm::vec3 centre = 0.5f * (lo + hi);
-    float radius = 0.0f;
-    for (const MeshPart& part : model.parts)
-      for (const glm::vec3& p : part.positions) radius = std::max(radius, glm::length(p - centre));
-    sphere = glm::vec4(centre, radius);
-  }
   gpu_->models.push_back(std::move(parts));
   gpu_->triangles.push_back(triangles);
-  gpu_->bounds.push_back(sphere);
+  gpu_->bounds.push_back(boundingSphere(model.parts));
   return static_cast<int>(gpu_->models.size() - 1);
+}
+
+void FrameRenderer::updateModel(const ModelUpdate& update) {
+  std::vector<GpuPart>& parts = gpu_->models.at(static_cast<std::size_t>(update.model));
+  if (parts.size() != update.parts.size())
+    throw std::logic_error("FrameRenderer::updateModel: " + std::to_string(update.parts.size()) +
+                           " parts for a model of " + std::to_string(parts.size()));
+  std::size_t triangles = 0;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const MeshPart& part = update.parts[i];
+    // The element buffer belongs to the vertex array: bind that first.
+    glBindVertexArray(parts[i].vao.id());
+    glBindBuffer(GL_ARRAY_BUFFER, parts[i].vertices.id());
+    uploadPart(part, GL_STREAM_DRAW);
+    parts[i].index_count = static_cast<GLsizei>(part.indices.size());
+    triangles += part.triangleCount();
+  }
+  glBindVertexArray(0);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  checkGl("mesh update");
+  gpu_->triangles[static_cast<std::size_t>(update.model)] = triangles;
+  gpu_->bounds[static_cast<std::size_t>(update.model)] = boundingSphere(update.parts);
 }
 
 std::size_t FrameRenderer::triangleCount(int model) const {
@@ -484,6 +523,7 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
                            FrameTimings* timings) {
   Gpu& g = *gpu_;
   auto start = std::chrono::steady_clock::now();
+  for (const ModelUpdate& update : scene.updates) updateModel(update);
   const glm::dmat4 projection = projectionMatrix(scene.camera, static_cast<double>(width_) / height_);
   const glm::dmat4 view_projection_d = projection * viewMatrix(scene.camera);
   const glm::mat4 view_projection(view_projection_d);

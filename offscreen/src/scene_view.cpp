@@ -8,6 +8,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "liondance/animator/lion_skin.h"
 #include "liondance/offscreen/default_assets.h"
 #include "liondance/offscreen/model.h"
 
@@ -22,7 +23,6 @@ const glm::vec4 kHeadDancerTint{0.75f, 0.12f, 0.08f, 1.0f};
 const glm::vec4 kTailDancerTint{0.85f, 0.62f, 0.12f, 1.0f};
 constexpr double kTorsoRadius = 0.11;  ///< m, pelvis to neck
 constexpr double kLimbRadius = 0.05;   ///< m, arms, legs, neck
-constexpr double kClothRadius = 0.30;  ///< m, the lion's cloth body
 
 bool isTorso(const Bone& bone) {
   return (bone.parent == kPelvis && bone.child == kSpine) || (bone.parent == kSpine && bone.child == kChest);
@@ -31,6 +31,7 @@ bool isTorso(const Bone& bone) {
 void addDancer(const DancerPose& pose, const SceneModels& models, const glm::vec4& tint,
                std::vector<DrawItem>& items) {
   for (const Bone& bone : kBones) {
+    if (models.lion_body >= 0 && isCoveredLegBone(bone)) continue;  // trousers and shoes
     const glm::dvec3& a = pose.joints[static_cast<std::size_t>(bone.parent)];
     const glm::dvec3& b = pose.joints[static_cast<std::size_t>(bone.child)];
     if (glm::length(b - a) < 1e-6) continue;
@@ -79,7 +80,20 @@ SceneModels loadSceneModels(FrameRenderer& renderer, const AssetSettings& assets
     m.pole_coarse = renderer.addModel(makePoleMesh(kCoarsePoleSegments));
   m.bone = renderer.addModel(loadModel(assets.bone));
   addLionHead(renderer, loadModel(assets.lion_head), m);
-  m.lion_body = renderer.addModel(loadModel(assets.lion_body));
+  // The skinned meshes, shaped every frame; colours from the body material.
+  const Model body = loadModel(assets.lion_body);
+  const glm::vec4 fur = body.parts.empty() ? glm::vec4(1.0f) : body.parts.front().base_color;
+  Model lion;
+  for (const SkinnedMesh& mesh : lionSkin(MotionFrame{}, 1.0).meshes) {
+    MeshPart part;
+    part.name = mesh.name;
+    const std::array<float, 4> c = lionMaterialColor(mesh.material);
+    part.base_color = mesh.material == LionMaterial::kCloth || mesh.material == LionMaterial::kTrousers
+                          ? fur
+                          : glm::vec4(c[0], c[1], c[2], c[3]);
+    lion.parts.push_back(part);
+  }
+  m.lion_body = renderer.addModel(lion);
   return m;
 }
 
@@ -277,13 +291,21 @@ FrameScene buildFrame(const Scene& scene, const RenderSettings& settings, const 
     out.items.push_back({models.lion_eyelid_right,
                          glm::mat4(head * hinge(kLionEyeRight, -lids * kLionEyelidShutDeg)),
                          glm::vec4(1.0f)});
-  for (std::size_t i = 0; i + 1 < frame->body.size(); ++i) {
-    if (glm::length(frame->body[i + 1] - frame->body[i]) < 1e-6) continue;
-    // Tapers towards the tail.
-    const double taper = 1.0 - 0.4 * static_cast<double>(i) / static_cast<double>(frame->body.size());
-    out.items.push_back({models.lion_body,
-                         segmentTransform(frame->body[i], frame->body[i + 1], kClothRadius * taper),
-                         glm::vec4(1.0f)});
+  if (models.lion_body >= 0) {
+    const LionSkin skin = lionSkin(*frame, lionScale(scene.dancer.leg_length));
+    std::vector<PosedMesh> posed = poseLionSkin(skin, lionJointTransforms(skin, *frame));
+    ModelUpdate update;
+    update.model = models.lion_body;
+    for (std::size_t i = 0; i < posed.size(); ++i) {
+      MeshPart part;
+      part.name = skin.meshes[i].name;
+      part.positions = std::move(posed[i].positions);
+      part.normals = std::move(posed[i].normals);
+      part.indices = skin.meshes[i].indices;
+      update.parts.push_back(std::move(part));
+    }
+    out.updates.push_back(std::move(update));
+    out.items.push_back({models.lion_body, glm::mat4(1.0f), glm::vec4(1.0f)});
   }
   return out;
 }

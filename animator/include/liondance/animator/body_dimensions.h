@@ -60,20 +60,23 @@ struct LionHeadDimensions {
 /// The anchors the cloth body is hung from, from the back of the lion's head
 /// to the tail (m, for R = kReferenceLegLength).
 struct ClothDimensions {
-  double head_back_behind = 0.32;   ///< m the first anchor is behind the lion head's centre, in its frame
+  double head_back_behind = 0.15;   ///< m the first anchor is behind the lion head's centre, in its frame
   double head_back_above = 0.05;    ///< m the first anchor is above the lion head's centre, in its frame
-  double above_head_chest = 0.20;   ///< m above the head dancer's chest joint
-  double above_head_pelvis = 0.24;  ///< m above the head dancer's pelvis (the lower back)
-  double above_tail_chest = 0.20;   ///< m above the tail dancer's chest joint (the upper back)
-  double above_tail_pelvis = 0.16;  ///< m above the tail dancer's pelvis (the hips)
-  double tail_behind = 0.35;  ///< m the tail is behind the tail dancer's pelvis, along its torso's facing
+  double above_head_chest = 0.30;   ///< m above the head dancer's chest joint (over his back)
+  double behind_head_chest = 0.25;  ///< m behind it, along the lion head's facing
+  double above_tail_head = 0.25;    ///< m above the tail dancer's head joint
+  double above_tail_chest =
+      0.24;  ///< m out of the tail dancer's back from his chest joint, square to his spine
+  double above_tail_pelvis = 0.22;  ///< m out of his back from his pelvis (over the hips)
+  double tail_behind = 0.45;  ///< m the tail is behind the tail dancer's pelvis, along its torso's facing
   double tail_above = 0.02;   ///< m the tail is above the tail dancer's pelvis
 
   /// Every length multiplied by `k` (R / kReferenceLegLength).
   ClothDimensions scaled(double k) const {
     ClothDimensions d = *this;
-    for (double* v : {&d.head_back_behind, &d.head_back_above, &d.above_head_chest, &d.above_head_pelvis,
-                      &d.above_tail_chest, &d.above_tail_pelvis, &d.tail_behind, &d.tail_above})
+    for (double* v :
+         {&d.head_back_behind, &d.head_back_above, &d.above_head_chest, &d.behind_head_chest,
+          &d.above_tail_head, &d.above_tail_chest, &d.above_tail_pelvis, &d.tail_behind, &d.tail_above})
       *v *= k;
     return d;
   }

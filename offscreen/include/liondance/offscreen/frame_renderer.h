@@ -47,9 +47,18 @@ struct DrawItem {
   glm::vec4 tint{1.0f};    ///< multiplies every part's base colour
 };
 
+/// New geometry for a model whose shape changes from frame to frame (the
+/// lion's skinned meshes): one entry per part, in the model's order; the
+/// parts keep the base colours they were added with.
+struct ModelUpdate {
+  int model = 0;
+  std::vector<MeshPart> parts;
+};
+
 struct FrameScene {
   Camera camera;
   Lighting lighting;
+  std::vector<ModelUpdate> updates;  ///< applied before anything is drawn
   std::vector<DrawItem> items;
 };
 
@@ -86,6 +95,11 @@ class FrameRenderer {
   int addModel(const Model& model);
   /// Triangles of one model, for statistics.
   std::size_t triangleCount(int model) const;
+
+  /// Replaces the vertices and triangles of `update.model`'s parts (same
+  /// number of parts) and its bounding sphere. render() does this for each of
+  /// a scene's `updates`.
+  void updateModel(const ModelUpdate& update);
 
   /// Draws `scene` (items outside the camera's view frustum are culled, the
   /// rest drawn instanced, one draw per model part), resolves and reads back into `out` (depth only when

@@ -16,7 +16,9 @@ namespace liondance {
 /// far poles' level of detail (-1: none, when the scene names its own pole).
 /// The lion head's moving parts (default_assets.h: the jaw, the eyelids) are
 /// models of their own when its file has them (-1: none; `lion_head` is then
-/// the whole head, drawn as one piece).
+/// the whole head, drawn as one piece). `lion_body` is the lion's skinned
+/// meshes (lion_skin.h: cloth, fringe, trousers, shoes), reshaped every frame;
+/// the cloth and the trousers take the colour of the scene's body material.
 struct SceneModels {
   int ground = -1, pole = -1, pole_coarse = -1, bone = -1, lion_head = -1, lion_body = -1;
   int lion_jaw = -1, lion_eyelid_left = -1, lion_eyelid_right = -1;
@@ -52,7 +54,10 @@ std::vector<glm::dvec3> lionPoints(const MotionFrame& frame);
 std::vector<Camera> cameraTrack(const RenderSettings& settings, const Motion* motion);
 
 /// Everything drawn at one frame seen by `camera`; `frame` null draws only
-/// ground and poles.
+/// ground and poles. With a frame, the lion's skinned meshes posed for it
+/// (lionSkin, lionJointTransforms, poseLionSkin: what the cloth tests check)
+/// are the scene's update of `models.lion_body`; the dancers' legs below the
+/// hips are those meshes, not bones.
 FrameScene buildFrame(const Scene& scene, const RenderSettings& settings, const SceneModels& models,
                       const MotionFrame* frame, const Camera& camera);
 

@@ -1,0 +1,335 @@
+// The lion's skinned meshes (lion_skin.h): the cloth covers the dancers'
+// torsos and never cuts through them, over every frame of every shipped scene;
+// the skinning itself is checked on its own.
+
+#include "liondance/animator/lion_skin.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <map>
+
+#include <gtest/gtest.h>
+#include <glm/geometric.hpp>
+
+#include "liondance/animator/animator.h"
+#include "liondance/animator/body_dimensions.h"
+#include "liondance/planner/scene.h"
+#include "liondance/planner/search.h"
+#include "test_scenes.h"
+
+namespace liondance {
+namespace {
+
+// ---- The dancers' bodies: capsules round the motion's joints ----
+
+struct Capsule {
+  glm::dvec3 a, b;
+  double radius;
+  const char* what;
+};
+
+/// What the cloth must stay out of, for R = 0.95 m (scaled with R): each
+/// dancer's torso (pelvis-spine-chest 0.11 m, chest-neck 0.08 m), shoulders
+/// (0.06 m round the line between the shoulder joints) and hips (0.09 m
+/// round the line between the hip joints), and the tail dancer's head
+/// (0.10 m round neck-head). Not the head dancer's head (it is inside the
+/// lion's head, in front of the cloth), the arms (the head dancer's reach
+/// out to the lion's head, the tail dancer's to the head dancer's waist) or
+/// the legs (they leave through the open bottom).
+std::vector<Capsule> dancerBodies(const MotionFrame& f, double k) {
+  std::vector<Capsule> out;
+  for (int d = 0; d < 2; ++d) {
+    const auto& j = d == 0 ? f.head.joints : f.tail.joints;
+    out.push_back({j[kPelvis], j[kSpine], 0.11 * k,
+                   d == 0 ? "head dancer's lower torso" : "tail dancer's lower torso"});
+    out.push_back(
+        {j[kSpine], j[kChest], 0.11 * k, d == 0 ? "head dancer's upper torso" : "tail dancer's upper torso"});
+    out.push_back({j[kChest], j[kNeck], 0.08 * k, d == 0 ? "head dancer's neck" : "tail dancer's neck"});
+    out.push_back({j[kLeftShoulder], j[kRightShoulder], 0.06 * k,
+                   d == 0 ? "head dancer's shoulders" : "tail dancer's shoulders"});
+    out.push_back(
+        {j[kLeftHip], j[kRightHip], 0.09 * k, d == 0 ? "head dancer's hips" : "tail dancer's hips"});
+  }
+  out.push_back({f.tail.joints[kNeck], f.tail.joints[kHeadJoint], 0.10 * k, "tail dancer's head"});
+  return out;
+}
+
+// ---- Exact distances (Ericson, Real-Time Collision Detection, 5.1) ----
+
+glm::dvec3 closestOnTriangle(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b,
+                             const glm::dvec3& c) {
+  const glm::dvec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = glm::dot(ab, ap), d2 = glm::dot(ac, ap);
+  if (d1 <= 0 && d2 <= 0) return a;
+  const glm::dvec3 bp = p - b;
+  const double d3 = glm::dot(ab, bp), d4 = glm::dot(ac, bp);
+  if (d3 >= 0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + ab * (d1 / (d1 - d3));
+  const glm::dvec3 cp = p - c;
+  const double d5 = glm::dot(ab, cp), d6 = glm::dot(ac, cp);
+  if (d6 >= 0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + ac * (d2 / (d2 - d6));
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
+  const double denom = 1.0 / (va + vb + vc);
+  return a + ab * (vb * denom) + ac * (vc * denom);
+}
+
+double segmentSegment(const glm::dvec3& p1, const glm::dvec3& q1, const glm::dvec3& p2,
+                      const glm::dvec3& q2) {
+  const glm::dvec3 d1 = q1 - p1, d2 = q2 - p2, r = p1 - p2;
+  const double a = glm::dot(d1, d1), e = glm::dot(d2, d2), f = glm::dot(d2, r);
+  double s = 0, t = 0;
+  if (a <= 1e-18 && e <= 1e-18) return glm::length(r);
+  if (a <= 1e-18) {
+    t = std::clamp(f / e, 0.0, 1.0);
+  } else {
+    const double c = glm::dot(d1, r);
+    if (e <= 1e-18) {
+      s = std::clamp(-c / a, 0.0, 1.0);
+    } else {
+      const double b = glm::dot(d1, d2), denom = a * e - b * b;
+      s = denom > 1e-18 ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
+      t = (b * s + f) / e;
+      if (t < 0) {
+        t = 0;
+        s = std::clamp(-c / a, 0.0, 1.0);
+      } else if (t > 1) {
+        t = 1;
+        s = std::clamp((b - c) / a, 0.0, 1.0);
+      }
+    }
+  }
+  return glm::length((p1 + d1 * s) - (p2 + d2 * t));
+}
+
+/// Distance from segment pq to triangle abc (0 when it passes through).
+double segmentTriangle(const glm::dvec3& p, const glm::dvec3& q, const glm::dvec3& a, const glm::dvec3& b,
+                       const glm::dvec3& c) {
+  const glm::dvec3 n = glm::cross(b - a, c - a);
+  const double dp = glm::dot(p - a, n), dq = glm::dot(q - a, n);
+  if (dp * dq < 0) {
+    const glm::dvec3 x = p + (q - p) * (dp / (dp - dq));
+    if (glm::length(closestOnTriangle(x, a, b, c) - x) < 1e-12) return 0.0;
+  }
+  return std::min({glm::length(closestOnTriangle(p, a, b, c) - p),
+                   glm::length(closestOnTriangle(q, a, b, c) - q), segmentSegment(p, q, a, b),
+                   segmentSegment(p, q, b, c), segmentSegment(p, q, c, a)});
+}
+
+double pointSegment(const glm::dvec3& x, const glm::dvec3& a, const glm::dvec3& b) {
+  const glm::dvec3 ab = b - a;
+  const double l = glm::dot(ab, ab);
+  const double t = l > 0 ? std::clamp(glm::dot(x - a, ab) / l, 0.0, 1.0) : 0.0;
+  return glm::length(x - (a + ab * t));
+}
+
+/// Does the ray from `o` straight up hit triangle abc (Möller-Trumbore)?
+bool upHits(const glm::dvec3& o, const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+  const glm::dvec3 dir(0, 0, 1), e1 = b - a, e2 = c - a, h = glm::cross(dir, e2);
+  const double det = glm::dot(e1, h);
+  if (std::abs(det) < 1e-14) return false;
+  const glm::dvec3 s = o - a;
+  const double u = glm::dot(s, h) / det;
+  if (u < 0 || u > 1) return false;
+  const glm::dvec3 qv = glm::cross(s, e1);
+  const double v = glm::dot(dir, qv) / det;
+  if (v < 0 || u + v > 1) return false;
+  return glm::dot(e2, qv) / det > 0;
+}
+
+// ---- The check, over a whole motion ----
+
+struct Clearance {
+  double least = std::numeric_limits<double>::infinity();  ///< m, cloth surface to a body's surface
+  int frame = -1;
+  std::string what;
+  int uncovered = 0;  ///< frames where a torso joint has no cloth above it
+  std::string uncovered_what;
+  std::map<std::string, double> per_body;  ///< least clearance of each body part
+  std::map<std::string, int> uncovered_joints;
+};
+
+/// The cloth and fringe exactly as the renderer draws them (lionSkin +
+/// poseLionSkin), every triangle against every body capsule of every frame.
+Clearance clothClearance(const Motion& motion, double k,
+                         const LionSkinDimensions& dims = LionSkinDimensions{}) {
+  Clearance out;
+  for (std::size_t fi = 0; fi < motion.frames.size(); ++fi) {
+    const MotionFrame& f = motion.frames[fi];
+    const LionSkin skin = lionSkin(f, k, dims);  // as buildFrame (scene_view.cpp) does
+    const std::vector<PosedMesh> posed = poseLionSkin(skin, lionJointTransforms(skin, f));
+    const std::vector<Capsule> bodies = dancerBodies(f, k);
+    // Joints the cloth must be over: the tail dancer's back, the head dancer's upper back.
+    const glm::dvec3 torso_joints[] = {f.tail.joints[kPelvis], f.tail.joints[kSpine], f.tail.joints[kChest],
+                                       f.head.joints[kChest]};
+    bool covered[4] = {false, false, false, false};
+    for (std::size_t m = 0; m < skin.meshes.size(); ++m) {
+      const LionMaterial material = skin.meshes[m].material;
+      if (material != LionMaterial::kCloth && material != LionMaterial::kFringe) continue;
+      const std::vector<std::uint32_t>& idx = skin.meshes[m].indices;
+      const std::vector<glm::vec3>& pos = posed[m].positions;
+      for (std::size_t t = 0; t + 2 < idx.size(); t += 3) {
+        const glm::dvec3 a(pos[idx[t]]), b(pos[idx[t + 1]]), c(pos[idx[t + 2]]);
+        const glm::dvec3 centre = (a + b + c) / 3.0;
+        const double reach =
+            std::max({glm::length(a - centre), glm::length(b - centre), glm::length(c - centre)});
+        for (const Capsule& body : bodies) {
+          // A lower bound first: most triangles are far from most capsules.
+          if (pointSegment(centre, body.a, body.b) - reach - body.radius >= out.least) continue;
+          const double d = segmentTriangle(body.a, body.b, a, b, c) - body.radius;
+          auto [it, fresh] = out.per_body.emplace(body.what, d);
+          if (!fresh) it->second = std::min(it->second, d);
+          if (d < out.least) {
+            out.least = d;
+            out.frame = static_cast<int>(fi);
+            out.what =
+                body.what + std::string(" / ") + skin.meshes[m].name + " triangle " + std::to_string(t / 3);
+          }
+        }
+        if (material == LionMaterial::kCloth)
+          for (int j = 0; j < 4; ++j)
+            if (!covered[j] && upHits(torso_joints[j], a, b, c)) covered[j] = true;
+      }
+    }
+    for (int j = 0; j < 4; ++j)
+      if (!covered[j]) ++out.uncovered_joints[std::to_string(j)];
+    for (int j = 0; j < 4; ++j)
+      if (!covered[j]) {
+        if (out.uncovered == 0)
+          out.uncovered_what = std::string(j < 3 ? "tail dancer's " : "head dancer's ") +
+                               (j == 0   ? "pelvis"
+                                : j == 1 ? "spine"
+                                         : "chest") +
+                               " at frame " + std::to_string(fi);
+        ++out.uncovered;
+        break;
+      }
+  }
+  return out;
+}
+
+/// m between the cloth (and its fringe) and a dancer's body, for R = 0.95 m.
+constexpr double kClothMargin = 0.02;
+
+std::vector<std::string> sceneFiles() {
+  std::vector<std::string> files;
+  for (const auto& entry : std::filesystem::directory_iterator(LIONDANCE_SCENES_DIR))
+    if (entry.path().extension() == ".json" &&
+        entry.path().filename().string().find("schema") == std::string::npos)
+      files.push_back(entry.path().filename().string());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+class ClothOnEveryScene : public ::testing::TestWithParam<std::string> {};
+
+// Every frame of every shipped scene that has a path: the cloth stays at
+// least kClothMargin (scaled) outside every body capsule, and the dancers'
+// torsos are under it.
+TEST_P(ClothOnEveryScene, CoversTheTorsosAndNeverCutsThroughThem) {
+  const Scene scene = loadScene(std::string(LIONDANCE_SCENES_DIR) + "/" + GetParam());
+  const Plan plan = planScene(scene);
+  if (plan.status != SearchStatus::kFound) GTEST_SKIP() << GetParam() << " has no path";
+  const Motion motion = animate(scene, plan, parseAnimationSettings(scene));
+  const double k = scene.dancer.leg_length / kReferenceLegLength;
+  const Clearance c = clothClearance(motion, k);
+  std::printf("%s: %zu frames, least clearance %.4f m (%s, frame %d); %d frame(s) uncovered\n",
+              GetParam().c_str(), motion.frames.size(), c.least, c.what.c_str(), c.frame, c.uncovered);
+  for (const auto& [what, d] : c.per_body) std::printf("  %-28s %.4f\n", what.c_str(), d);
+  for (const auto& [what, n] : c.uncovered_joints)
+    std::printf("  joint %s uncovered in %d frames\n", what.c_str(), n);
+  EXPECT_GE(c.least, kClothMargin * k) << c.what << " at frame " << c.frame;
+  EXPECT_EQ(c.uncovered, 0) << c.uncovered_what;
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, ClothOnEveryScene, ::testing::ValuesIn(sceneFiles()),
+                         [](const ::testing::TestParamInfo<std::string>& p) {
+                           std::string name = p.param.substr(0, p.param.find('.'));
+                           std::replace(name.begin(), name.end(), '-', '_');
+                           return name;
+                         });
+
+// The check can fail: the same cloth made narrower cuts through the dancers
+// on the default scene.
+TEST(ClothClearance, ANarrowerClothCutsThroughTheDancers) {
+  const Scene scene = loadScene(std::string(LIONDANCE_SCENES_DIR) + "/default.json");
+  const Motion motion = animate(scene, planScene(scene), parseAnimationSettings(scene));
+  LionSkinDimensions narrow;
+  narrow.cloth_half_width *= 0.6;
+  const Clearance c = clothClearance(motion, 1.0, narrow);
+  std::printf("narrow cloth: least clearance %.4f m (%s, frame %d)\n", c.least, c.what.c_str(), c.frame);
+  EXPECT_LT(c.least, 0.0);
+  LionSkinDimensions shallow;
+  shallow.cloth_rise = -0.25;  // the ridge sunk into the backs
+  EXPECT_LT(clothClearance(motion, 1.0, shallow).least, 0.0);
+}
+
+// ---- The skinning on its own ----
+
+struct Skinned : ::testing::Test {
+  Scene scene = test::laneScene();
+  Motion motion = animate(scene, test::lanePlan(scene), AnimationSettings{});
+  LionSkin skin = lionSkin(motion.frames.at(0), 1.0);
+};
+
+TEST_F(Skinned, WeightsAreNormalisedOverDistinctJoints) {
+  for (const SkinnedMesh& m : skin.meshes) {
+    ASSERT_EQ(m.joints.size(), m.positions.size()) << m.name;
+    ASSERT_EQ(m.weights.size(), m.positions.size()) << m.name;
+    for (std::size_t v = 0; v < m.positions.size(); ++v) {
+      float sum = 0.0f;
+      for (int i = 0; i < 4; ++i) {
+        EXPECT_GE(m.weights[v][i], 0.0f);
+        EXPECT_LT(m.joints[v][i], skin.joints.size());
+        sum += m.weights[v][i];
+        for (int j = 0; j < i; ++j) EXPECT_NE(m.joints[v][i], m.joints[v][j]) << m.name << " vertex " << v;
+      }
+      EXPECT_NEAR(sum, 1.0f, 1e-6f);
+    }
+    for (std::uint32_t i : m.indices) EXPECT_LT(i, m.positions.size()) << m.name;
+  }
+}
+
+// The cloth's ends sit on the curve's ends; the ridge follows the body curve
+// (a cubic B-spline of its points); the shoes stay on the feet.
+TEST_F(Skinned, MeshesFollowTheirJoints) {
+  for (std::size_t i = 0; i < motion.frames.size(); i += 7) {
+    const MotionFrame& f = motion.frames[i];
+    const std::vector<glm::dmat4> joints = lionJointTransforms(skin, f);
+    ASSERT_EQ(joints.size(), skin.joints.size());
+    const std::vector<PosedMesh> posed = poseLionSkin(skin, joints);
+    for (std::size_t m = 0; m < skin.meshes.size(); ++m) {
+      const SkinnedMesh& mesh = skin.meshes[m];
+      for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+        EXPECT_NEAR(glm::length(posed[m].normals[v]), 1.0f, 1e-4f);
+        ASSERT_TRUE(std::isfinite(posed[m].positions[v].x));
+      }
+      if (mesh.name.find("_shoe") != std::string::npos) {
+        const bool left = mesh.name.find(".l_") != std::string::npos;
+        const DancerPose& pose = mesh.name.rfind("head.", 0) == 0 ? f.head : f.tail;
+        const glm::dvec3 ankle = pose.joints[left ? kLeftAnkle : kRightAnkle];
+        for (const glm::vec3& p : posed[m].positions) EXPECT_LT(glm::length(glm::dvec3(p) - ankle), 0.3);
+      }
+    }
+    // The cloth's top row (the ridge, middle of the cross-section) starts at
+    // the back of the head and ends near the tail.
+    const SkinnedMesh& cloth = skin.meshes.at(0);
+    ASSERT_EQ(cloth.material, LionMaterial::kCloth);
+    double nearest_head = 1e9, nearest_tail = 1e9;
+    for (const glm::vec3& p : posed[0].positions) {
+      nearest_head = std::min(nearest_head, glm::length(glm::dvec3(p) - f.body.front()));
+      nearest_tail = std::min(nearest_tail, glm::length(glm::dvec3(p) - f.body.back()));
+    }
+    EXPECT_LT(nearest_head, 0.05);
+    EXPECT_LT(nearest_tail, 0.08);
+  }
+}
+
+}  // namespace
+}  // namespace liondance

@@ -8,8 +8,11 @@
 #include <vector>
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
 
+#include "liondance/animator/lion_skin.h"
 #include "liondance/base/glb_writer.h"
 
 namespace liondance {
@@ -104,16 +107,12 @@ void exportGlb(const std::string& path, const Scene& scene, const Motion& motion
   const int m_head = b.material("head_dancer", 0.8f, 0.12f, 0.1f);
   const int m_tail = b.material("tail_dancer", 0.9f, 0.7f, 0.1f);
   const int m_lion = b.material("lion_head", 0.95f, 0.25f, 0.05f);
-  const int m_body = b.material("lion_body", 0.95f, 0.55f, 0.1f);
   const int m_pole = b.material("pole", 0.45f, 0.3f, 0.18f);
-  const int joint_mesh[2] = {b.box("head_dancer_joint", m_head, -0.5f),
-                             b.box("tail_dancer_joint", m_tail, -0.5f)};
   const int bone_mesh[2] = {b.box("head_dancer_bone", m_head, 0.0f), b.box("tail_dancer_bone", m_tail, 0.0f)};
   const int lion_mesh = b.box("lion_head", m_lion, -0.5f);
   const int m_lid = b.material("lion_eyelids", 0.95f, 0.78f, 0.2f);
   const int jaw_mesh = b.box("lion_jaw", m_lion, -0.5f);
   const int lid_mesh = b.box("lion_eyelids", m_lid, -0.5f);
-  const int body_mesh = b.box("lion_body_point", m_body, -0.5f);
   const int pole_mesh = b.box("pole", m_pole, -0.5f);
 
   // The motion is z up; glTF is y up: one root turns the whole scene.
@@ -158,12 +157,14 @@ void exportGlb(const std::string& path, const Scene& scene, const Motion& motion
     for (int j = 0; j < kJointCount; ++j) {
       std::vector<float> t;
       for (const MotionFrame& f : motion.frames) push(t, pose(f).joints[static_cast<std::size_t>(j)]);
-      const int n = b.node(std::string(dancer_names[d]) + "." + kJointNames[static_cast<std::size_t>(j)],
-                           joint_mesh[d], glm::dvec3(0.07 * k));
+      // The joints carry the motion's numbers; the renderer draws no joints.
+      const int n = b.node(std::string(dancer_names[d]) + "." + kJointNames[static_cast<std::size_t>(j)], -1,
+                           glm::dvec3(1.0));
       channel(n, "translation", t, 3);
       children.push_back(n);
     }
     for (const Bone& bone : kBones) {
+      if (isCoveredLegBone(bone)) continue;  // the trousers and shoes below
       std::vector<float> t, r;
       glm::dquat previous(1, 0, 0, 0);
       const auto& j0 = pose(motion.frames.front()).joints;
@@ -218,18 +219,72 @@ void exportGlb(const std::string& path, const Scene& scene, const Motion& motion
     w.node(lid_node).scale = {lids[0], lids[1], lids[2]};
     w.node(n).children = {jaw_node, lid_node};
   }
-  const std::size_t body_points = motion.frames.front().body.size();
-  for (std::size_t i = 0; i < body_points; ++i) {
-    std::vector<float> t;
-    for (const MotionFrame& f : motion.frames) push(t, i < f.body.size() ? f.body[i] : f.body.back());
-    const int n =
-        b.node("lion_body." + std::to_string(i), body_mesh, glm::dvec3(0.35 * k, 0.35 * k, 0.3 * k));
-    channel(n, "translation", t, 3);
-    children.push_back(n);
+  // The lion's skinned meshes (lion_skin.h, as the renderer draws them):
+  // one joint node per skin joint under the root, animated by translation and
+  // rotation; the meshes in their bind pose, in glTF's y-up space, on root
+  // nodes of their own (glTF ignores a skinned node's parents).
+  std::vector<int> scene_nodes{root_node};
+  {
+    const LionSkin skin = lionSkin(motion.frames.front(), lionScale(scene.dancer.leg_length));
+    const std::size_t joints = skin.joints.size();
+    std::vector<std::vector<float>> t(joints), r(joints);
+    std::vector<glm::dquat> previous(joints, glm::dquat(1, 0, 0, 0));
+    for (const MotionFrame& f : motion.frames) {
+      const std::vector<glm::dmat4> world = lionJointTransforms(skin, f);
+      for (std::size_t j = 0; j < joints; ++j) {
+        glm::dquat q = glm::normalize(glm::quat_cast(glm::dmat3(world[j])));
+        if (glm::dot(q, previous[j]) < 0) q = -q;
+        previous[j] = q;
+        push(t[j], glm::dvec3(world[j][3]));
+        push(r[j], q);
+      }
+    }
+    std::vector<int> joint_nodes;
+    const glm::dmat4 up = glm::rotate(glm::dmat4(1.0), -3.14159265358979323846 / 2, glm::dvec3(1, 0, 0));
+    std::vector<float> inverse_bind;
+    for (std::size_t j = 0; j < joints; ++j) {
+      const int n = b.node(skin.joints[j], -1, glm::dvec3(1.0));
+      channel(n, "translation", t[j], 3);
+      channel(n, "rotation", r[j], 4);
+      children.push_back(n);
+      joint_nodes.push_back(n);
+      const glm::mat4 ibm(glm::inverse(up * skin.bind[j]));
+      inverse_bind.insert(inverse_bind.end(), glm::value_ptr(ibm), glm::value_ptr(ibm) + 16);
+    }
+    const int skin_index = w.addSkin("lion", joint_nodes, w.addMatrices(inverse_bind));
+    int materials[4];
+    for (LionMaterial m :
+         {LionMaterial::kCloth, LionMaterial::kFringe, LionMaterial::kTrousers, LionMaterial::kShoes}) {
+      const std::array<float, 4> c = lionMaterialColor(m);
+      materials[static_cast<int>(m)] = b.material(lionMaterialName(m), c[0], c[1], c[2]);
+    }
+    const glm::dmat3 up3(up);
+    for (const SkinnedMesh& mesh : skin.meshes) {
+      if (mesh.positions.empty()) continue;
+      std::vector<float> positions, normals, weights;
+      std::vector<std::uint16_t> joint_indices;
+      for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+        push(positions, up3 * glm::dvec3(mesh.positions[v]));
+        push(normals, up3 * glm::dvec3(mesh.normals[v]));
+        joint_indices.insert(joint_indices.end(), mesh.joints[v].begin(), mesh.joints[v].end());
+        weights.insert(weights.end(), mesh.weights[v].begin(), mesh.weights[v].end());
+      }
+      const std::size_t count = mesh.positions.size();
+      const int m = w.addSkinnedMesh(mesh.name, w.addFloats(positions, 3, count, GlbTarget::kVertices, true),
+                                     w.addFloats(normals, 3, count, GlbTarget::kVertices, false),
+                                     w.addIndices(mesh.indices), materials[static_cast<int>(mesh.material)],
+                                     w.addJoints(joint_indices),
+                                     w.addFloats(weights, 4, count, GlbTarget::kVertices, false));
+      GlbNode node;
+      node.name = mesh.name;
+      node.mesh = m;
+      node.skin = skin_index;
+      scene_nodes.push_back(w.addNode(node));
+    }
   }
 
   w.node(root_node).children = children;
-  w.addScene(motion.scene, {root_node});
+  w.addScene(motion.scene, scene_nodes);
   w.save(path);
 }
 

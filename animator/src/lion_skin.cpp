@@ -96,8 +96,8 @@ Influence bsplineWeights(const std::vector<double>& t, int n, int p, double u) {
   return out;
 }
 
-/// Up to four influences, normalised in float, unused slots on other joints
-/// with weight 0 (glTF wants distinct joint indices per vertex).
+/// Up to four influences, normalised in float; unused slots are joint 0 with
+/// weight 0, as the glTF validator wants.
 void bind(SkinnedMesh& m, Influence influence) {
   std::sort(influence.begin(), influence.end(),
             [](const auto& a, const auto& b) { return a.second > b.second; });
@@ -111,15 +111,6 @@ void bind(SkinnedMesh& m, Influence influence) {
     joints[i] = static_cast<std::uint16_t>(influence[i].first);
     weights[i] = i + 1 < influence.size() ? static_cast<float>(influence[i].second / sum) : 1.0f - total;
     total += weights[i];
-  }
-  std::uint16_t spare = 0;
-  for (std::size_t i = influence.size(); i < 4; ++i) {
-    auto used = [&](std::uint16_t j) {
-      return std::find(joints.begin(), joints.begin() + i, j) != joints.begin() + i;
-    };
-    while (used(spare)) ++spare;
-    joints[i] = spare++;
-    weights[i] = 0.0f;
   }
   m.joints.push_back(joints);
   m.weights.push_back(weights);

@@ -79,6 +79,28 @@ int GlbWriter::addIndices(const std::vector<std::uint32_t>& values) {
   return impl_->addIndices(values, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT);
 }
 
+int GlbWriter::addJoints(const std::vector<std::uint16_t>& values) {
+  if (values.size() % 4) throw std::logic_error("GlbWriter::addJoints: not four joints per vertex");
+  tinygltf::Accessor a;
+  a.bufferView = impl_->addView(values.data(), values.size() * sizeof(std::uint16_t), GlbTarget::kVertices);
+  a.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+  a.type = TINYGLTF_TYPE_VEC4;
+  a.count = values.size() / 4;
+  impl_->model.accessors.push_back(a);
+  return static_cast<int>(impl_->model.accessors.size() - 1);
+}
+
+int GlbWriter::addMatrices(const std::vector<float>& values) {
+  if (values.size() % 16) throw std::logic_error("GlbWriter::addMatrices: not 16 floats per matrix");
+  tinygltf::Accessor a;
+  a.bufferView = impl_->addView(values.data(), values.size() * sizeof(float), GlbTarget::kNone);
+  a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+  a.type = TINYGLTF_TYPE_MAT4;
+  a.count = values.size() / 16;
+  impl_->model.accessors.push_back(a);
+  return static_cast<int>(impl_->model.accessors.size() - 1);
+}
+
 int GlbWriter::addMaterial(const GlbMaterial& material) {
   tinygltf::Material m;
   m.name = material.name;
@@ -101,6 +123,24 @@ int GlbWriter::addMesh(const std::string& name, int positions, int normals, int 
   mesh.primitives.push_back(primitive);
   impl_->model.meshes.push_back(mesh);
   return static_cast<int>(impl_->model.meshes.size() - 1);
+}
+
+int GlbWriter::addSkinnedMesh(const std::string& name, int positions, int normals, int indices, int material,
+                              int joints, int weights) {
+  const int mesh = addMesh(name, positions, normals, indices, material);
+  tinygltf::Primitive& primitive = impl_->model.meshes.back().primitives.back();
+  primitive.attributes["JOINTS_0"] = joints;
+  primitive.attributes["WEIGHTS_0"] = weights;
+  return mesh;
+}
+
+int GlbWriter::addSkin(const std::string& name, const std::vector<int>& joints, int inverse_bind_matrices) {
+  tinygltf::Skin skin;
+  skin.name = name;
+  skin.joints = joints;
+  skin.inverseBindMatrices = inverse_bind_matrices;
+  impl_->model.skins.push_back(skin);
+  return static_cast<int>(impl_->model.skins.size() - 1);
 }
 
 int GlbWriter::addNode(const GlbNode& node) {
@@ -149,6 +189,7 @@ std::string GlbWriter::encode() const {
     node.rotation = n.rotation;
     node.scale = n.scale;
     node.children = n.children;
+    node.skin = n.skin;
     model.nodes.push_back(std::move(node));
   }
   auto& buffer = model.buffers.front().data;

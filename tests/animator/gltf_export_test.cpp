@@ -7,8 +7,11 @@
 #include <gtest/gtest.h>
 #include <tiny_gltf.h>
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
 
 #include "liondance/animator/animator.h"
+#include "liondance/animator/lion_skin.h"
 #include "test_scenes.h"
 
 namespace liondance {
@@ -70,11 +73,80 @@ TEST_F(Exported, HasANodeForEveryJointBoneTheHeadAndTheBody) {
   EXPECT_GE(node("lion_head"), 0);
   EXPECT_GE(node("lion_body.0"), 0);
   EXPECT_GE(node("pole.0"), 0);
-  for (const tinygltf::Node& n : model.nodes)
-    if (n.name != "liondance") {
+  EXPECT_GE(node("head.l_thigh"), 0);
+  EXPECT_GE(node("lion_body.cloth"), 0);
+  // Bones, the head and the poles have meshes; joints and skin joints are
+  // bare nodes; the leg bones are trousers and shoes.
+  for (const tinygltf::Node& n : model.nodes) {
+    const bool bone = n.name.find('-') != std::string::npos;
+    if (bone || n.name.rfind("pole.", 0) == 0 || n.name == "lion_head") {
       EXPECT_GE(n.mesh, 0) << n.name;
     }
+  }
+  EXPECT_LT(node("head.l_knee-l_ankle"), 0);
   EXPECT_EQ(model.animations.size(), 1u);
+}
+
+/// Floats of accessor `index` (tightly packed).
+std::vector<float> floats(const tinygltf::Model& m, int index) {
+  const tinygltf::Accessor& a = m.accessors.at(static_cast<std::size_t>(index));
+  const tinygltf::BufferView& v = m.bufferViews.at(static_cast<std::size_t>(a.bufferView));
+  const auto* p = reinterpret_cast<const float*>(m.buffers.at(0).data.data() + v.byteOffset + a.byteOffset);
+  return std::vector<float>(p, p + v.byteLength / sizeof(float));
+}
+
+// The skinned meshes, posed as a glTF viewer poses them (joint channels under
+// the root, inverse bind matrices, JOINTS_0 / WEIGHTS_0), are the renderer's
+// (poseLionSkin) at every frame.
+TEST_F(Exported, SkinnedMeshesPoseAsTheRendererDraws) {
+  ASSERT_EQ(model.skins.size(), 1u);
+  const tinygltf::Skin& skin = model.skins[0];
+  const LionSkin lion = lionSkin(motion.frames.front(), lionScale(scene.dancer.leg_length));
+  ASSERT_EQ(skin.joints.size(), lion.joints.size());
+  const std::vector<float> ibm = floats(model, skin.inverseBindMatrices);
+  const glm::dmat4 up = glm::rotate(glm::dmat4(1.0), -3.14159265358979323846 / 2, glm::dvec3(1, 0, 0));
+  std::size_t checked = 0;
+  for (std::size_t i = 0; i < motion.frames.size(); i += 11) {
+    std::vector<glm::dmat4> m(skin.joints.size());
+    for (std::size_t j = 0; j < skin.joints.size(); ++j) {
+      const std::vector<float> t = channel(skin.joints[j], "translation"),
+                               r = channel(skin.joints[j], "rotation");
+      const glm::dquat q(r[4 * i + 3], r[4 * i], r[4 * i + 1], r[4 * i + 2]);
+      const glm::dmat4 world =
+          up * glm::translate(glm::dmat4(1.0), glm::dvec3(t[3 * i], t[3 * i + 1], t[3 * i + 2])) *
+          glm::mat4_cast(q);
+      glm::dmat4 inverse_bind;
+      for (int c = 0; c < 16; ++c) inverse_bind[c / 4][c % 4] = ibm[16 * j + static_cast<std::size_t>(c)];
+      m[j] = world * inverse_bind;
+    }
+    const std::vector<PosedMesh> expected = poseLionSkin(lion, lionJointTransforms(lion, motion.frames[i]));
+    for (std::size_t k = 0; k < lion.meshes.size(); ++k) {
+      const int n = node(lion.meshes[k].name);
+      ASSERT_GE(n, 0) << lion.meshes[k].name;
+      EXPECT_EQ(model.nodes[static_cast<std::size_t>(n)].skin, 0);
+      const tinygltf::Primitive& p =
+          model.meshes.at(static_cast<std::size_t>(model.nodes[static_cast<std::size_t>(n)].mesh))
+              .primitives.at(0);
+      const std::vector<float> pos = floats(model, p.attributes.at("POSITION"));
+      const std::vector<float> weights = floats(model, p.attributes.at("WEIGHTS_0"));
+      const tinygltf::Accessor& ja =
+          model.accessors.at(static_cast<std::size_t>(p.attributes.at("JOINTS_0")));
+      const tinygltf::BufferView& jv = model.bufferViews.at(static_cast<std::size_t>(ja.bufferView));
+      const auto* joints =
+          reinterpret_cast<const std::uint16_t*>(model.buffers[0].data.data() + jv.byteOffset);
+      ASSERT_EQ(pos.size(), 3 * expected[k].positions.size());
+      for (std::size_t v = 0; v < expected[k].positions.size(); v += 5) {
+        glm::dvec3 x(0.0);
+        for (std::size_t c = 0; c < 4; ++c)
+          x += double(weights[4 * v + c]) *
+               glm::dvec3(m[joints[4 * v + c]] * glm::dvec4(pos[3 * v], pos[3 * v + 1], pos[3 * v + 2], 1.0));
+        const glm::dvec3 want(up * glm::dvec4(glm::dvec3(expected[k].positions[v]), 1.0));
+        EXPECT_LT(glm::length(x - want), 1e-4) << lion.meshes[k].name << " vertex " << v << " frame " << i;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 1000u);
 }
 
 TEST_F(Exported, ChannelsReproduceTheMotion) {

@@ -278,7 +278,7 @@ struct Skinned : ::testing::Test {
   LionSkin skin = lionSkin(motion.frames.at(0), 1.0);
 };
 
-TEST_F(Skinned, WeightsAreNormalisedOverDistinctJoints) {
+TEST_F(Skinned, WeightsAreNormalisedOverDistinctJointsAsGltfWants) {
   for (const SkinnedMesh& m : skin.meshes) {
     ASSERT_EQ(m.joints.size(), m.positions.size()) << m.name;
     ASSERT_EQ(m.weights.size(), m.positions.size()) << m.name;
@@ -288,7 +288,14 @@ TEST_F(Skinned, WeightsAreNormalisedOverDistinctJoints) {
         EXPECT_GE(m.weights[v][i], 0.0f);
         EXPECT_LT(m.joints[v][i], skin.joints.size());
         sum += m.weights[v][i];
-        for (int j = 0; j < i; ++j) EXPECT_NE(m.joints[v][i], m.joints[v][j]) << m.name << " vertex " << v;
+        if (m.weights[v][i] == 0.0f) {
+          EXPECT_EQ(m.joints[v][i], 0) << m.name << " vertex " << v;
+        }
+        for (int j = 0; j < i; ++j) {
+          if (m.weights[v][i] > 0.0f && m.weights[v][j] > 0.0f) {
+            EXPECT_NE(m.joints[v][i], m.joints[v][j]) << m.name << " vertex " << v;
+          }
+        }
       }
       EXPECT_NEAR(sum, 1.0f, 1e-6f);
     }

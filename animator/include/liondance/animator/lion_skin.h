@@ -63,8 +63,9 @@ struct SkinnedMesh {
   std::vector<glm::vec3> positions;  ///< bind pose
   std::vector<glm::vec3> normals;    ///< bind pose, unit
   std::vector<std::uint32_t> indices;
-  std::vector<std::array<std::uint16_t, 4>> joints;  ///< distinct per vertex; unused slots weigh 0
-  std::vector<std::array<float, 4>> weights;         ///< sum to 1
+  std::vector<std::array<std::uint16_t, 4>>
+      joints;                                 ///< distinct where weighted; unused slots are 0, weight 0
+  std::vector<std::array<float, 4>> weights;  ///< sum to 1
 };
 
 /// The joints and meshes: always, in this order, the cloth, the fringe, then

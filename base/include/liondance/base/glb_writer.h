@@ -30,6 +30,7 @@ struct GlbNode {
   std::vector<double> rotation;     ///< empty, or x, y, z, w
   std::vector<double> scale;        ///< empty, or x, y, z
   std::vector<int> children;
+  int skin = -1;  ///< -1: no skin (a skinned node must be a root: glTF ignores its parents)
 };
 
 class GlbWriter {
@@ -47,13 +48,22 @@ class GlbWriter {
   /// An index accessor (SCALAR, unsigned short or unsigned int).
   int addIndices(const std::vector<std::uint16_t>& values);
   int addIndices(const std::vector<std::uint32_t>& values);
+  /// A skin's JOINTS_0: four unsigned-short joint indices per vertex.
+  int addJoints(const std::vector<std::uint16_t>& values);
+  /// A MAT4 float accessor (column-major, 16 floats each): inverse bind matrices.
+  int addMatrices(const std::vector<float>& values);
   int addMaterial(const GlbMaterial& material);
   /// A mesh of one triangle primitive.
   int addMesh(const std::string& name, int positions, int normals, int indices, int material);
+  /// A mesh of one skinned triangle primitive (JOINTS_0, WEIGHTS_0 accessors).
+  int addSkinnedMesh(const std::string& name, int positions, int normals, int indices, int material,
+                     int joints, int weights);
+  /// A skin over `joints` (node indices) with their inverse bind matrices.
+  int addSkin(const std::string& name, const std::vector<int>& joints, int inverse_bind_matrices);
   int addNode(const GlbNode& node);
   GlbNode& node(int index);
   /// A LINEAR sampler from accessor `input` (times) to `output` and a channel
-  /// animating `path` ("translation", "rotation") of `node`, in animation
+  /// animating `path` ("translation", "rotation", "scale") of `node`, in animation
   /// `animation` (created by addAnimation).
   int addAnimation(const std::string& name);
   void addChannel(int animation, int node, const std::string& path, int input, int output);

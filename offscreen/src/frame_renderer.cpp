@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -26,6 +27,7 @@ layout(location = 1) in vec3 a_normal;
 layout(location = 2) in mat4 i_model;
 layout(location = 6) in mat3 i_normal_matrix;
 layout(location = 9) in vec4 i_tint;
+layout(location = 10) in vec2 a_uv;  // TEXCOORD_0 (0 where the part has none)
 uniform vec4 u_base_color;
 uniform mat4 u_view_projection;
 uniform mat4 u_shadow_matrix;  // world -> sun depth map [0, 1]^3
@@ -33,8 +35,10 @@ uniform vec3 u_light_direction;
 uniform float u_normal_offset;  // metres, at grazing light
 out vec3 v_normal;
 out vec3 v_shadow;
+out vec2 v_uv;
 flat out vec4 v_color;
 void main() {
+  v_uv = a_uv;
   vec4 world = i_model * vec4(a_position, 1.0);
   v_normal = i_normal_matrix * a_normal;
   v_color = u_base_color * i_tint;
@@ -54,11 +58,16 @@ void main() {
 // at +-0.5 texel, each a hardware bilinear 2x2 comparison, so a 3x3-texel
 // tent filter; 9 taps cost llvmpipe 25 % more draw time and looked the same),
 // and a sky/ground hemisphere fill, in linear space; the framebuffer is
-// linear half float, tone mapped and encoded to sRGB only for PNG.
+// linear half float, tone mapped and encoded to sRGB only for PNG. The base
+// colour is baseColorFactor × tint × baseColorTexture: the texture is
+// GL_SRGB8_ALPHA8, so texels are decoded to linear light before filtering.
 const char* const kFragmentShader = R"(#version 330 core
 in vec3 v_normal;
 in vec3 v_shadow;
+in vec2 v_uv;
 flat in vec4 v_color;
+uniform bool u_textured;
+uniform sampler2D u_base_texture;
 uniform vec3 u_light_direction;
 uniform vec3 u_light_color;
 uniform vec3 u_ambient;
@@ -66,13 +75,19 @@ uniform vec3 u_ground;
 uniform bool u_shadows;
 uniform sampler2DShadow u_shadow_map;
 uniform float u_shadow_texel;  // 1 / map size
+uniform float u_shadow_fade;   // where the map's edge fade starts (1: none), see kShadowReach
 layout(location = 0) out vec4 o_color;
 float sunVisible() {
   vec2 d = vec2(0.5 * u_shadow_texel);
-  return 0.25 * (texture(u_shadow_map, vec3(v_shadow.xy + vec2(-d.x, -d.y), v_shadow.z)) +
-                 texture(u_shadow_map, vec3(v_shadow.xy + vec2(d.x, -d.y), v_shadow.z)) +
-                 texture(u_shadow_map, vec3(v_shadow.xy + vec2(-d.x, d.y), v_shadow.z)) +
-                 texture(u_shadow_map, vec3(v_shadow.xy + vec2(d.x, d.y), v_shadow.z)));
+  float visible = 0.25 * (texture(u_shadow_map, vec3(v_shadow.xy + vec2(-d.x, -d.y), v_shadow.z)) +
+                          texture(u_shadow_map, vec3(v_shadow.xy + vec2(d.x, -d.y), v_shadow.z)) +
+                          texture(u_shadow_map, vec3(v_shadow.xy + vec2(-d.x, d.y), v_shadow.z)) +
+                          texture(u_shadow_map, vec3(v_shadow.xy + vec2(d.x, d.y), v_shadow.z)));
+  if (u_shadow_fade < 1.0) {
+    vec2 e = abs(v_shadow.xy - 0.5) * 2.0;
+    visible = mix(visible, 1.0, smoothstep(u_shadow_fade, 1.0, max(e.x, e.y)));
+  }
+  return visible;
 }
 void main() {
   vec3 n = normalize(v_normal);
@@ -80,7 +95,9 @@ void main() {
   float sun = max(dot(n, u_light_direction), 0.0);
   if (u_shadows && sun > 0.0) sun *= sunVisible();
   vec3 fill = mix(u_ground, u_ambient, 0.5 + 0.5 * n.z);
-  o_color = vec4(v_color.rgb * (fill + u_light_color * sun), 1.0);
+  vec3 base = v_color.rgb;
+  if (u_textured) base *= texture(u_base_texture, v_uv).rgb;
+  o_color = vec4(base * (fill + u_light_color * sun), 1.0);
 }
 )";
 
@@ -208,6 +225,16 @@ constexpr float kShadowSlopeFactor = 2.0f;
 constexpr float kShadowUnits = 4.0f;
 constexpr double kShadowNormalOffsetTexels = 1.5;
 
+// How far the sun's shadows reach: the map is fitted to what the camera sees
+// within kShadowReach times the distance from the eye to the point it looks
+// at (the lion, for the framing cameras). Past it nothing is shadowed, so the
+// shadow pass costs what the near view holds, not the whole field; where the
+// reach cuts the view, the map is widened by kShadowFadePad of its side on
+// each side and the shadows fade out over that margin instead of ending on a
+// line. The default scene's views lie within the reach.
+constexpr double kShadowReach = 4.0;
+constexpr double kShadowFadePad = 0.125;
+
 /// Drawn items of a frame, grouped by model: one instanced draw per part.
 struct InstanceBatch {
   int model;
@@ -225,6 +252,13 @@ struct GpuPart {
   GlBuffer indices;
   GLsizei index_count = 0;
   glm::vec4 base_color{1.0f};
+  GLuint texture = 0;  ///< base-colour texture, owned by Gpu::textures; 0: none
+};
+
+/// A base-colour texture uploaded once, however many parts use it.
+struct GpuTexture {
+  std::weak_ptr<const Texture> source;
+  GlTexture texture;
 };
 
 }  // namespace
@@ -234,8 +268,9 @@ struct GpuPart {
 struct FrameRenderer::Gpu {
   GlProgram program;
   GLint u_base_color = -1, u_view_projection = -1, u_light_direction = -1, u_light_color = -1, u_ambient = -1;
+  GLint u_textured = -1, u_base_texture = -1;
   GLint u_ground = -1, u_shadows = -1, u_shadow_map = -1, u_shadow_texel = -1, u_shadow_matrix = -1,
-        u_normal_offset = -1;
+        u_normal_offset = -1, u_shadow_fade = -1;
   GlProgram depth_program;
   GLint depth_u_view_projection = -1;
   GlProgram sky_program;
@@ -255,6 +290,7 @@ struct FrameRenderer::Gpu {
   GlFramebuffer resolve_fbo;
   GlRenderbuffer resolve_color, resolve_depth;
   std::vector<std::vector<GpuPart>> models;
+  std::vector<GpuTexture> textures;
   std::vector<std::size_t> triangles;
   std::vector<glm::vec4> bounds;  // per model: bounding sphere, centre xyz and radius, model space
 };
@@ -311,6 +347,9 @@ FrameRenderer::FrameRenderer(GlContext& context, int width, int height, int samp
   g.u_shadow_texel = glGetUniformLocation(program, "u_shadow_texel");
   g.u_shadow_matrix = glGetUniformLocation(program, "u_shadow_matrix");
   g.u_normal_offset = glGetUniformLocation(program, "u_normal_offset");
+  g.u_textured = glGetUniformLocation(program, "u_textured");
+  g.u_base_texture = glGetUniformLocation(program, "u_base_texture");
+  g.u_shadow_fade = glGetUniformLocation(program, "u_shadow_fade");
   g.sky_program = link(kSkyVertexShader, kSkyFragmentShader);
   g.sky_u_inverse_view_projection = glGetUniformLocation(g.sky_program.id(), "u_inverse_view_projection");
   g.sky_u_horizon = glGetUniformLocation(g.sky_program.id(), "u_horizon");
@@ -366,14 +405,15 @@ FrameRenderer::~FrameRenderer() {
 
 namespace {
 
-/// Interleaved position and normal of each vertex.
+/// Interleaved position, normal and texture coordinates (0 without) of each vertex.
 std::vector<float> vertexData(const MeshPart& part) {
   std::vector<float> vertices;
-  vertices.reserve(part.positions.size() * 6);
+  vertices.reserve(part.positions.size() * 8);
   for (std::size_t i = 0; i < part.positions.size(); ++i) {
     const glm::vec3 n = i < part.normals.size() ? part.normals[i] : glm::vec3(0.0f, 0.0f, 1.0f);
+    const glm::vec2 uv = i < part.uvs.size() ? part.uvs[i] : glm::vec2(0.0f);
     vertices.insert(vertices.end(),
-                    {part.positions[i].x, part.positions[i].y, part.positions[i].z, n.x, n.y, n.z});
+                    {part.positions[i].x, part.positions[i].y, part.positions[i].z, n.x, n.y, n.z, uv.x, uv.y});
   }
   return vertices;
 }
@@ -404,6 +444,47 @@ glm::vec4 boundingSphere(const std::vector<MeshPart>& parts) {
   return sphere;
 }
 
+GLint glWrap(int gltf_wrap) {
+  switch (gltf_wrap) {
+    case 33071:
+      return GL_CLAMP_TO_EDGE;
+    case 33648:
+      return GL_MIRRORED_REPEAT;
+    default:
+      return GL_REPEAT;
+  }
+}
+
+/// The GL texture for `texture`, uploaded on first use (sRGB, mipmapped,
+/// trilinear, the glTF sampler's wrap modes).
+GLuint uploadTexture(std::vector<GpuTexture>& textures, const std::shared_ptr<const Texture>& texture) {
+  for (const GpuTexture& t : textures)
+    if (!t.source.expired() && !t.source.owner_before(texture) && !texture.owner_before(t.source))
+      return t.texture.id();
+  if (texture->width < 1 || texture->height < 1 ||
+      texture->rgba.size() !=
+          4 * static_cast<std::size_t>(texture->width) * static_cast<std::size_t>(texture->height))
+    throw std::logic_error("texture without its texels");
+  GLint max_size = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
+  if (texture->width > max_size || texture->height > max_size)
+    throw std::runtime_error("a " + std::to_string(texture->width) + "x" + std::to_string(texture->height) +
+                             " texture exceeds GL_MAX_TEXTURE_SIZE " + std::to_string(max_size));
+  GpuTexture t{texture, GlTexture::create()};
+  glBindTexture(GL_TEXTURE_2D, t.texture.id());
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8_ALPHA8, texture->width, texture->height, 0, GL_RGBA,
+               GL_UNSIGNED_BYTE, texture->rgba.data());
+  glGenerateMipmap(GL_TEXTURE_2D);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, glWrap(texture->wrap_s));
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, glWrap(texture->wrap_t));
+  glBindTexture(GL_TEXTURE_2D, 0);
+  textures.push_back(std::move(t));
+  return textures.back().texture.id();
+}
+
 }  // namespace
 
 int FrameRenderer::addModel(const Model& model) {
@@ -413,6 +494,8 @@ int FrameRenderer::addModel(const Model& model) {
     GpuPart g;
     g.base_color = part.base_color;
     g.index_count = static_cast<GLsizei>(part.indices.size());
+    const bool textured = part.base_color_texture && part.uvs.size() == part.positions.size();
+    if (textured) g.texture = uploadTexture(gpu_->textures, part.base_color_texture);
     g.vao = GlVertexArray::create();
     glBindVertexArray(g.vao.id());
     g.vertices = GlBuffer::create();
@@ -421,10 +504,13 @@ int FrameRenderer::addModel(const Model& model) {
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.indices.id());
     uploadPart(part, GL_STATIC_DRAW);
     glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 8 * sizeof(float), nullptr);
     glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 8 * sizeof(float),
                           reinterpret_cast<const void*>(3 * sizeof(float)));
+    glEnableVertexAttribArray(10);
+    glVertexAttribPointer(10, 2, GL_FLOAT, GL_FALSE, 8 * sizeof(float),
+                          reinterpret_cast<const void*>(6 * sizeof(float)));
     for (GLuint location = 2; location <= 9; ++location) {
       glEnableVertexAttribArray(location);
       glVertexAttribDivisor(location, 1);
@@ -535,7 +621,9 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
   std::vector<std::size_t> seen;
   for (std::size_t i = 0; i < scene.items.size(); ++i) {
     spheres[i] = itemSphere(scene.items[i], g.bounds.at(static_cast<std::size_t>(scene.items[i].model)));
-    if (!sphereOutsideFrustum(view_projection_d, glm::dvec3(spheres[i]), spheres[i].w)) seen.push_back(i);
+    if (scene.items[i].drawn &&
+        !sphereOutsideFrustum(view_projection_d, glm::dvec3(spheres[i]), spheres[i].w))
+      seen.push_back(i);
   }
   g.by_model.resize(g.models.size());
   auto upload = [&g, &scene](InstanceSet& set, const std::vector<std::size_t>& keep) {
@@ -546,7 +634,13 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
     glBindBuffer(GL_ARRAY_BUFFER, set.buffer.id());
     for (const InstanceBatch& batch : set.batches)
       for (const GpuPart& part : g.models[static_cast<std::size_t>(batch.model)]) {
-        if (colour) glUniform4fv(g.u_base_color, 1, glm::value_ptr(part.base_color));
+        if (colour) {
+          glUniform4fv(g.u_base_color, 1, glm::value_ptr(part.base_color));
+          glUniform1i(g.u_textured, part.texture != 0 ? 1 : 0);
+          glActiveTexture(GL_TEXTURE1);
+          glBindTexture(GL_TEXTURE_2D, part.texture);
+          glActiveTexture(GL_TEXTURE0);
+        }
         glBindVertexArray(part.vao.id());
         pointInstances(batch.first);
         glDrawElementsInstanced(GL_TRIANGLES, part.index_count, GL_UNSIGNED_INT, nullptr,
@@ -561,21 +655,32 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
   // extended towards the sun over every item whose sphere overlaps it (a
   // caster out of view still shades what is in view).
   glm::mat4 shadow_matrix(1.0f);
-  float texel_world = 0.0f;
-  const bool shadows = light.shadows && !seen.empty();
+  float texel_world = 0.0f, shadow_fade = 1.0f;
+  const double reach = kShadowReach * glm::length(scene.camera.target - scene.camera.eye);
+  std::vector<std::size_t> shaded;  // seen within the shadows' reach
+  for (std::size_t i : seen)
+    if (glm::length(glm::dvec3(spheres[i]) - scene.camera.eye) - spheres[i].w <= reach) shaded.push_back(i);
+  const bool shadows = light.shadows && !shaded.empty();
   if (shadows) {
     const glm::dvec3 towards_sun = glm::normalize(glm::dvec3(light.direction));
     const glm::dvec3 up =
         std::abs(towards_sun.z) > 0.999 ? glm::dvec3(0.0, 1.0, 0.0) : glm::dvec3(0.0, 0.0, 1.0);
     const glm::dmat4 light_view = glm::lookAt(glm::dvec3(0.0), -towards_sun, up);  // view z = towards the sun
     glm::dvec3 lo(1e300), hi(-1e300);
-    for (std::size_t i : seen) {
+    for (std::size_t i : shaded) {
       const glm::dvec3 c(light_view * glm::dvec4(glm::dvec3(spheres[i]), 1.0));
       lo = glm::min(lo, c - spheres[i].w);
       hi = glm::max(hi, c + spheres[i].w);
     }
+    if (shaded.size() < seen.size()) {
+      const glm::dvec2 pad = kShadowFadePad * glm::dvec2(hi - lo);
+      lo -= glm::dvec3(pad, 0.0);
+      hi += glm::dvec3(pad, 0.0);
+      shadow_fade = static_cast<float>(1.0 / (1.0 + 2.0 * kShadowFadePad));
+    }
     std::vector<std::size_t> casters;
     for (std::size_t i = 0; i < scene.items.size(); ++i) {
+      if (!scene.items[i].casts_shadow) continue;
       const glm::dvec3 c(light_view * glm::dvec4(glm::dvec3(spheres[i]), 1.0));
       const double r = spheres[i].w;
       if (c.x + r < lo.x || c.x - r > hi.x || c.y + r < lo.y || c.y - r > hi.y || c.z + r < lo.z) continue;
@@ -648,9 +753,11 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
   glUniform3fv(g.u_ground, 1, glm::value_ptr(light.ground));
   glUniform1i(g.u_shadows, shadows ? 1 : 0);
   glUniform1i(g.u_shadow_map, 0);
+  glUniform1i(g.u_base_texture, 1);
   glUniform1f(g.u_shadow_texel, shadows ? 1.0f / static_cast<float>(light.shadow_map_size) : 0.0f);
   glUniformMatrix4fv(g.u_shadow_matrix, 1, GL_FALSE, glm::value_ptr(shadow_matrix));
   glUniform1f(g.u_normal_offset, static_cast<float>(kShadowNormalOffsetTexels) * texel_world);
+  glUniform1f(g.u_shadow_fade, shadow_fade);
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, shadows ? g.shadow_map.id() : 0);
   drawBatches(g.camera_items, true);
@@ -667,6 +774,9 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
   glBindVertexArray(0);
   glDepthMask(GL_TRUE);
   glDepthFunc(GL_LESS);
+  glActiveTexture(GL_TEXTURE1);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, 0);
   if (timings) timings->triangles = triangles;
   if (timings) {

@@ -1,16 +1,21 @@
-// What a frame shows, without GL: the camera presets keep the lion in frame
-// over the default scene's whole motion, the culling test, and the far
-// poles' level of detail.
+// What a frame shows, without GL: the follow camera keeps the lion in frame
+// over every frame of every shipped scene (and the side, front and top
+// presets over the demo's), the culling test, and the far poles' level of
+// detail.
 
 #include "liondance/offscreen/scene_view.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 
 #include "liondance/animator/animator.h"
 #include "liondance/base/input_error.h"
 #include "liondance/offscreen/default_assets.h"
+#include "liondance/offscreen/model.h"
 #include "liondance/planner/search.h"
 #include "test_support.h"
 
@@ -60,37 +65,145 @@ TEST(Camera, PresetsParseFromTheSceneFileAndTheCommandLine) {
   }
 }
 
-// Every lion point of every frame, projected with the frame's camera, lies
-// inside the image, and the lion is at least a quarter of the image high.
+// Every shipped scene with a path, planned and animated once (as the program does).
+struct Shipped {
+  std::string file;
+  Scene scene;
+  Motion motion;
+};
+
+const std::vector<Shipped>& shippedScenes() {
+  static const std::vector<Shipped> all = [] {
+    std::vector<std::string> files;
+    for (const auto& entry : std::filesystem::directory_iterator(LIONDANCE_SCENES_DIR))
+      if (entry.path().extension() == ".json" &&
+          entry.path().filename().string().find("schema") == std::string::npos)
+        files.push_back(entry.path().filename().string());
+    std::sort(files.begin(), files.end());
+    std::vector<Shipped> out;
+    for (const std::string& file : files) {
+      Shipped s;
+      s.file = file;
+      s.scene = loadScene(std::string(LIONDANCE_SCENES_DIR) + "/" + file);
+      const Plan plan = planScene(s.scene);
+      if (plan.status != SearchStatus::kFound) continue;
+      s.motion = animate(s.scene, plan, parseAnimationSettings(s.scene));
+      out.push_back(std::move(s));
+    }
+    return out;
+  }();
+  return all;
+}
+
+// What must be in the picture: not only the points the camera frames (the
+// joints, the head's origin, the cloth's centre line) but the lion's extent
+// around them: the corners of the head mesh's bounding box where the head
+// is, a cube of 0.35 m half-side around each cloth point (the tube is at most
+// 0.30 m thick about its centre line today) and of 0.10 m around each joint
+// (limbs, shoes).
+std::vector<glm::dvec3> lionExtent(const MotionFrame& frame, const Model& head) {
+  std::vector<glm::dvec3> out;
+  auto cube = [&](const glm::dvec3& c, double h) {
+    for (int k = 0; k < 8; ++k)
+      out.push_back(c + h * glm::dvec3(k & 1 ? 1.0 : -1.0, k & 2 ? 1.0 : -1.0, k & 4 ? 1.0 : -1.0));
+  };
+  for (const DancerPose* d : {&frame.head, &frame.tail})
+    for (const glm::dvec3& j : d->joints) cube(j, 0.10);
+  for (const glm::dvec3& b : frame.body) cube(b, 0.35);
+  glm::vec3 lo(1e30f), hi(-1e30f);
+  for (const MeshPart& part : head.parts)
+    for (const glm::vec3& p : part.positions) {
+      lo = glm::min(lo, p);
+      hi = glm::max(hi, p);
+    }
+  for (int k = 0; k < 8; ++k) {
+    const glm::dvec3 corner(k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z);
+    out.push_back(frame.lion_head.position + frame.lion_head.rotation * corner);
+  }
+  return out;
+}
+
+// The lion's extent projected with `mode`'s camera in every frame of `motion`
+// lies inside the image; with `min_half_height`, the framed points span at
+// least that fraction of the image's height; the eye never jumps.
+void expectLionInEveryFrame(const Scene& scene, const Motion& motion, CameraMode mode, double min_half_height,
+                            const std::string& what) {
+  RenderSettings s = parseRenderSettings(scene);
+  s.camera.mode = mode;
+  const Model head = loadModel(s.assets.lion_head);
+  const std::vector<Camera> track = cameraTrack(s, &motion);
+  ASSERT_EQ(track.size(), motion.frames.size()) << what;
+  const double aspect = static_cast<double>(s.width) / s.height;
+  int failures = 0;
+  double widest = 0.0, smallest = 1e300;
+  for (std::size_t i = 0; i < track.size() && failures < 5; ++i) {
+    const glm::dmat4 vp = projectionMatrix(track[i], aspect) * viewMatrix(track[i]);
+    auto ndc = [&](const glm::dvec3& p) {
+      const glm::dvec4 clip = vp * glm::dvec4(p, 1.0);
+      return clip.w > 0.0 ? glm::dvec3(clip) / clip.w : glm::dvec3(1e9);
+    };
+    double worst = 0.0;
+    for (const glm::dvec3& p : lionExtent(motion.frames[i], head)) {
+      const glm::dvec3 q = ndc(p);
+      worst = std::max({worst, std::abs(q.x), std::abs(q.y)});
+    }
+    double lo = 1e300, hi = -1e300;
+    for (const glm::dvec3& p : lionPoints(motion.frames[i])) {
+      lo = std::min(lo, ndc(p).y);
+      hi = std::max(hi, ndc(p).y);
+    }
+    EXPECT_LT(worst, 1.0) << what << " frame " << i << ": the lion reaches past the image's edge";
+    EXPECT_GE((hi - lo) / 2.0, min_half_height) << what << " frame " << i << ": the lion is too small";
+    // Smooth: no cut between frames.
+    if (i > 0) {
+      EXPECT_LT(glm::length(track[i].eye - track[i - 1].eye), 0.2) << what << " frame " << i;
+    }
+    if (worst >= 1.0 || (hi - lo) / 2.0 < min_half_height) ++failures;
+    widest = std::max(widest, worst);
+    smallest = std::min(smallest, (hi - lo) / 2.0);
+  }
+  std::printf(
+      "%s: %zu frames, the lion reaches %.2f of the way to the edge at most, spans %.2f of the height at "
+      "least\n",
+      what.c_str(), track.size(), widest, smallest);
+}
+
+TEST(Camera, FollowKeepsTheWholeLionInEveryFrameOfEveryShippedScene) {
+  ASSERT_GE(shippedScenes().size(), 5u);
+  for (const Shipped& s : shippedScenes()) {
+    ASSERT_GT(s.motion.frames.size(), 30u) << s.file;
+    // At least a quarter of the image's height: half of NDC's [-1, 1] span is 0.25.
+    expectLionInEveryFrame(s.scene, s.motion, CameraMode::kFollow, 0.25, s.file + " follow");
+  }
+}
+
 TEST(Camera, FramingPresetsKeepTheWholeLionInEveryFrame) {
   const Motion& motion = defaultMotion();
   ASSERT_GT(motion.frames.size(), 100u);
-  for (CameraMode mode : {CameraMode::kFollow, CameraMode::kSide, CameraMode::kFront, CameraMode::kTop}) {
-    const RenderSettings s = defaultSettings(mode);
-    const std::vector<Camera> track = cameraTrack(s, &motion);
-    ASSERT_EQ(track.size(), motion.frames.size());
-    const double aspect = static_cast<double>(s.width) / s.height;
-    for (std::size_t i = 0; i < track.size(); ++i) {
-      const glm::dmat4 vp = projectionMatrix(track[i], aspect) * viewMatrix(track[i]);
-      double lo = 1e300, hi = -1e300;
-      for (const glm::dvec3& p : lionPoints(motion.frames[i])) {
-        const glm::dvec4 clip = vp * glm::dvec4(p, 1.0);
-        ASSERT_GT(clip.w, 0.0) << toString(mode) << " frame " << i;
-        const glm::dvec3 ndc = glm::dvec3(clip) / clip.w;
-        ASSERT_LT(std::abs(ndc.x), 1.0) << toString(mode) << " frame " << i;
-        ASSERT_LT(std::abs(ndc.y), 1.0) << toString(mode) << " frame " << i;
-        lo = std::min(lo, ndc.y);
-        hi = std::max(hi, ndc.y);
-      }
-      if (mode == CameraMode::kFollow) {
-        EXPECT_GE((hi - lo) / 2.0, 0.25) << "frame " << i;
-      }
-      // Smooth: no cut between frames.
-      if (i > 0) {
-        EXPECT_LT(glm::length(track[i].eye - track[i - 1].eye), 0.2) << toString(mode) << " " << i;
-      }
-    }
+  const Scene scene = loadScene(std::string(LIONDANCE_SCENES_DIR) + "/default.json");
+  for (CameraMode mode : {CameraMode::kSide, CameraMode::kFront, CameraMode::kTop})
+    expectLionInEveryFrame(scene, motion, mode, 0.0, std::string("default.json ") + toString(mode));
+}
+
+// The check sees a lion that leaves the picture: the fixed camera looking
+// away from the lion, and a follow camera pulled in too close.
+TEST(Camera, TheFramingCheckFailsOnALionOutOfFrame) {
+  const Scene scene = loadScene(std::string(LIONDANCE_SCENES_DIR) + "/default.json");
+  RenderSettings s = parseRenderSettings(scene);
+  s.camera.fill = 1.0;
+  s.camera.fov_deg = 20.0;
+  const Model head = loadModel(s.assets.lion_head);
+  const Motion& motion = defaultMotion();
+  const std::vector<Camera> track = cameraTrack(s, &motion);
+  Camera close = track[100];
+  close.eye = close.target + 0.3 * (close.eye - close.target);
+  const glm::dmat4 vp = projectionMatrix(close, static_cast<double>(s.width) / s.height) * viewMatrix(close);
+  double worst = 0.0;
+  for (const glm::dvec3& p : lionExtent(motion.frames[100], head)) {
+    const glm::dvec4 clip = vp * glm::dvec4(p, 1.0);
+    worst = std::max(worst, clip.w > 0.0 ? std::max(std::abs(clip.x), std::abs(clip.y)) / clip.w : 1e9);
   }
+  EXPECT_GT(worst, 1.0);
 }
 
 TEST(Camera, SideLooksAcrossTheTravelAndTopFromAbove) {
@@ -113,26 +226,102 @@ TEST(Culling, SphereOutsideTheFrustum) {
   EXPECT_FALSE(sphereOutsideFrustum(vp, {0.0, -8.0, 4.0}, 1.0));  // around the eye
 }
 
-TEST(LevelOfDetail, FarPolesGetTheCoarseMesh) {
+/// The items of `view` drawn with one of `models`.
+std::vector<DrawItem> itemsOf(const FrameScene& view, std::initializer_list<int> models) {
+  std::vector<DrawItem> out;
+  for (const DrawItem& item : view.items)
+    if (std::find(models.begin(), models.end(), item.model) != models.end()) out.push_back(item);
+  return out;
+}
+
+TEST(LevelOfDetail, FarPolesGetImpostorsThatFaceTheCamera) {
   Scene scene = test::tinyScene();
   scene.poles.resize(1);
   scene.poles[0].x = 0.0;
   scene.poles[0].y = 0.0;
+  scene.poles[0].radius = 0.15;
   RenderSettings s = parseRenderSettings(scene);
   s.width = 640;
   s.height = 360;
+  s.light.direction = {-0.4, -0.6, 0.7};
   SceneModels models;
   models.ground = 0;
   models.pole = 1;
   models.pole_coarse = 2;
+  models.pole_far = 3;
   Camera camera;
   camera.target = {0.0, 0.0, scene.poles[0].height};
-  camera.eye = camera.target + glm::dvec3(0.0, -5.0, 2.0);
-  EXPECT_EQ(buildFrame(scene, s, models, nullptr, camera).items[1].model, models.pole);
-  camera.eye = camera.target + glm::dvec3(0.0, -150.0, 40.0);
-  EXPECT_EQ(buildFrame(scene, s, models, nullptr, camera).items[1].model, models.pole_coarse);
-  models.pole_coarse = -1;  // a scene's own pole mesh: no level of detail
-  EXPECT_EQ(buildFrame(scene, s, models, nullptr, camera).items[1].model, models.pole);
+  // 360 px high, 45 degrees: a 0.15 m plate is 65 px wide over the distance in metres.
+  auto poles = [&](const glm::dvec3& offset) {
+    camera.eye = camera.target + offset;
+    return itemsOf(buildFrame(scene, s, models, nullptr, camera), {1, 2, 3});
+  };
+  std::vector<DrawItem> near = poles({0.0, -4.0, 1.0});  // ~16 px
+  ASSERT_EQ(near.size(), 1u);
+  EXPECT_EQ(near[0].model, models.pole);
+  EXPECT_TRUE(near[0].casts_shadow && near[0].drawn);
+
+  std::vector<DrawItem> middle = poles({-8.0, -8.0, 3.0});  // ~5.5 px
+  ASSERT_EQ(middle.size(), 2u);
+  EXPECT_EQ(middle[0].model, models.pole_coarse);
+  EXPECT_TRUE(middle[0].drawn);
+  EXPECT_FALSE(middle[0].casts_shadow);
+  // Its face (local -y) turned towards the eye, seen from above.
+  const glm::dvec3 face = -glm::normalize(glm::dvec3(glm::dmat4(middle[0].transform)[1]));
+  EXPECT_NEAR(glm::dot(face, glm::normalize(glm::dvec3(-1.0, -1.0, 0.0))), 1.0, 1e-6);
+  // Its shadow: the bare impostor facing the sun, not drawn by the camera.
+  EXPECT_EQ(middle[1].model, models.pole_far);
+  EXPECT_FALSE(middle[1].drawn);
+  EXPECT_TRUE(middle[1].casts_shadow);
+  const glm::dvec3 sun = glm::normalize(glm::dvec3(s.light.direction.x, s.light.direction.y, 0.0));
+  EXPECT_NEAR(glm::dot(-glm::normalize(glm::dvec3(glm::dmat4(middle[1].transform)[1])), sun), 1.0, 1e-6);
+
+  std::vector<DrawItem> far = poles({0.0, -60.0, 10.0});  // ~1 px
+  ASSERT_EQ(far.size(), 2u);
+  EXPECT_EQ(far[0].model, models.pole_far);
+  EXPECT_TRUE(far[0].drawn);
+
+  models.pole_coarse = models.pole_far = -1;  // a scene's own pole mesh: no level of detail
+  far = poles({0.0, -60.0, 10.0});
+  ASSERT_EQ(far.size(), 1u);
+  EXPECT_EQ(far[0].model, models.pole);
+}
+
+TEST(Floor, TilesCoverTheLayoutAndMarginExactly) {
+  Scene scene = test::tinyScene();  // poles at (0, 0) r 0.4 and (2, 1) r 0.3
+  RenderSettings s = parseRenderSettings(scene);
+  s.ground_margin = 3.0;
+  SceneModels models;
+  models.ground = 0;
+  models.pole = 1;
+  models.ground_coarse = 2;
+  Camera camera;
+  camera.target = {1.0, 0.5, 0.0};
+  camera.eye = {1.0, -3.0, 2.0};
+  const std::vector<DrawItem> tiles = itemsOf(buildFrame(scene, s, models, nullptr, camera), {0, 2});
+  // The layout spans x -0.4..2.3, y -0.4..1.3; plus 3 m: 8.7 x 7.7 m, in
+  // tiles of about 2 m: 4 x 4.
+  ASSERT_EQ(tiles.size(), 16u);
+  glm::dvec2 lo(1e9), hi(-1e9);
+  double area = 0.0;
+  int near = 0;
+  for (const DrawItem& t : tiles) {
+    const glm::dmat4 m(t.transform);
+    const glm::dvec2 c(m[3]), half(m[0][0], m[1][1]);
+    lo = glm::min(lo, c - half);
+    hi = glm::max(hi, c + half);
+    area += 4.0 * half.x * half.y;
+    EXPECT_FALSE(t.casts_shadow);  // the floor receives shadows, casts none
+    if (t.model == models.ground) ++near;
+  }
+  EXPECT_NEAR(lo.x, -3.4, 1e-5);
+  EXPECT_NEAR(lo.y, -3.4, 1e-5);
+  EXPECT_NEAR(hi.x, 5.3, 1e-5);
+  EXPECT_NEAR(hi.y, 4.3, 1e-5);
+  EXPECT_NEAR(area, 8.7 * 7.7, 1e-3);  // no overlaps, no gaps
+  // At 160x90 the seams fade within a few metres: near tiles keep them, far ones not.
+  EXPECT_GT(near, 0);
+  EXPECT_LT(near, 16);
 }
 
 // The jaw turns about its hinge and the eyelids about their eyes, in the

@@ -412,8 +412,8 @@ std::vector<float> vertexData(const MeshPart& part) {
   for (std::size_t i = 0; i < part.positions.size(); ++i) {
     const glm::vec3 n = i < part.normals.size() ? part.normals[i] : glm::vec3(0.0f, 0.0f, 1.0f);
     const glm::vec2 uv = i < part.uvs.size() ? part.uvs[i] : glm::vec2(0.0f);
-    vertices.insert(vertices.end(),
-                    {part.positions[i].x, part.positions[i].y, part.positions[i].z, n.x, n.y, n.z, uv.x, uv.y});
+    vertices.insert(vertices.end(), {part.positions[i].x, part.positions[i].y, part.positions[i].z, n.x, n.y,
+                                     n.z, uv.x, uv.y});
   }
   return vertices;
 }

@@ -1,4 +1,5 @@
-// liondance plan [SCENE] [--set POINTER=VALUE]... [-o plan.json] [--svg top.svg] [--timings]
+// liondance plan [SCENE] [--set POINTER=VALUE]... [--search best_first|fewest_moves] [-o plan.json]
+//                [--svg top.svg] [--timings]
 
 #include <cstdio>
 #include <memory>
@@ -38,7 +39,10 @@ void printSummary(const Scene& scene, const Plan& plan) {
         m.facing_change_deg, m.turn ? "  TURN" : "");
   }
   std::printf("moves: %zu (%zu walks, %zu jumps, %zu turns)\n", plan.moves.size(), walks, jumps, turns);
-  std::printf("search: %llu expanded, %llu generated, %.3f ms\n",
+  std::printf("search: %s", nameOf(kSearchKindNames, plan.search.kind));
+  if (plan.search.kind == SearchKind::kFewestMoves && plan.search.epsilon > 1.0)
+    std::printf(" (at most %.3g x the fewest moves)", plan.search.epsilon);
+  std::printf(", %llu expanded, %llu generated, %.3f ms\n",
               static_cast<unsigned long long>(plan.stats.expanded),
               static_cast<unsigned long long>(plan.stats.generated), plan.stats.seconds * 1e3);
 }
@@ -48,18 +52,24 @@ void printSummary(const Scene& scene, const Plan& plan) {
 CommandRun addPlanCommand(CLI::App& app) {
   struct Options {
     SceneInput input;
-    std::string output, svg;
+    std::string output, svg, search;
     bool timings = false;
   };
   auto o = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand("plan", "Plan a legal footstep path for the lion's four feet");
   addSceneInput(*sub, o->input, true, "Scene file (JSON); default: the built-in default scene");
-  sub->add_option("-o,--output", o->output, "Write the plan (liondance-plan/1.1 JSON) here");
+  sub->add_option("--search", o->search,
+                  "Which search plans: best_first (the chapter's, default) or fewest_moves (A*: the fewest "
+                  "moves); the same as --set /planner/search=NAME, given last")
+      ->check(CLI::IsMember({"best_first", "fewest_moves"}));
+  sub->add_option("-o,--output", o->output, "Write the plan (liondance-plan/1.2 JSON) here");
   sub->add_option("--svg", o->svg, "Write a top view of the poles, potentials and footholds (SVG)");
   sub->add_flag("--timings", o->timings, "Record the search's wall time in the plan (makes the file vary)");
   sub->footer("Exit codes: 0 found, 1 no path or gave up (the plan is still written), 2 bad input.");
   return [o]() {
-    const Scene scene = loadSceneInput(o->input);
+    SceneInput input = o->input;
+    if (!o->search.empty()) input.sets.push_back("/planner/search=" + o->search);
+    const Scene scene = loadSceneInput(input);
     const Plan plan = planScene(scene);
     if (!o->output.empty()) writeFileAtomically(o->output, formatJson(planToJson(plan, o->timings)));
     if (!o->svg.empty()) writeFileAtomically(o->svg, drawTopView(scene, plan));

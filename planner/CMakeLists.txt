@@ -8,6 +8,7 @@ add_library(liondance_planner
   src/cost_model.cpp
   src/moves.cpp
   src/search.cpp
+  src/fewest_moves.cpp
   src/plan.cpp
   src/svg.cpp)
 add_library(liondance::planner ALIAS liondance_planner)

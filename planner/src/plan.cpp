@@ -57,6 +57,15 @@ nlohmann::json planToJson(const Plan& plan, bool with_timing) {
     moves.push_back(std::move(move));
   }
   j["moves"] = std::move(moves);
+  nlohmann::json search = {{"kind", nameOf(kSearchKindNames, plan.search.kind)}};
+  if (plan.search.kind == SearchKind::kFewestMoves) {
+    search["epsilon"] = plan.search.epsilon;
+    nlohmann::json solutions = nlohmann::json::array();
+    for (const AnytimeSolution& s : plan.search.solutions)
+      solutions.push_back({{"epsilon", s.epsilon}, {"moves", s.moves}, {"expanded", s.expanded}});
+    search["solutions"] = std::move(solutions);
+  }
+  j["search"] = std::move(search);
   j["stats"] = {{"expanded", plan.stats.expanded},
                 {"generated", plan.stats.generated},
                 {"seconds", with_timing ? nlohmann::json(plan.stats.seconds) : nlohmann::json(nullptr)}};
@@ -65,13 +74,33 @@ nlohmann::json planToJson(const Plan& plan, bool with_timing) {
 
 Plan planFromJson(const nlohmann::json& document, const std::string& file, const Scene& scene) {
   ObjectReader root(document, file, "");
-  const FormatVersion version =
-      parseFormat(root.string("format", ""), "plan", {kPlanFormat10, kPlanFormat}, file, "/format");
+  const FormatVersion version = parseFormat(root.string("format", ""), "plan",
+                                            {kPlanFormat10, kPlanFormat11, kPlanFormat}, file, "/format");
   Plan plan;
   plan.scene = root.string("scene", scene.name);
-  if (kPlanFormat <= version) {  // 1.1: what wrote it, and with which overrides
+  if (kPlanFormat11 <= version) {  // 1.1: what wrote it, and with which overrides
     plan.program = root.string("program", "");
     plan.overrides = root.strings("overrides", {}, "a string (\"/pointer=value\")");
+  }
+  if (kPlanFormat <= version) {  // 1.2: which search made it
+    ObjectReader s(root.required("search"), file, "/search");
+    plan.search.kind = s.requiredName("kind", kSearchKindNames);
+    if (plan.search.kind == SearchKind::kFewestMoves) {
+      plan.search.epsilon = s.number("epsilon", 1.0, 1.0);
+      if (const nlohmann::json* solutions = s.raw("solutions")) {
+        if (!solutions->is_array()) s.fail("solutions", "must be an array of solutions");
+        for (std::size_t k = 0; k < solutions->size(); ++k) {
+          ObjectReader o((*solutions)[k], file, childPointer("/search/solutions", k));
+          AnytimeSolution a;
+          a.epsilon = o.number("epsilon", 1.0, 1.0);
+          a.moves = static_cast<std::uint64_t>(o.integer("moves", 0, 0, INT64_MAX));
+          a.expanded = static_cast<std::uint64_t>(o.integer("expanded", 0, 0, INT64_MAX));
+          o.finish();
+          plan.search.solutions.push_back(a);
+        }
+      }
+    }
+    s.finish();
   }
   plan.status = root.requiredName("status", kSearchStatusNames);
   plan.start = configurationFromJson(root.required("start"), file, "/start", scene.poles.size());

@@ -69,6 +69,9 @@ void readPlanner(ObjectReader& r, PlannerSettings& p) {
   p.potential = r.string("potential", "distance", {"distance", "hops"}) == "hops"
                     ? PotentialMetric::kHops
                     : PotentialMetric::kDistance;
+  p.search = r.name("search", p.search, kSearchKindNames);
+  p.epsilon = r.number("epsilon", p.epsilon, 1.0, 100.0);
+  p.epsilon_step = r.positive("epsilon_step", p.epsilon_step);
   r.finish();
 }
 
@@ -237,7 +240,10 @@ nlohmann::json sceneToJson(const Scene& scene) {
   j["planner"] = {{"weights", p.weights},
                   {"scales", p.scales},
                   {"max_expansions", p.max_expansions},
-                  {"potential", p.potential == PotentialMetric::kHops ? "hops" : "distance"}};
+                  {"potential", p.potential == PotentialMetric::kHops ? "hops" : "distance"},
+                  {"search", nameOf(kSearchKindNames, p.search)},
+                  {"epsilon", p.epsilon},
+                  {"epsilon_step", p.epsilon_step}};
   j["start"] = scene.start;
   j["goal"] = scene.goal;
   j["animation"] = scene.animation;

@@ -7,6 +7,8 @@
 #include <unordered_set>
 #include <vector>
 
+#include "liondance/planner/fewest_moves.h"
+
 namespace liondance {
 namespace {
 
@@ -99,9 +101,17 @@ Plan planScene(const Scene& scene) {
   for (std::size_t foot = 0; foot < 4; ++foot)
     fields[foot] = PotentialField::spread(scene, graph, scene.goal[foot], scene.planner.potential);
   const CostModel cost(scene, std::move(fields), scene.start, scene.goal);
-  SearchLimits limits;
-  limits.max_expansions = scene.planner.max_expansions;
-  Plan plan = bestFirstSearch(checker, moves, cost, scene.start, scene.goal, limits);
+  Plan plan;
+  if (scene.planner.search == SearchKind::kFewestMoves) {
+    const MoveDistance distance(graph, scene.goal);
+    plan =
+        fewestMovesSearch(checker, moves, cost, distance, scene.start, scene.goal,
+                          scene.planner.max_expansions, {scene.planner.epsilon, scene.planner.epsilon_step});
+  } else {
+    SearchLimits limits;
+    limits.max_expansions = scene.planner.max_expansions;
+    plan = bestFirstSearch(checker, moves, cost, scene.start, scene.goal, limits);
+  }
   plan.scene = scene.name;
   plan.overrides = scene.overrides;
   plan.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();

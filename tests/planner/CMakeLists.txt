@@ -7,6 +7,7 @@ add_executable(planner_tests
   cost_model_test.cpp
   moves_test.cpp
   search_test.cpp
+  fewest_moves_test.cpp
   plan_test.cpp)
 target_link_libraries(planner_tests PRIVATE liondance_planner GTest::gtest_main liondance_warnings)
 target_compile_definitions(planner_tests PRIVATE LIONDANCE_SCENES_DIR="${LIONDANCE_SCENES_DIR}")

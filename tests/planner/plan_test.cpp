@@ -30,7 +30,8 @@ std::string errorOf(const nlohmann::json& j, const Scene& scene) {
 TEST(PlanFile, ContractKeys) {
   Loaded l;
   const nlohmann::json& j = l.json;
-  EXPECT_EQ(j["format"], "liondance-plan/1.1");
+  EXPECT_EQ(j["format"], "liondance-plan/1.2");
+  EXPECT_EQ(j["search"], nlohmann::json({{"kind", "best_first"}}));
   EXPECT_EQ(j["scene"], "default");
   EXPECT_EQ(j["program"], std::string("liondance ") + kVersion);
   EXPECT_EQ(j["overrides"], nlohmann::json::array());
@@ -57,6 +58,7 @@ TEST(PlanFile, ReadsVersionOneZeroWithItsOwnKeys) {
   j["format"] = "liondance-plan/1";
   j.erase("program");
   j.erase("overrides");
+  j.erase("search");
   const Plan old = planFromJson(j, "p.json", l.scene);
   EXPECT_EQ(old.configurations, l.plan.configurations);
   EXPECT_TRUE(old.program.empty());
@@ -64,9 +66,47 @@ TEST(PlanFile, ReadsVersionOneZeroWithItsOwnKeys) {
   EXPECT_NE(errorOf(j, l.scene).find("p.json: /program: unknown key"), std::string::npos)
       << errorOf(j, l.scene);
   j = l.json;
-  j["format"] = "liondance-plan/1.2";
-  EXPECT_NE(errorOf(j, l.scene).find("version 1.2 is newer than this program reads (1.1)"),
+  j["format"] = "liondance-plan/1.3";
+  EXPECT_NE(errorOf(j, l.scene).find("version 1.3 is newer than this program reads (1.2)"),
             std::string::npos);
+}
+
+TEST(PlanFile, ReadsVersionOneOneWithItsOwnKeys) {
+  Loaded l;
+  nlohmann::json j = l.json;
+  j["format"] = "liondance-plan/1.1";
+  j.erase("search");
+  const Plan old = planFromJson(j, "p.json", l.scene);
+  EXPECT_EQ(old.configurations, l.plan.configurations);
+  EXPECT_EQ(old.search.kind, SearchKind::kBestFirst);  // every 1.1 plan was made by best_first
+  j["search"] = {{"kind", "best_first"}};              // a 1.2 key in a 1.1 file
+  EXPECT_NE(errorOf(j, l.scene).find("p.json: /search: unknown key"), std::string::npos)
+      << errorOf(j, l.scene);
+  j = l.json;
+  j.erase("search");
+  EXPECT_EQ(errorOf(j, l.scene), "p.json: missing required key \"search\"");
+}
+
+TEST(PlanFile, RecordsWhichSearchMadeIt) {
+  Scene scene = loadScene(test::scenePath("default.json"));
+  scene.planner.search = SearchKind::kFewestMoves;
+  scene.planner.epsilon = 3.0;
+  const Plan plan = planScene(scene);
+  const nlohmann::json j = planToJson(plan, false);
+  EXPECT_EQ(j["search"]["kind"], "fewest_moves");
+  EXPECT_EQ(j["search"]["epsilon"], 1.0);
+  ASSERT_FALSE(j["search"]["solutions"].empty());
+  EXPECT_EQ(j["search"]["solutions"].back()["moves"], plan.moves.size());
+  const Plan back = planFromJson(j, "p.json", scene);
+  EXPECT_EQ(planToJson(back, false), j);
+  nlohmann::json bad = j;
+  bad["search"]["kind"] = "dijkstra";
+  EXPECT_EQ(errorOf(bad, scene),
+            "p.json: /search/kind: must be one of \"best_first\", \"fewest_moves\" (got \"dijkstra\")");
+  bad = j;
+  bad["search"]["solutions"][0]["moves"] = -1;
+  EXPECT_NE(errorOf(bad, scene).find("p.json: /search/solutions/0/moves"), std::string::npos)
+      << errorOf(bad, scene);
 }
 
 TEST(PlanFile, RecordsTheOverridesOfItsScene) {
@@ -92,7 +132,7 @@ TEST(PlanFile, RejectsWhatDoesNotFitTheScene) {
   j["format"] = "liondance-plan/0";
   EXPECT_EQ(errorOf(j, l.scene),
             "p.json: /format: version 0.0 of \"liondance-plan/0\" is not one this program reads (it reads "
-            "versions 1.0 to 1.1)");
+            "versions 1.0 to 1.2)");
   j = l.json;
   j["configurations"][1][0] = 99;
   EXPECT_EQ(errorOf(j, l.scene),

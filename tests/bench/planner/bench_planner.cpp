@@ -1,12 +1,41 @@
 // Planning time and search effort on square fields of 25 to 6400 poles,
-// crossed corner to corner, and on the 21-pole competition array.
+// crossed corner to corner, and on the shipped scenes, by both searches
+// (planner.search: best_first, fewest_moves).
 //   build/release/tests/bench/planner/bench_planner
-// Counters: expanded and generated configurations, moves in the plan.
+// Counters: expanded and generated configurations, moves in the plan, and
+// peak_MiB: the most heap memory live at once during one plan (counted by
+// the allocation hooks below, so it is the planner's own, not the process's).
+// Targets for fewest_moves (issue 11): the competition array <= 10 ms, the
+// 20 x 20 field <= 200 ms, the 80 x 80 field <= 5 s.
 
 #include <benchmark/benchmark.h>
+#include <malloc.h>
 
+#include <atomic>
 #include <cmath>
+#include <cstdlib>
+#include <new>
 #include <string>
+
+namespace {
+std::atomic<std::size_t> live_bytes{0}, peak_bytes{0};
+}  // namespace
+
+void* operator new(std::size_t size) {
+  void* p = std::malloc(size == 0 ? 1 : size);
+  if (!p) throw std::bad_alloc();
+  const std::size_t now = live_bytes += malloc_usable_size(p);
+  std::size_t peak = peak_bytes.load();
+  while (now > peak && !peak_bytes.compare_exchange_weak(peak, now)) {
+  }
+  return p;
+}
+void operator delete(void* p) noexcept {
+  if (!p) return;
+  live_bytes -= malloc_usable_size(p);
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept { operator delete(p); }
 
 #include "liondance/planner/layout.h"
 #include "liondance/planner/pole_graph.h"
@@ -38,37 +67,73 @@ Scene squareField(int side) {
   return s;
 }
 
-void report(benchmark::State& state, const Plan& plan) {
+const SearchKind kSearches[2] = {SearchKind::kBestFirst, SearchKind::kFewestMoves};
+
+// One plan, measured for its peak heap.
+Plan planMeasured(const Scene& scene, double& peak_mib) {
+  const std::size_t before = live_bytes.load();
+  peak_bytes = before;
+  Plan plan = planScene(scene);
+  peak_mib = static_cast<double>(peak_bytes.load() - before) / (1024.0 * 1024.0);
+  return plan;
+}
+
+void report(benchmark::State& state, const Plan& plan, double peak_mib) {
+  state.counters["peak_MiB"] = peak_mib;
   state.counters["expanded"] = static_cast<double>(plan.stats.expanded);
   state.counters["generated"] = static_cast<double>(plan.stats.generated);
   state.counters["moves"] = static_cast<double>(plan.moves.size());
   state.counters["found"] = plan.status == SearchStatus::kFound ? 1 : 0;
 }
 
+// Arguments: the field's side, then the search (0 best_first, 1 fewest_moves).
 void BM_SquareField(benchmark::State& state) {
-  const Scene scene = squareField(static_cast<int>(state.range(0)));
+  Scene scene = squareField(static_cast<int>(state.range(0)));
+  scene.planner.search = kSearches[state.range(1)];
   Plan plan;
+  double peak_mib = 0.0;
   for (auto _ : state) {
-    plan = planScene(scene);
+    plan = planMeasured(scene, peak_mib);
     benchmark::DoNotOptimize(plan);
   }
-  report(state, plan);
-  state.SetLabel(std::to_string(scene.poles.size()) + " poles");
+  report(state, plan, peak_mib);
+  state.SetLabel(std::to_string(scene.poles.size()) + " poles, " +
+                 nameOf(kSearchKindNames, scene.planner.search));
 }
-BENCHMARK(BM_SquareField)->Arg(5)->Arg(10)->Arg(20)->Arg(40)->Arg(80)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SquareField)
+    ->ArgsProduct({{5, 10, 20, 40, 80}, {0, 1}})
+    ->ArgNames({"side", "search"})
+    ->Unit(benchmark::kMillisecond);
 
-// A shipped scene file, planned as the command line plans it.
+// A shipped scene file, planned as the command line plans it (and with
+// fewest_moves when the argument is 1).
 void BM_SceneFile(benchmark::State& state, const char* file) {
-  const Scene scene = loadScene(std::string(LIONDANCE_SCENES_DIR) + "/" + file);
+  Scene scene = loadScene(std::string(LIONDANCE_SCENES_DIR) + "/" + file);
+  if (state.range(0) == 1) scene.planner.search = SearchKind::kFewestMoves;
   Plan plan;
+  double peak_mib = 0.0;
   for (auto _ : state) {
-    plan = planScene(scene);
+    plan = planMeasured(scene, peak_mib);
     benchmark::DoNotOptimize(plan);
   }
-  report(state, plan);
+  report(state, plan, peak_mib);
+  state.SetLabel(nameOf(kSearchKindNames, scene.planner.search));
 }
-BENCHMARK_CAPTURE(BM_SceneFile, competition21, "competition21.json")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_SceneFile, default, "default.json")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SceneFile, competition21, "competition21.json")
+    ->Arg(0)
+    ->Arg(1)
+    ->ArgName("search")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SceneFile, default, "default.json")
+    ->Arg(0)
+    ->Arg(1)
+    ->ArgName("search")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SceneFile, ring, "ring.json")
+    ->Arg(0)
+    ->Arg(1)
+    ->ArgName("search")
+    ->Unit(benchmark::kMillisecond);
 
 void BM_LinkTenThousandPoles(benchmark::State& state) {
   std::vector<Pole> poles;

@@ -1,6 +1,6 @@
 #pragma once
-// The planner's answer (SPEC §4–6) and its file format "liondance-plan/1"
-// (version 1.0 under the rule of base/format_version.h).
+// The planner's answer (SPEC §4–6) and its file format "liondance-plan/1.2"
+// (under the rule of base/format_version.h).
 
 #include <cstdint>
 #include <string>
@@ -11,15 +11,18 @@
 #include "liondance/base/enum_names.h"
 #include "liondance/base/format_version.h"
 #include "liondance/planner/configuration.h"
+#include "liondance/planner/search_kind.h"
 
 namespace liondance {
 
 struct Scene;
 
 /// The plan format versions this program reads, oldest first; it writes the
-/// last. 1.1 adds "program" and "overrides".
+/// last. 1.1 adds "program" and "overrides"; 1.2 adds "search" (which
+/// search made the plan, and the anytime search's bound and solutions).
 constexpr FormatVersion kPlanFormat10{1, 0};
-constexpr FormatVersion kPlanFormat{1, 1};
+constexpr FormatVersion kPlanFormat11{1, 1};
+constexpr FormatVersion kPlanFormat{1, 2};
 
 enum class SearchStatus { kFound, kNoPath, kGaveUp, kInvalidStart, kInvalidGoal };
 /// "found", "no_path", "gave_up", "invalid_start", "invalid_goal".
@@ -52,6 +55,24 @@ struct SearchStats {
   double seconds = 0.0;         ///< wall time of the search
 };
 
+/// One solution of the fewest-moves search, in the order found: the anytime
+/// search (ε > 1) finds several, each with at most ε × the fewest moves.
+struct AnytimeSolution {
+  double epsilon = 1.0;
+  std::uint64_t moves = 0;
+  std::uint64_t expanded = 0;  ///< expansions when it was found, counted from the start
+};
+
+/// Which search made a plan. Plans of versions 1.0 and 1.1 were all made by
+/// the best-first search.
+struct SearchRecord {
+  SearchKind kind = SearchKind::kBestFirst;
+  /// fewest_moves: the plan has at most ε × the fewest moves (1: the fewest).
+  double epsilon = 1.0;
+  /// fewest_moves: every solution found, the plan's last.
+  std::vector<AnytimeSolution> solutions;
+};
+
 struct Plan {
   std::string scene;
   std::string program;                 ///< "liondance 0.2.0": what wrote it ("" in a 1.0 file)
@@ -64,6 +85,7 @@ struct Plan {
   /// moves[k] takes configurations[k] to configurations[k + 1].
   std::vector<Move> moves;
   SearchStats stats;
+  SearchRecord search;
 };
 
 /// The plan document. `stats.seconds` is null unless `with_timing`, so that

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "liondance/planner/configuration.h"
+#include "liondance/planner/search_kind.h"
 
 namespace liondance {
 
@@ -59,6 +60,13 @@ struct PlannerSettings {
   std::array<double, 4> scales{0.0, 0.0, 0.0, 0.0};
   std::uint64_t max_expansions = 2'000'000;  ///< gave up after this many expansions
   PotentialMetric potential = PotentialMetric::kDistance;
+  SearchKind search = SearchKind::kBestFirst;
+  /// fewest_moves only: the first inflation of the heuristic (anytime, in the
+  /// manner of ARA*); 1 is plain A*. Each solution found with ε has at most
+  /// ε × the fewest moves.
+  double epsilon = 1.0;
+  /// fewest_moves only: how much ε falls after each solution, down to 1.
+  double epsilon_step = 0.5;
 };
 
 struct Scene {

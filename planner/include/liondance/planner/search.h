@@ -22,7 +22,8 @@ Plan bestFirstSearch(const ConfigurationChecker& checker, const MoveGenerator& m
                      const Configuration& start, const Configuration& goal, const SearchLimits& limits);
 
 /// Plans a whole scene: builds the pole graph, the potential fields and the
-/// cost model from the scene's settings and runs the search.
+/// cost model from the scene's settings and runs the search it names
+/// (`planner.search`: bestFirstSearch, or fewestMovesSearch of fewest_moves.h).
 Plan planScene(const Scene& scene);
 
 }  // namespace liondance

@@ -55,7 +55,35 @@ struct Node {
   std::uint32_t h;       // MoveDistance
   std::uint32_t parent;  // node index, kNone for the start
   State state;
+  std::uint8_t label;  // the move from the parent: Label below
 };
+
+// A move is known from its two ends but for its type and phase order: a
+// walk's `via` holds the phase-1 feet of its end and the phase-2 feet of its
+// start (moves.cpp), and the turn label follows from the two facings.
+enum Label : std::uint8_t { kWalkHeadLeftFirst, kWalkHeadRightFirst, kJump };
+
+Label labelOf(const Move& m) {
+  if (m.type == MoveType::kJump) return kJump;
+  return m.order == WalkOrder::kHeadLeftTailRightFirst ? kWalkHeadLeftFirst : kWalkHeadRightFirst;
+}
+
+Move moveOf(const MoveGenerator& moves, const Configuration& from, const Configuration& to,
+            std::uint8_t label) {
+  Move m;
+  if (label == kJump) {
+    m.type = MoveType::kJump;
+  } else {
+    m.type = MoveType::kWalk;
+    const bool hl_first = label == kWalkHeadLeftFirst;
+    m.order = hl_first ? WalkOrder::kHeadLeftTailRightFirst : WalkOrder::kHeadRightTailLeftFirst;
+    m.via = from;
+    for (const Foot f : {hl_first ? kHeadLeft : kHeadRight, hl_first ? kTailRight : kTailLeft})
+      m.via[f] = to[f];
+  }
+  moves.labelTurn(from, to, m);
+  return m;
+}
 
 struct Entry {
   double f;
@@ -171,7 +199,7 @@ Plan search(const ConfigurationChecker& checker, const MoveGenerator& moves, con
     const Node& node = nodes[n];
     open.push({node.g + epsilon * node.h, node.cost, order++, n, node.g});
   };
-  nodes.push_back({start, c_start, 0, h_start, kNone, State::kOpen});
+  nodes.push_back({start, c_start, 0, h_start, kNone, State::kOpen, kJump});
   table.insert(Keys::of(start), 0);
   push(0);
 
@@ -202,7 +230,7 @@ Plan search(const ConfigurationChecker& checker, const MoveGenerator& moves, con
           const double c = cost.cost(s.to);
           if (!std::isfinite(c)) continue;
           n = static_cast<std::uint32_t>(nodes.size());
-          nodes.push_back({s.to, c, g, h, top.node, State::kOpen});
+          nodes.push_back({s.to, c, g, h, top.node, State::kOpen, labelOf(s.move)});
           table.insert(Keys::of(s.to), n);
           ++plan.stats.generated;
           push(n);
@@ -213,6 +241,7 @@ Plan search(const ConfigurationChecker& checker, const MoveGenerator& moves, con
         if (g >= node.g) continue;  // keeps the shorter route (the first of equals)
         node.g = g;
         node.parent = top.node;
+        node.label = labelOf(s.move);
         if (node.state == State::kClosed)
           node.state = State::kInconsistent;  // reopened in the next round
         else if (node.state != State::kInconsistent) {
@@ -231,17 +260,11 @@ Plan search(const ConfigurationChecker& checker, const MoveGenerator& moves, con
     plan.configurations.clear();
     plan.moves.clear();
     for (std::size_t k = 0; k < chain.size(); ++k) {
-      plan.configurations.push_back(nodes[chain[k]].q);
-      if (k == 0) continue;
-      // The label is the first move from the parent that lands here: the one
-      // whose route was kept (a later equal route never replaces it).
-      successors.clear();
-      moves.successors(nodes[chain[k - 1]].q, successors);
-      for (const Successor& s : successors)
-        if (s.to == nodes[chain[k]].q) {
-          plan.moves.push_back(s.move);
-          break;
-        }
+      const Node& node = nodes[chain[k]];
+      plan.configurations.push_back(node.q);
+      // The move whose route was kept: the first from the parent that lands
+      // here (a later route of equal length never replaces it).
+      if (k > 0) plan.moves.push_back(moveOf(moves, nodes[chain[k - 1]].q, node.q, node.label));
     }
   };
 

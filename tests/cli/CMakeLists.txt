@@ -34,6 +34,17 @@ cli_test(scene_valid 0 "valid scene \"default\" with 21 poles" -- ${bin} scene $
 cli_test(scene_resolved 0 "\"jump_policy\": \"when_needed\"" -- ${bin} scene --resolved ${scenes}/default.json)
 cli_test(scene_bad 2 "unknown_key.json: /dancer/leg_lenght" -- ${bin} scene ${data}/unknown_key.json)
 
+# plan --search: the ring is where the two searches differ; the plan records
+# which search made it (and the override); a search that does not exist is usage.
+cli_test(plan_search_fewest 0 "moves: 4 \\(" -- ${bin} plan ${scenes}/ring.json --search fewest_moves)
+cli_test(plan_search_summary 0 "search: fewest_moves, [0-9]+ expanded"
+         -- ${bin} plan ${scenes}/ring.json --search fewest_moves)
+cli_test(plan_search_best_first 0 "moves: 11 \\(" -- ${bin} plan ${scenes}/ring.json)
+add_test(NAME cli.plan_search_recorded
+         COMMAND bash -c "set -e; ${bin} plan ${scenes}/ring.json --search fewest_moves -o ${out}/fm.plan.json; grep -q '\"kind\": \"fewest_moves\"' ${out}/fm.plan.json; grep -q 'planner/search=' ${out}/fm.plan.json; ${bin} animate ${scenes}/ring.json --set /planner/search=fewest_moves --plan ${out}/fm.plan.json -o ${out}/fm.motion.json")
+cli_test(plan_search_unknown 2 "--search: dijkstra not in" -- ${bin} plan ${scenes}/ring.json --search dijkstra)
+cli_test(plan_search_bad_field 2 "/planner/search: must be one of \"best_first\", \"fewest_moves\" \\(got \"bfs\"\\)"
+         -- ${bin} plan ${scenes}/ring.json --set /planner/search=bfs)
 # The same scene twice gives byte-identical plans.
 add_test(NAME cli.plan_deterministic
          COMMAND bash -c "set -e; ${bin} plan ${scenes}/grid.json -o ${out}/a.json; ${bin} plan ${scenes}/grid.json -o ${out}/b.json; cmp ${out}/a.json ${out}/b.json")

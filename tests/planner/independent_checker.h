@@ -90,7 +90,9 @@ class Checker {
     const P3 hl = at(a[0]), hr = at(a[1]);
     const double ex = hl.y - hr.y, ey = -(hl.x - hr.x);
     const P3 nl = at(b[0]), nr = at(b[1]);
-    const double dx = (nl.x + nr.x - hl.x - hr.x) / 2, dy = (nl.y + nr.y - hl.y - hr.y) / 2;
+    // Midpoint minus midpoint: a head that does not move gives D = 0 exactly
+    // (summing the four feet can leave a rounding residue that passes > 0).
+    const double dx = (nl.x + nr.x) / 2 - (hl.x + hr.x) / 2, dy = (nl.y + nr.y) / 2 - (hl.y + hr.y) / 2;
     if (!(dx * ex + dy * ey > 0)) return "rule 6";
     // The turn label.
     const double before = std::atan2(ey, ex), after = std::atan2(-(nl.x - nr.x), nl.y - nr.y);

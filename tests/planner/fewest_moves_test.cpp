@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "independent_checker.h"
+#include "liondance/base/input_error.h"
+#include "liondance/base/json.h"
 #include "liondance/planner/scene.h"
 #include "liondance/planner/search.h"
 #include "test_scenes.h"
@@ -448,6 +450,34 @@ TEST(FewestMoves, TheBreadthFirstSearchSeesThePlannersMoves) {
           << "seed " << seed << " from [" << a[0] << ", " << a[1] << ", " << a[2] << ", " << a[3] << "]";
     }
   }
+}
+
+TEST(FewestMoves, SceneFieldsReadAndResolve) {
+  nlohmann::json doc = readJsonFile(test::scenePath("ring.json"));
+  doc["planner"] = {{"search", "fewest_moves"}, {"epsilon", 2.5}, {"epsilon_step", 0.25}};
+  const Scene scene = parseScene(doc, "ring.json");
+  EXPECT_EQ(scene.planner.search, SearchKind::kFewestMoves);
+  EXPECT_EQ(scene.planner.epsilon, 2.5);
+  EXPECT_EQ(scene.planner.epsilon_step, 0.25);
+  const nlohmann::json resolved = sceneToJson(scene);
+  EXPECT_EQ(resolved["planner"]["search"], "fewest_moves");
+  EXPECT_EQ(sceneToJson(parseScene(resolved, "r.json"))["planner"], resolved["planner"]);
+  EXPECT_EQ(sceneToJson(loadScene(test::scenePath("ring.json")))["planner"]["search"], "best_first");
+
+  auto error = [&](const nlohmann::json& planner) {
+    nlohmann::json bad = doc;
+    bad["planner"] = planner;
+    try {
+      parseScene(bad, "bad.json");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error({{"search", "a_star"}}),
+            "bad.json: /planner/search: must be one of \"best_first\", \"fewest_moves\" (got \"a_star\")");
+  EXPECT_NE(error({{"epsilon", 0.5}}).find("bad.json: /planner/epsilon: "), std::string::npos);
+  EXPECT_NE(error({{"epsilon_step", 0}}).find("bad.json: /planner/epsilon_step: "), std::string::npos);
 }
 
 }  // namespace

@@ -105,6 +105,37 @@ BENCHMARK(BM_SquareField)
     ->ArgNames({"side", "search"})
     ->Unit(benchmark::kMillisecond);
 
+// The same fields walked only (moves.jumps false): the fewest-moves search's
+// hard case. Its heuristic counts each foot's links, but a lion that may not
+// walk backwards needs about twice that to cross a field diagonally, so A*
+// expands a wide plateau of equal f (80 x 80 walks only: about 1.7 million
+// expansions). The third argument is the anytime search's first ε (x10).
+void BM_SquareFieldWalksOnly(benchmark::State& state) {
+  Scene scene = squareField(static_cast<int>(state.range(0)));
+  scene.moves.jumps = false;
+  scene.planner.search = kSearches[state.range(1)];
+  scene.planner.epsilon = static_cast<double>(state.range(2)) / 10.0;
+  Plan plan;
+  double peak_mib = 0.0;
+  for (auto _ : state) {
+    plan = planMeasured(scene, peak_mib);
+    benchmark::DoNotOptimize(plan);
+  }
+  report(state, plan, peak_mib);
+  state.counters["first_solution_expanded"] =
+      plan.search.solutions.empty() ? 0.0 : static_cast<double>(plan.search.solutions.front().expanded);
+  state.SetLabel(std::to_string(scene.poles.size()) + " poles, walks only, " +
+                 nameOf(kSearchKindNames, scene.planner.search));
+}
+BENCHMARK(BM_SquareFieldWalksOnly)
+    ->Args({10, 0, 10})
+    ->Args({10, 1, 10})
+    ->Args({20, 0, 10})
+    ->Args({20, 1, 10})
+    ->Args({20, 1, 30})
+    ->ArgNames({"side", "search", "epsilon_x10"})
+    ->Unit(benchmark::kMillisecond);
+
 // A shipped scene file, planned as the command line plans it (and with
 // fewest_moves when the argument is 1).
 void BM_SceneFile(benchmark::State& state, const char* file) {

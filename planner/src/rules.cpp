@@ -29,8 +29,9 @@ bool segmentsIntersect(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec
 
 glm::dvec2 xy(const glm::dvec3& v) { return {v.x, v.y}; }
 
-// Rule 2's three parts; 0 when all hold, else 'a', 'b' or 'c'.
-char tailBehindHead(const DancerStance& head, const DancerStance& tail) {
+// Rule 2's three parts and the facing limit beyond the chapter; 0 when all
+// hold, else 'a', 'b', 'c' or 'f' (the facings differ by more than the limit).
+char tailBehindHead(const DancerStance& head, const DancerStance& tail, const DancerLimits& d) {
   if (segmentsIntersect(xy(head.left), xy(head.right), xy(tail.left), xy(tail.right))) return 'a';
   const glm::dvec2 a = xy(head.left - head.right);
   const glm::dvec2 a_turned(a.y, -a.x);
@@ -38,7 +39,15 @@ char tailBehindHead(const DancerStance& head, const DancerStance& tail) {
   if (!(a_turned.x * c.x + a_turned.y * c.y > 0.0)) return 'b';
   const glm::dvec2 b = xy(tail.left - tail.right);
   if (!(a.x * b.x + a.y * b.y > 0.0)) return 'c';
+  if (facingDifferenceDeg(head, tail) > d.max_facing_difference_deg) return 'f';
   return 0;
+}
+
+// Rule 5 from the body: how close the tail dancer's farther shoulder comes
+// to its grip on the head dancer's waist, both standing at rest (eq. 4.10).
+TailReach restReach(const DancerStance& head, const DancerStance& tail, const DancerLimits& d) {
+  const auto grips = waistGrips(d, head.pelvis, head.facing);
+  return closestReach(d, tail.pelvis, towardGrips(tail.pelvis, grips, tail.facing), grips);
 }
 
 std::string format(const char* pattern, double a, double b = 0, double c = 0) {
@@ -87,14 +96,15 @@ Rule ConfigurationChecker::check(const Configuration& q) const {
     for (int j = i + 1; j < 4; ++j)
       if (q[static_cast<std::size_t>(i)] == q[static_cast<std::size_t>(j)]) return Rule::kDistinctPoles;
   const DancerStance head = headStance(scene_, q), tail = tailStance(scene_, q);
-  if (tailBehindHead(head, tail)) return Rule::kTailBehindHead;
   const DancerLimits& d = scene_.dancer;
+  if (tailBehindHead(head, tail, d)) return Rule::kTailBehindHead;
   for (const DancerStance* s : {&head, &tail})
     if (s->spacing < d.foot_spacing_min || s->spacing > d.foot_spacing_max) return Rule::kFootSpacing;
   for (const DancerStance* s : {&head, &tail})
     if (std::abs(s->left.z - s->right.z) > d.max_height_difference) return Rule::kLevelFeet;
   const double body = glm::length(head.pelvis - tail.pelvis);
   if (body < d.body_distance_min || body > d.body_distance_max) return Rule::kCoupling;
+  if (restReach(head, tail, d).distance > d.arm_length) return Rule::kCoupling;
   return Rule::kNone;
 }
 
@@ -114,10 +124,15 @@ std::string ConfigurationChecker::explain(const Configuration& q) const {
       break;
     }
     case Rule::kTailBehindHead: {
-      const char part = tailBehindHead(headStance(scene_, q), tailStance(scene_, q));
+      const DancerStance head = headStance(scene_, q), tail = tailStance(scene_, q);
+      const char part = tailBehindHead(head, tail, d);
       if (part == 'a') return prefix + "(a) the head dancer's and the tail dancer's feet lines cross";
       if (part == 'b') return prefix + "(b) the tail dancer is not behind the head dancer (eq. 4.1)";
-      return prefix + "(c) the tail dancer does not face the head dancer's way (eq. 4.2)";
+      if (part == 'c') return prefix + "(c) the tail dancer does not face the head dancer's way (eq. 4.2)";
+      return prefix + format(
+                          "(c, beyond the chapter) the dancers' facings differ by %.1f degrees, more than "
+                          "max_facing_difference_deg %.1f",
+                          facingDifferenceDeg(head, tail), d.max_facing_difference_deg);
     }
     case Rule::kFootSpacing:
       for (int k = 0; k < 2; ++k) {
@@ -139,9 +154,17 @@ std::string ConfigurationChecker::explain(const Configuration& q) const {
       }
       break;
     case Rule::kCoupling: {
-      const double body = glm::length(headStance(scene_, q).pelvis - tailStance(scene_, q).pelvis);
-      return prefix + format("the dancers' pelves are %.3f m apart, outside body_distance [%.3f, %.3f]", body,
-                             d.body_distance_min, d.body_distance_max);
+      const DancerStance head = headStance(scene_, q), tail = tailStance(scene_, q);
+      const double body = glm::length(head.pelvis - tail.pelvis);
+      if (body < d.body_distance_min || body > d.body_distance_max)
+        return prefix + format("the dancers' pelves are %.3f m apart, outside body_distance [%.3f, %.3f]",
+                               body, d.body_distance_min, d.body_distance_max);
+      const TailReach reach = restReach(head, tail, d);
+      return prefix +
+             format(
+                 "the tail dancer's hands do not reach the head dancer's waist: leaning %.0f degrees "
+                 "his farther shoulder is still %.3f m from its grip, more than arm_length %.3f",
+                 reach.lean * 180.0 / M_PI, reach.distance, d.arm_length);
     }
     case Rule::kNoWalkingBackwards:
       break;

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "liondance/base/json.h"
+#include "liondance/planner/geometry.h"
 #include "liondance/planner/layout.h"
 #include "liondance/planner/rules.h"
 
@@ -23,7 +24,7 @@ std::string fixed(double v) {
 }
 
 void readDancer(ObjectReader& r, DancerLimits& d) {
-  d.leg_length = r.positive("leg_length", d.leg_length);
+  d = DancerLimits::scaledDefaults(r.positive("leg_length", d.leg_length));
   const auto spacing = r.range("foot_spacing", {d.foot_spacing_min, d.foot_spacing_max}, 0.0);
   d.foot_spacing_min = spacing[0];
   d.foot_spacing_max = spacing[1];
@@ -34,7 +35,30 @@ void readDancer(ObjectReader& r, DancerLimits& d) {
                          "): eq. 4.10 has no pelvis height there");
   d.natural_foot_spacing = r.positive("natural_foot_spacing", d.natural_foot_spacing);
   d.max_height_difference = r.number("max_height_difference", d.max_height_difference, 0.0);
-  const auto body = r.range("body_distance", {d.body_distance_min, d.body_distance_max}, 0.0);
+  d.arm_length = r.positive("arm_length", d.arm_length);
+  d.shoulder_height = r.positive("shoulder_height", d.shoulder_height);
+  d.shoulder_width = r.number("shoulder_width", d.shoulder_width, 0.0, 10.0);
+  d.tail_max_lean_deg = r.number("tail_max_lean_deg", d.tail_max_lean_deg, 0.0, 180.0);
+  d.waist_grip_width = r.number("waist_grip_width", d.waist_grip_width, 0.0, 10.0);
+  d.waist_grip_height = r.number("waist_grip_height", d.waist_grip_height, -10.0, 10.0);
+  d.waist_grip_behind = r.number("waist_grip_behind", d.waist_grip_behind, -10.0, 10.0);
+  d.max_facing_difference_deg = r.number("max_facing_difference_deg", d.max_facing_difference_deg, 0.0, 90.0);
+  // Rule 5's coarse bound may not ask for more than the body reaches.
+  const double largest = largestReach(d);
+  const auto body = r.range("body_distance", {d.body_distance_min, largest}, 0.0);
+  if (body[1] > largest + 1e-9) {
+    const double torso = largest - (d.arm_length > 0.5 * std::abs(d.shoulder_width - d.waist_grip_width)
+                                        ? std::sqrt(d.arm_length * d.arm_length -
+                                                    0.25 * std::pow(d.shoulder_width - d.waist_grip_width, 2))
+                                        : 0.0);
+    const double arm_needed = std::hypot(body[1] - torso, 0.5 * (d.shoulder_width - d.waist_grip_width));
+    throw InputError(
+        r.file(), childPointer(r.pointerTo("body_distance"), 1),
+        "body_distance max (" + fixed(body[1]) +
+            ") is more than the tail dancer's largest reach, pelvis to pelvis in the best case (" +
+            fixed(largest) + " with arm_length " + fixed(d.arm_length) + "); dancer.arm_length " +
+            fixed(arm_needed) + " would allow it");
+  }
   d.body_distance_min = body[0];
   d.body_distance_max = body[1];
   d.natural_body_distance = r.positive("natural_body_distance", d.natural_body_distance);
@@ -82,6 +106,17 @@ const nlohmann::json& sectionObject(ObjectReader& root, const std::string& key) 
 
 }  // namespace
 
+DancerLimits DancerLimits::scaledDefaults(double leg_length) {
+  DancerLimits d;
+  const double k = leg_length / d.leg_length;
+  d.leg_length = leg_length;
+  for (double* v : {&d.arm_length, &d.shoulder_height, &d.shoulder_width, &d.waist_grip_width,
+                    &d.waist_grip_height, &d.waist_grip_behind})
+    *v *= k;
+  d.body_distance_max = largestReach(d);
+  return d;
+}
+
 Configuration configurationFromJson(const nlohmann::json& v, const std::string& file,
                                     const std::string& pointer, std::size_t pole_count) {
   if (!v.is_array() || v.size() != 4)
@@ -117,8 +152,12 @@ Scene parseScene(const nlohmann::json& document, const std::string& file) {
   if (scene.poles.size() < 4)
     root.fail("poles", "must give at least 4 poles (got " + std::to_string(scene.poles.size()) + ")");
 
-  if (const nlohmann::json* v = root.raw("dancer")) {
-    ObjectReader r(*v, file, "/dancer");
+  {
+    // Always read, so that the proportions' defaults follow leg_length and
+    // body_distance's follows the proportions.
+    static const nlohmann::json empty = nlohmann::json::object();
+    const nlohmann::json* v = root.raw("dancer");
+    ObjectReader r(v ? *v : empty, file, "/dancer");
     readDancer(r, scene.dancer);
   }
   if (const nlohmann::json* v = root.raw("moves")) {
@@ -226,7 +265,15 @@ nlohmann::json sceneToJson(const Scene& scene) {
                  {"natural_foot_spacing", d.natural_foot_spacing},
                  {"max_height_difference", d.max_height_difference},
                  {"body_distance", {d.body_distance_min, d.body_distance_max}},
-                 {"natural_body_distance", d.natural_body_distance}};
+                 {"natural_body_distance", d.natural_body_distance},
+                 {"arm_length", d.arm_length},
+                 {"shoulder_height", d.shoulder_height},
+                 {"shoulder_width", d.shoulder_width},
+                 {"tail_max_lean_deg", d.tail_max_lean_deg},
+                 {"waist_grip_width", d.waist_grip_width},
+                 {"waist_grip_height", d.waist_grip_height},
+                 {"waist_grip_behind", d.waist_grip_behind},
+                 {"max_facing_difference_deg", d.max_facing_difference_deg}};
   const MoveLimits& m = scene.moves;
   j["moves"] = {{"step_reach", m.step_reach},
                 {"jump_reach", m.jump_reach},

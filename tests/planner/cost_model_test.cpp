@@ -39,8 +39,10 @@ TEST(CostModel, PotentialPercentageRunsFromOneToZero) {
 
 TEST(CostModel, AutomaticScales) {
   Fixture fx;
-  // 2·max(1.0 − 0.5, 0.5 − 0.3) + max(1.6 − 1.0, 1.0 − 0.6)
-  EXPECT_DOUBLE_EQ(fx.model.scales()[0], 2 * 0.5 + 0.6);
+  // 2·max(1.0 − 0.5, 0.5 − 0.3) + max(r_u − 1.0, 1.0 − 0.6), r_u the
+  // default coarse bound (1.2282 m, the largest reach): 0.4 wins.
+  ASSERT_LT(fx.scene.dancer.body_distance_max - 1.0, 0.4);
+  EXPECT_DOUBLE_EQ(fx.model.scales()[0], 2 * 0.5 + 0.4);
   EXPECT_DOUBLE_EQ(fx.model.scales()[1], M_PI);
   EXPECT_DOUBLE_EQ(fx.model.scales()[2], M_PI);
   EXPECT_DOUBLE_EQ(fx.model.scales()[3], 6.0);

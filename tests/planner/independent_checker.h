@@ -31,6 +31,14 @@ class Checker {
     h_ = d["max_height_difference"];
     rl_ = d["body_distance"][0];
     ru_ = d["body_distance"][1];
+    arm_ = d["arm_length"];
+    shoulder_h_ = d["shoulder_height"];
+    shoulder_w_ = d["shoulder_width"];
+    lean_max_ = d["tail_max_lean_deg"].get<double>() * M_PI / 180.0;
+    grip_w_ = d["waist_grip_width"];
+    grip_h_ = d["waist_grip_height"];
+    grip_b_ = d["waist_grip_behind"];
+    facing_max_ = d["max_facing_difference_deg"];
     const auto& m = scene["moves"];
     step_ = m["step_reach"];
     jump_ = m["jump_reach"];
@@ -50,12 +58,17 @@ class Checker {
     if (!(ay * cx - ax * cy > 0)) return "rule 2b";
     const double bx = tl.x - tr.x, by = tl.y - tr.y;
     if (!(ax * bx + ay * by > 0)) return "rule 2c";
+    // Beyond the chapter: the two facings (a and b turned alike) differ by at most the limit.
+    const double cos_facing = (ax * bx + ay * by) / (std::hypot(ax, ay) * std::hypot(bx, by));
+    if (std::acos(std::fmin(1.0, cos_facing)) * 180.0 / M_PI > facing_max_)
+      return "rule 2c (facing difference)";
     const double sh = dist(hl, hr), st = dist(tl, tr);
     if (sh < dl_ || sh > du_ || st < dl_ || st > du_) return "rule 3";
     if (std::fabs(hl.z - hr.z) > h_ || std::fabs(tl.z - tr.z) > h_) return "rule 4";
     const P3 ph = pelvis(hl, hr, sh), pt = pelvis(tl, tr, st);
     const double body = dist(ph, pt);
     if (body < rl_ || body > ru_) return "rule 5";
+    if (shortestReach(ph, hl, hr, pt, tl, tr) > arm_) return "rule 5 (reach)";
     return "";
   }
 
@@ -146,8 +159,71 @@ class Checker {
            (s4 == 0 && within(a, b, d));
   }
 
+  // Rule 5 from the body, as the README words it: the grips sit on the head
+  // dancer's waist (half the grip width to each side of his pelvis, across his
+  // feet's facing; the grip height above; the grip distance behind); the
+  // tail dancer's upper body turns (in the ground plane) to face their
+  // midpoint from his pelvis and leans, back straight, between upright and
+  // his limit; each shoulder (the shoulder height up the torso, half the
+  // shoulder width to its side) must be within arm_length of its grip at one
+  // lean. Returns the farther shoulder's distance at the best lean, found by
+  // sampling every degree and narrowing around the best sample.
+  double shortestReach(const P3& ph, const P3& hl, const P3& hr, const P3& pt, const P3& tl,
+                       const P3& tr) const {
+    // The head's facing: its feet's left-minus-right turned by -90 degrees.
+    double fx = hl.y - hr.y, fy = -(hl.x - hr.x);
+    const double fn = std::hypot(fx, fy);
+    fx /= fn;
+    fy /= fn;
+    // Its right is the facing turned by -90 degrees again.
+    const double rx = fy, ry = -fx;
+    P3 grip[2];
+    for (int s = 0; s < 2; ++s) {
+      const double side = s == 0 ? -0.5 : 0.5;
+      grip[s] = {ph.x - fx * grip_b_ + rx * side * grip_w_, ph.y - fy * grip_b_ + ry * side * grip_w_,
+                 ph.z + grip_h_};
+    }
+    double gx = (grip[0].x + grip[1].x) / 2 - pt.x, gy = (grip[0].y + grip[1].y) / 2 - pt.y;
+    double gn = std::hypot(gx, gy);
+    if (gn < 1e-9) {  // straight above: the tail's own facing
+      gx = tl.y - tr.y;
+      gy = -(tl.x - tr.x);
+      gn = std::hypot(gx, gy);
+    }
+    gx /= gn;
+    gy /= gn;
+    const double sx = gy, sy = -gx;  // the torso's right
+    auto farther = [&](double lean) {
+      double worst = 0;
+      for (int s = 0; s < 2; ++s) {
+        const double side = s == 0 ? -0.5 : 0.5;
+        const P3 shoulder{pt.x + gx * shoulder_h_ * std::sin(lean) + sx * side * shoulder_w_,
+                          pt.y + gy * shoulder_h_ * std::sin(lean) + sy * side * shoulder_w_,
+                          pt.z + shoulder_h_ * std::cos(lean)};
+        worst = std::fmax(worst, dist(shoulder, grip[s]));
+      }
+      return worst;
+    };
+    const double step = M_PI / 180.0;
+    double best_lean = 0, best = farther(0);
+    for (double lean = step; lean < lean_max_ + step; lean += step) {
+      const double l = std::fmin(lean, lean_max_);
+      if (farther(l) < best) best = farther(best_lean = l);
+    }
+    double lo = std::fmax(0.0, best_lean - step), hi = std::fmin(lean_max_, best_lean + step);
+    for (int i = 0; i < 100; ++i) {
+      const double a = lo + (hi - lo) / 3, b = hi - (hi - lo) / 3;
+      if (farther(a) < farther(b))
+        hi = b;
+      else
+        lo = a;
+    }
+    return std::fmin(best, farther((lo + hi) / 2));
+  }
+
   std::vector<P3> poles_;
   double R_, dl_, du_, h_, rl_, ru_, step_, jump_, turn_;
+  double arm_, shoulder_h_, shoulder_w_, lean_max_, grip_w_, grip_h_, grip_b_, facing_max_;
   bool jumps_;
 };
 

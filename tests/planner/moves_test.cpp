@@ -29,9 +29,26 @@ Scene lane(int rows) {
   return s;
 }
 
+TEST(Moves, BothDancersDiagonalAtOnceTurnThemBeyondTheFacingLimit) {
+  // Between the phases of a one-row walk of both dancers, the head's feet
+  // turn it 40° one way and the tail's turn it 40° the other: 80° apart,
+  // beyond max_facing_difference_deg (45°). One dancer diagonal at a time is
+  // within it: the tail's right foot first, then the head's right and the
+  // tail's left.
+  Scene s = lane(5);
+  s.moves.jumps = false;
+  const Generated g(s, {4, 5, 0, 1});
+  EXPECT_EQ(g.find({6, 7, 2, 3}), nullptr);
+  const Successor* tail_first = g.find({4, 7, 2, 3});
+  ASSERT_NE(tail_first, nullptr);
+  EXPECT_EQ(tail_first->move.order, WalkOrder::kHeadLeftTailRightFirst);
+  EXPECT_EQ(tail_first->move.via, (Configuration{4, 5, 0, 3}));
+}
+
 TEST(Moves, WalkOneRowForwardInBothOrders) {
   Scene s = lane(5);
   s.moves.jumps = false;
+  s.dancer.max_facing_difference_deg = 90.0;  // the chapter's rule 2c alone
   const Generated g(s, {4, 5, 0, 1});
   const Successor* forward = g.find({6, 7, 2, 3});
   ASSERT_NE(forward, nullptr);

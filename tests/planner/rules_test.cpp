@@ -4,6 +4,9 @@
 
 #include <cmath>
 
+#include <glm/geometric.hpp>
+
+#include "liondance/planner/geometry.h"
 #include "test_scenes.h"
 
 namespace liondance {
@@ -45,9 +48,13 @@ TEST(Rules, Rule2bTailBehindHeadBoundary) {
   Scene s = sceneWith(p);
   EXPECT_EQ(ConfigurationChecker(s).check(kQ), Rule::kTailBehindHead);
   EXPECT_NE(ConfigurationChecker(s).explain(kQ).find("(b)"), std::string::npos);
-  // One centimetre behind the head's line: legal.
+  // One centimetre behind the head's line: legal by rule 2 (with arms long
+  // enough that rule 5 does not decide: the tail stands beside the head).
   p[2].y = p[3].y = 0.99;
-  EXPECT_EQ(ruleOf(p), Rule::kNone);
+  DancerLimits long_arms;
+  long_arms.arm_length = 1.2;
+  long_arms.body_distance_max = 1.6;
+  EXPECT_EQ(ruleOf(p, kQ, long_arms), Rule::kNone);
 }
 
 TEST(Rules, Rule2cSameFacingBoundary) {
@@ -60,7 +67,14 @@ TEST(Rules, Rule2cSameFacingBoundary) {
   EXPECT_NE(ConfigurationChecker(s).explain(kQ).find("(c)"), std::string::npos);
   p[2].x = -0.01;
   p[3].x = 0.01;  // turned just past perpendicular toward the head's way
-  EXPECT_EQ(ruleOf(p), Rule::kNone);
+  // Legal by the chapter's rule 2c; the facing limit beyond it (45° by
+  // default) and the reach (rule 5) are opened up to show it.
+  DancerLimits chapter;
+  chapter.max_facing_difference_deg = 90.0;
+  chapter.arm_length = 1.2;
+  chapter.body_distance_max = 1.6;
+  EXPECT_EQ(ruleOf(p, kQ, chapter), Rule::kNone);
+  EXPECT_EQ(ruleOf(p), Rule::kTailBehindHead);
 }
 
 TEST(Rules, Rule3FootSpacingBoundaries) {
@@ -103,11 +117,14 @@ TEST(Rules, Rule5CouplingBoundary) {
   auto p = squareOfFour();
   p[2].y = p[3].y = -0.5;  // pelves 1.5 m apart, exactly
   DancerLimits limits;
+  limits.arm_length = 1.2;  // long enough that only the coarse bound decides
   limits.body_distance_max = 1.5;
   EXPECT_EQ(ruleOf(p, kQ, limits), Rule::kNone);
   limits.body_distance_max = 1.4999999;
   EXPECT_EQ(ruleOf(p, kQ, limits), Rule::kCoupling);
   limits = {};
+  limits.arm_length = 1.2;
+  limits.body_distance_max = 1.6;
   limits.body_distance_min = 1.5;
   EXPECT_EQ(ruleOf(p, kQ, limits), Rule::kNone);
   limits.body_distance_min = 1.5000001;
@@ -127,6 +144,120 @@ TEST(Rules, Rule5UsesPelvisHeightsByEq410) {
   EXPECT_EQ(ruleOf(p, kQ, limits), Rule::kNone);
   limits.body_distance_max = expected - 1e-9;
   EXPECT_EQ(ruleOf(p, kQ, limits), Rule::kCoupling);
+}
+
+TEST(Rules, FacingDifferenceBeyondTheChapter) {
+  // The tail's feet turned 50° about their midpoint: rule 2c (under 90°)
+  // allows it, the facing limit (45° by default) does not.
+  auto p = squareOfFour();
+  const double a = 50.0 * M_PI / 180.0;
+  p[2] = {-0.25 * std::cos(a), -0.25 * std::sin(a), 1.5, 0.15};
+  p[3] = {0.25 * std::cos(a), 0.25 * std::sin(a), 1.5, 0.15};
+  Scene s = sceneWith(p);
+  EXPECT_EQ(ConfigurationChecker(s).check(kQ), Rule::kTailBehindHead);
+  EXPECT_NE(ConfigurationChecker(s).explain(kQ).find("facings differ by 50.0 degrees, more than "
+                                                     "max_facing_difference_deg 45.0"),
+            std::string::npos)
+      << ConfigurationChecker(s).explain(kQ);
+  s.dancer.max_facing_difference_deg = 50.0 + 1e-9;
+  EXPECT_EQ(ConfigurationChecker(s).check(kQ), Rule::kNone);
+  s.dancer.max_facing_difference_deg = 50.0 - 1e-9;
+  EXPECT_EQ(ConfigurationChecker(s).check(kQ), Rule::kTailBehindHead);
+}
+
+TEST(Rules, Rule5TheTailReachesTheWaistWithNaturalArms) {
+  // Pelves 1.21 m apart, the tail's poles 0.5 m lower: inside the coarse
+  // bound (1.228), but the hands fall short of the waist with 0.67 m arms.
+  auto p = squareOfFour();
+  p[2].y = p[3].y = -0.1;
+  p[2].height = p[3].height = 1.0;
+  Scene s = sceneWith(p);
+  const ConfigurationChecker checker(s);
+  const DancerStance head = headStance(s, kQ), tail = tailStance(s, kQ);
+  ASSERT_LT(glm::length(head.pelvis - tail.pelvis), s.dancer.body_distance_max);
+  const auto grips = waistGrips(s.dancer, head.pelvis, head.facing);
+  const TailReach reach =
+      closestReach(s.dancer, tail.pelvis, towardGrips(tail.pelvis, grips, tail.facing), grips);
+  ASSERT_GT(reach.distance, s.dancer.arm_length);
+  EXPECT_EQ(checker.check(kQ), Rule::kCoupling);
+  EXPECT_NE(checker.explain(kQ).find("more than arm_length 0.670"), std::string::npos) << checker.explain(kQ);
+  // Exactly the arm that reaches makes it legal.
+  s.dancer.arm_length = reach.distance + 1e-9;
+  EXPECT_EQ(ConfigurationChecker(s).check(kQ), Rule::kNone);
+  s.dancer.arm_length = reach.distance - 1e-9;
+  EXPECT_EQ(ConfigurationChecker(s).check(kQ), Rule::kCoupling);
+  // And a straighter back limit (less lean) needs a longer arm.
+  s.dancer.arm_length = reach.distance + 1e-9;
+  s.dancer.tail_max_lean_deg = reach.lean * 180.0 / M_PI - 10.0;
+  EXPECT_EQ(ConfigurationChecker(s).check(kQ), Rule::kCoupling);
+}
+
+TEST(Rules, ClosestReachIsTheLeastOfTheFartherShoulderOverEveryLean) {
+  // Against brute force: 20 000 leans, for poses of every kind (tail above,
+  // below, beside and turned from the head).
+  const DancerLimits d;
+  unsigned seed = 12345;
+  auto uniform = [&](double lo, double hi) {
+    seed = seed * 1103515245u + 12345u;
+    return lo + (hi - lo) * ((seed >> 8) & 0xFFFF) / 65535.0;
+  };
+  for (int k = 0; k < 200; ++k) {
+    const glm::dvec3 head_pelvis(uniform(-0.4, 0.4), uniform(0.6, 1.4), uniform(1.5, 2.5));
+    const double yaw = uniform(-1.0, 1.0);
+    const auto grips = waistGrips(d, head_pelvis, {-std::sin(yaw), std::cos(yaw)});
+    const glm::dvec3 tail_pelvis(0.0, 0.0, uniform(1.5, 2.5));
+    const glm::dvec2 forward = towardGrips(tail_pelvis, grips, {0.0, 1.0});
+    const TailReach r = closestReach(d, tail_pelvis, forward, grips);
+    double brute = 1e9;
+    for (int i = 0; i <= 20000; ++i) {
+      const auto s = tailShoulders(d, tail_pelvis, forward, d.tail_max_lean_deg * M_PI / 180.0 * i / 20000.0);
+      brute = std::min(brute, std::max(glm::length(s[0] - grips[0]), glm::length(s[1] - grips[1])));
+    }
+    EXPECT_LE(r.distance, brute + 1e-12) << k;
+    EXPECT_NEAR(r.distance, brute, 1e-5) << k;
+    const auto at = tailShoulders(d, tail_pelvis, forward, r.lean);
+    EXPECT_NEAR(std::max(glm::length(at[0] - grips[0]), glm::length(at[1] - grips[1])), r.distance, 1e-9);
+  }
+}
+
+TEST(Rules, LargestReachIsTheBestCase) {
+  const DancerLimits d;
+  const double largest = largestReach(d);
+  EXPECT_NEAR(largest, 0.560985 + 0.667308, 1e-5);  // the README's numbers
+  EXPECT_LE(d.body_distance_max, largest);          // the struct's rounded default
+  EXPECT_NEAR(d.body_distance_max, largest, 1e-4);
+  EXPECT_DOUBLE_EQ(DancerLimits::scaledDefaults(0.95).body_distance_max, largest);
+  // The best case reaches at that distance: head straight ahead of the tail,
+  // both facing +y, the head's pelvis placed so the arms are straight.
+  const double theta = d.tail_max_lean_deg * M_PI / 180.0;
+  const double across = 0.5 * (d.shoulder_width - d.waist_grip_width);
+  const double arm = std::sqrt(d.arm_length * d.arm_length - across * across);
+  const glm::dvec3 tail(0.0, 0.0, 2.0);
+  const glm::dvec2 t(d.shoulder_height * std::sin(theta) + d.waist_grip_behind,
+                     d.shoulder_height * std::cos(theta) - d.waist_grip_height);
+  const glm::dvec2 unit = t / glm::length(t);
+  const glm::dvec3 head = tail + glm::dvec3(0.0, t.x + arm * unit.x, t.y + arm * unit.y);
+  EXPECT_NEAR(glm::length(head - tail), largest, 1e-9);
+  const auto grips = waistGrips(d, head, {0.0, 1.0});
+  EXPECT_NEAR(closestReach(d, tail, towardGrips(tail, grips, {0.0, 1.0}), grips).distance, d.arm_length,
+              1e-6);
+  // No pose farther apart reaches: random heights, sides and turns.
+  unsigned seed = 777;
+  auto uniform = [&](double lo, double hi) {
+    seed = seed * 1103515245u + 12345u;
+    return lo + (hi - lo) * ((seed >> 8) & 0xFFFF) / 65535.0;
+  };
+  int reached = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const glm::dvec3 h(uniform(-1.3, 1.3), uniform(-0.2, 1.4), 2.0 + uniform(-1.3, 1.3));
+    const double yaw = uniform(-1.5, 1.5);
+    const auto g = waistGrips(d, h, {-std::sin(yaw), std::cos(yaw)});
+    const glm::dvec2 forward = towardGrips(tail, g, {0.0, 1.0});
+    if (closestReach(d, tail, forward, g).distance > d.arm_length) continue;
+    ++reached;
+    EXPECT_LE(glm::length(h - tail), largest + 1e-9) << k;
+  }
+  EXPECT_GT(reached, 100);  // the sample is not all out of reach
 }
 
 TEST(Rules, DancerFeetLegalPrunesOnlyWhatCheckRejects) {

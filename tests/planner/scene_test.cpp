@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "liondance/base/json.h"
+#include "liondance/planner/geometry.h"
 #include "liondance/planner/layout.h"
 #include "test_scenes.h"
 
@@ -82,6 +83,17 @@ std::vector<BadInput> badInputs() {
                      j["dancer"] = {{"body_distance", {1.6, 0.6}}};
                    }),
                    "bad.json: /dancer/body_distance: min must not exceed max (got [1.6, 0.6])"});
+  cases.push_back(
+      {"body distance beyond the reach", edit([](auto& j) {
+         j["dancer"] = {{"body_distance", {0.6, 1.6}}};
+       }),
+       "bad.json: /dancer/body_distance/1: body_distance max (1.600) is more than the tail dancer's largest "
+       "reach, pelvis to pelvis in the best case (1.228 with arm_length 0.670); dancer.arm_length 1.041 "
+       "would allow it"});
+  cases.push_back({"facing limit beyond rule 2c", edit([](auto& j) {
+                     j["dancer"] = {{"max_facing_difference_deg", 95}};
+                   }),
+                   "bad.json: /dancer/max_facing_difference_deg: must be in [0, 90] (got 95)"});
   cases.push_back(
       {"spacing beyond 2R", edit([](auto& j) {
          j["dancer"] = {{"leg_length", 0.5}};
@@ -184,6 +196,25 @@ TEST(Scene, DefaultsAreDocumentedValues) {
   EXPECT_EQ(s.planner.weights, (std::array<double, 4>{1, 1, 1, 4}));
   EXPECT_EQ(s.planner.max_expansions, 2000000u);
   EXPECT_EQ(s.poles[0].radius, 0.15);
+  EXPECT_EQ(s.dancer.arm_length, 0.67);
+  EXPECT_EQ(s.dancer.shoulder_height, 0.48);
+  EXPECT_EQ(s.dancer.tail_max_lean_deg, 90.0);
+  EXPECT_EQ(s.dancer.max_facing_difference_deg, 45.0);
+  EXPECT_EQ(s.dancer.body_distance_min, 0.6);
+  EXPECT_DOUBLE_EQ(s.dancer.body_distance_max, largestReach(s.dancer));
+}
+
+TEST(Scene, ProportionsScaleWithLegLengthAndTheCoarseBoundWithThem) {
+  nlohmann::json j = minimal();
+  j["dancer"] = {{"leg_length", 1.9}, {"foot_spacing", {0.3, 1.0}}};
+  const Scene tall = parseScene(j, "m.json");
+  EXPECT_DOUBLE_EQ(tall.dancer.arm_length, 1.34);
+  EXPECT_DOUBLE_EQ(tall.dancer.shoulder_height, 0.96);
+  EXPECT_DOUBLE_EQ(tall.dancer.waist_grip_behind, 0.144);
+  EXPECT_DOUBLE_EQ(tall.dancer.body_distance_max, 2 * largestReach(DancerLimits{}));
+  // A longer arm raises the default bound; body_distance at it is accepted.
+  j["dancer"] = {{"arm_length", 1.041}, {"body_distance", {0.6, 1.6}}};
+  EXPECT_EQ(parseScene(j, "m.json").dancer.body_distance_max, 1.6);
 }
 
 TEST(Scene, NameDefaultsToFileStem) {

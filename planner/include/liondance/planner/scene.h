@@ -22,7 +22,11 @@ struct Pole {
   double radius = 0.15;  ///< top plate radius; > 0
 };
 
-/// The two dancers' body limits (SPEC §2–3). Both dancers share them.
+/// The two dancers' body limits and proportions (SPEC §2–3). Both dancers
+/// share them; the animator builds both skeletons from the proportions, so
+/// the reach the planner checks (rule 5) is the reach the animation has.
+/// Lengths are metres; the proportions' defaults are for R = 0.95 m and
+/// scale with leg_length when a scene is parsed (scaledDefaults).
 struct DancerLimits {
   double leg_length = 0.95;            ///< R of eq. 4.10: pelvis to foot standing naturally
   double foot_spacing_min = 0.3;       ///< d_l, rule 3
@@ -30,8 +34,28 @@ struct DancerLimits {
   double natural_foot_spacing = 0.5;   ///< s_nat of f1
   double max_height_difference = 0.6;  ///< h, rule 4
   double body_distance_min = 0.6;      ///< r_l, rule 5 (pelvis to pelvis)
-  double body_distance_max = 1.6;      ///< r_u, rule 5
+  /// r_u, rule 5's coarse bound: at most largestReach(*this), which is its
+  /// default when a scene is parsed (1.2282 m, rounded down, for these defaults).
+  double body_distance_max = 1.2282;
   double natural_body_distance = 1.0;  ///< b_nat of f1
+
+  // Proportions (rule 5: the tail dancer's hands on the head dancer's waist).
+  double arm_length = 0.67;       ///< shoulder to palm, the arm straight
+  double shoulder_height = 0.48;  ///< pelvis to the line between the shoulders, along the torso
+  double shoulder_width = 0.36;   ///< between the two shoulders
+  /// Degrees forward of vertical: the most the tail dancer bends (hinging at
+  /// the hips, back straight) to reach the grips; in [0, 180].
+  double tail_max_lean_deg = 90.0;
+  double waist_grip_width = 0.24;    ///< between the two grips on the head dancer's waist (his hip joints)
+  double waist_grip_height = 0.10;   ///< the grips above the head dancer's pelvis
+  double waist_grip_behind = 0.072;  ///< the grips behind the head dancer's pelvis, along his facing
+  /// Degrees, (0, 90]: the most the head's and the tail's facings may differ
+  /// (beyond the chapter: rule 2c alone allows up to 90°).
+  double max_facing_difference_deg = 45.0;
+
+  /// These limits' proportion defaults for `leg_length` (the reference ones
+  /// times leg_length / 0.95) and body_distance_max their largestReach().
+  static DancerLimits scaledDefaults(double leg_length);
 };
 
 enum class PotentialMetric { kDistance, kHops };

@@ -13,6 +13,7 @@
 
 #include "curves.h"
 #include "liondance/animator/two_bone_ik.h"
+#include "liondance/planner/geometry.h"
 #include "posing.h"
 
 namespace liondance {
@@ -22,78 +23,51 @@ namespace {
 /// Direction of a torso segment pitched forward by `pitch` from vertical.
 glm::dvec3 lean(double yaw, double pitch) { return kUp * std::cos(pitch) + forwardOf(yaw) * std::sin(pitch); }
 
-/// m: the farther of the tail dancer's shoulders from its grip, leaning
-/// `pitch` (the spine takes half of it), as posePelvisAndTorso places them.
-double shoulderToGrips(const SkeletonDimensions& t, const DancerDrive& d, double yaw,
+/// m: the farther of the tail dancer's shoulders from its grip, the upper
+/// body facing `forward` and leaning `pitch`, back straight, as
+/// posePelvisAndTorso places them (the planner's tailShoulders).
+double shoulderToGrips(const Rig& rig, const DancerDrive& d, const glm::dvec2& forward,
                        const std::array<glm::dvec3, 2>& grips, double pitch) {
-  const glm::dvec3 forward = forwardOf(yaw), right = rightOf(yaw) * t.shoulder_half_width;
-  const glm::dvec3 spine = kUp * std::cos(0.5 * pitch) + forward * std::sin(0.5 * pitch);
-  const glm::dvec3 chest = kUp * std::cos(pitch) + forward * std::sin(pitch);
-  const glm::dvec3 mid = d.pelvis + spine * t.spine_length + chest * (t.chest_length + t.shoulder_rise);
-  return std::max(glm::length(mid - right - grips[0]), glm::length(mid + right - grips[1]));
+  const auto shoulders = tailShoulders(rig.dancer, d.pelvis, forward, pitch);
+  return std::max(glm::length(shoulders[0] - grips[0]), glm::length(shoulders[1] - grips[1]));
 }
 
 double naturalTailLean(const BodyDimensions& body, const DancerDrive& d) {
   return (body.tail_lean_deg + body.tail_crouch_lean_deg * d.crouch) * kDegree;
 }
 
-/// The lean, between the natural one and the most, that brings the shoulders
-/// closest to the grips (golden-section search).
-double closestPitch(const Rig& rig, const DancerDrive& d, double yaw,
-                    const std::array<glm::dvec3, 2>& grips) {
-  const SkeletonDimensions& t = rig.tail;
-  // 30 rounds narrow 75° down to 4e-7 rad; each round evaluates once.
-  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
-  double a = naturalTailLean(rig.body, d), b = rig.body.tail_max_lean_deg * kDegree;
-  double c = b - g * (b - a), e = a + g * (b - a);
-  double fc = shoulderToGrips(t, d, yaw, grips, c), fe = shoulderToGrips(t, d, yaw, grips, e);
+/// The tail dancer's forward lean: the least change from the natural one
+/// that puts both hands within comfortable reach of the head dancer's waist,
+/// or, when no lean up to tail_max_lean_deg does, the one that comes closest
+/// (planner's closestReach: the reach rule 5 checks).
+double tailLean(const Rig& rig, const DancerDrive& d, const glm::dvec2& forward,
+                const std::array<glm::dvec3, 2>& grips) {
+  const double reach = rig.body.comfortable_reach * (rig.tail.upper_arm_length + rig.tail.forearm_length);
+  double from = std::min(naturalTailLean(rig.body, d), rig.dancer.tail_max_lean_deg * kDegree);
+  if (shoulderToGrips(rig, d, forward, grips, from) <= reach) return from;
+  double to = closestReach(rig.dancer, d.pelvis, forward, grips).lean;
+  if (shoulderToGrips(rig, d, forward, grips, to) > reach) return to;
+  // Bisection: the lean nearest the natural one, towards the closest, that reaches.
   for (int i = 0; i < 30; ++i) {
-    if (fc < fe) {
-      b = e;
-      e = c;
-      fe = fc;
-      c = b - g * (b - a);
-      fc = shoulderToGrips(t, d, yaw, grips, c);
-    } else {
-      a = c;
-      c = e;
-      fc = fe;
-      e = a + g * (b - a);
-      fe = shoulderToGrips(t, d, yaw, grips, e);
-    }
+    const double mid = 0.5 * (from + to);
+    (shoulderToGrips(rig, d, forward, grips, mid) > reach ? from : to) = mid;
   }
-  return 0.5 * (a + b);
+  return to;
 }
 
-/// The tail dancer's forward lean: the least, from the natural one, that puts
-/// both hands within comfortable reach of the head dancer's waist.
-double tailLean(const Rig& rig, const DancerDrive& d, double yaw, const std::array<glm::dvec3, 2>& grips) {
-  const SkeletonDimensions& t = rig.tail;
-  const double reach = rig.body.comfortable_reach * (t.upper_arm_length + t.forearm_length);
-  double lo = naturalTailLean(rig.body, d);
-  if (shoulderToGrips(t, d, yaw, grips, lo) <= reach) return lo;
-  double hi = closestPitch(rig, d, yaw, grips);
-  if (shoulderToGrips(t, d, yaw, grips, hi) > reach) return hi;
-  // Bisection: the least lean between the natural one and the closest that reaches.
-  for (int i = 0; i < 30; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (shoulderToGrips(t, d, yaw, grips, mid) > reach ? lo : hi) = mid;
-  }
-  return hi;
+/// The tail dancer's upper body faces the head dancer's waist (planner's towardGrips).
+glm::dvec2 tailTorsoForward(const DancerDrive& tail, const std::array<glm::dvec3, 2>& grips) {
+  const glm::dvec3 f = forwardOf(tail.yaw);
+  return towardGrips(tail.pelvis, grips, glm::dvec2(f.x, f.y));
 }
 
-/// The tail dancer's upper body faces the head dancer's waist.
-double tailTorsoYaw(const DancerDrive& tail, const std::array<glm::dvec3, 2>& grips) {
-  glm::dvec3 toward = 0.5 * (grips[0] + grips[1]) - tail.pelvis;
-  toward.z = 0;
-  return glm::length(toward) > 1e-6 ? std::atan2(-toward.x, toward.y) : tail.yaw;
-}
-
+/// `spine_pitch` is the fraction of `pitch` the spine takes: the head dancer's
+/// back curves (0.5), the tail dancer's is straight (1), hinging at the hips.
 void posePelvisAndTorso(DancerPose& pose, const DancerDrive& d, double torso_yaw, double pitch,
-                        double head_pitch, const SkeletonDimensions& dims) {
+                        double spine_pitch, double head_pitch, const SkeletonDimensions& dims) {
   auto& j = pose.joints;
   j[kPelvis] = d.pelvis;
-  j[kSpine] = j[kPelvis] + lean(torso_yaw, 0.5 * pitch) * dims.spine_length;
+  j[kSpine] = j[kPelvis] + lean(torso_yaw, spine_pitch * pitch) * dims.spine_length;
   j[kChest] = j[kSpine] + lean(torso_yaw, pitch) * dims.chest_length;
   j[kNeck] = j[kChest] + lean(torso_yaw, head_pitch * pitch) * dims.neck_length;
   j[kHeadJoint] = j[kNeck] + lean(torso_yaw, head_pitch * pitch) * dims.head_length;
@@ -145,10 +119,9 @@ double tailReachNeeded(const Rig& rig, const Timeline& timeline, int frame) {
   const DancerDrive tail = segmentDrive(timeline, seg, 1, t);
   const HeadWork work = headWork(rig, timeline, seg, t, head);
   DancerPose pose;
-  posePelvisAndTorso(pose, head, work.torso_yaw, work.lean, rig.body.head_neck_pitch, rig.head);
-  const auto grips = waistGrips(pose, rig.body);
-  const double yaw = tailTorsoYaw(tail, grips);
-  return shoulderToGrips(rig.tail, tail, yaw, grips, closestPitch(rig, tail, yaw, grips));
+  posePelvisAndTorso(pose, head, work.torso_yaw, work.lean, 0.5, rig.body.head_neck_pitch, rig.head);
+  const auto grips = waistGrips(pose, rig.dancer);
+  return closestReach(rig.dancer, tail.pelvis, tailTorsoForward(tail, grips), grips).distance;
 }
 
 MotionFrame sampleFrame(const Rig& rig, const Timeline& timeline, int index) {
@@ -161,7 +134,7 @@ MotionFrame sampleFrame(const Rig& rig, const Timeline& timeline, int index) {
 
   // Head dancer: nearly upright, holding the lion's head up in front.
   const HeadWork work = headWork(rig, timeline, seg, t, head);
-  posePelvisAndTorso(f.head, head, work.torso_yaw, work.lean, rig.body.head_neck_pitch, rig.head);
+  posePelvisAndTorso(f.head, head, work.torso_yaw, work.lean, 0.5, rig.body.head_neck_pitch, rig.head);
   f.lion_head = poseLionHead(rig, timeline, seg, t, work, f.head.joints[kChest]);
   const LionExpression expression = expressionAt(timeline, t);
   f.lion_head.jaw = expression.jaw;
@@ -173,10 +146,11 @@ MotionFrame sampleFrame(const Rig& rig, const Timeline& timeline, int index) {
 
   // Tail dancer: bent forward towards the head dancer's waist, as far as
   // the hands need to hold it.
-  const auto grips = waistGrips(f.head, rig.body);
-  const double tail_torso_yaw = tailTorsoYaw(tail, grips);
-  const double tail_lean = tailLean(rig, tail, tail_torso_yaw, grips);
-  posePelvisAndTorso(f.tail, tail, tail_torso_yaw, tail_lean, rig.body.tail_neck_pitch, rig.tail);
+  const auto grips = waistGrips(f.head, rig.dancer);
+  const glm::dvec2 tail_forward = tailTorsoForward(tail, grips);
+  const double tail_torso_yaw = yawOf(tail_forward);
+  const double tail_lean = tailLean(rig, tail, tail_forward, grips);
+  posePelvisAndTorso(f.tail, tail, tail_torso_yaw, tail_lean, 1.0, rig.body.tail_neck_pitch, rig.tail);
   for (int side = 0; side < 2; ++side)
     poseArm(f.tail, side, grips[static_cast<std::size_t>(side)], tail_torso_yaw, rig.body.tail_elbow_outward,
             rig.tail);

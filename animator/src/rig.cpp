@@ -1,5 +1,5 @@
 // Resolving the bodies (stage 1): proportions for the scene's leg length,
-// then legs and tail arms fitted to every frame of the plan's timeline.
+// then the legs fitted to every frame of the plan's timeline.
 
 #include "liondance/animator/rig.h"
 
@@ -40,7 +40,8 @@ Rig unfittedRig(const Scene& scene, const AnimationSettings& settings) {
   Rig rig;
   rig.leg_length = scene.dancer.leg_length;
   rig.scale = scene.dancer.leg_length / kReferenceLegLength;
-  rig.head = skeletonFor(scene.dancer.leg_length, settings.thigh_length, settings.shin_length);
+  rig.dancer = scene.dancer;
+  rig.head = skeletonFor(scene.dancer, settings.thigh_length, settings.shin_length);
   rig.tail = rig.head;
   rig.lion_head = LionHeadDimensions{}.scaled(rig.scale);
   rig.cloth = ClothDimensions{}.scaled(rig.scale);
@@ -62,19 +63,15 @@ void fitRig(Rig& rig, const Timeline& timeline, const AnimationSettings& setting
   } else if (shin <= 0) {
     shin = std::max(chain - thigh, 0.1 * leg);
   }
-  rig.head = skeletonFor(leg, thigh, shin);
+  rig.head = skeletonFor(rig.dancer, thigh, shin);
   rig.tail = rig.head;
 
-  // The tail dancer's arms (never shorter than the skeleton's) are made long
-  // enough to hold the head dancer's waist at every frame: planned
-  // configurations may put the pelvises up to r_u apart.
+  // The tail dancer's arms keep the scene's arm_length: the plan's
+  // configurations hold the reach (rule 5) and the poser keeps it between
+  // them. How close it comes is measured.
   double needed = 0.0;
   for (int i = 0; i < timeline.frame_count; ++i) needed = std::max(needed, tailReachNeeded(rig, timeline, i));
   rig.tail_reach_needed = needed;
-  const double arm = rig.tail.upper_arm_length + rig.tail.forearm_length;
-  rig.tail_arm_scale = std::max(1.0, (needed + 1e-3) / (rig.body.comfortable_reach * arm));
-  rig.tail.upper_arm_length *= rig.tail_arm_scale;
-  rig.tail.forearm_length *= rig.tail_arm_scale;
 }
 
 Rig buildRig(const Scene& scene, const Plan& plan, const AnimationSettings& settings) {

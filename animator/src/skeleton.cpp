@@ -1,30 +1,32 @@
 #include "liondance/animator/skeleton.h"
 
+#include <cmath>
+
+#include "liondance/planner/geometry.h"
+
 namespace liondance {
 
-SkeletonDimensions skeletonFor(double leg_length, double thigh_length, double shin_length) {
-  // The upper body keeps a person's proportions to the leg: the defaults are
-  // for R = kReferenceLegLength.
-  const double k = leg_length / kReferenceLegLength;
+SkeletonDimensions skeletonFor(const DancerLimits& dancer, double thigh_length, double shin_length) {
+  // The upper body keeps a person's proportions to the leg (the defaults are
+  // for R = kReferenceLegLength), but for the lengths the planner's reach
+  // uses (rule 5), which are the scene's.
+  const double k = dancer.leg_length / kReferenceLegLength;
   SkeletonDimensions d;
-  for (double* v : {&d.hip_half_width, &d.spine_length, &d.chest_length, &d.neck_length, &d.head_length,
-                    &d.shoulder_half_width, &d.shoulder_rise, &d.upper_arm_length, &d.forearm_length,
-                    &d.toe_forward, &d.toe_drop})
-    *v *= k;
+  for (double* v : {&d.hip_half_width, &d.neck_length, &d.head_length, &d.toe_forward, &d.toe_drop}) *v *= k;
+  const double arm = d.upper_arm_length + d.forearm_length;
+  d.upper_arm_length *= dancer.arm_length / arm;
+  d.forearm_length *= dancer.arm_length / arm;
+  const double torso = d.spine_length + d.chest_length + d.shoulder_rise;
+  for (double* v : {&d.spine_length, &d.chest_length, &d.shoulder_rise}) *v *= dancer.shoulder_height / torso;
+  d.shoulder_half_width = 0.5 * dancer.shoulder_width;
   d.thigh_length = thigh_length;
   d.shin_length = shin_length;
   return d;
 }
 
-std::array<glm::dvec3, 2> waistGrips(const DancerPose& head_dancer, const BodyDimensions& body) {
+std::array<glm::dvec3, 2> waistGrips(const DancerPose& head_dancer, const DancerLimits& dancer) {
   const auto& j = head_dancer.joints;
-  const glm::dvec3 up = body.waist_grip_rise * (j[kSpine] - j[kPelvis]);
-  // Towards the back of the waist, where the tail dancer reaches from, by a
-  // fraction of the hip-to-hip distance: the facing is the hips'
-  // right-to-left turned by −90°.
-  const glm::dvec3 across = j[kLeftHip] - j[kRightHip];
-  const glm::dvec3 back = body.waist_grip_behind * glm::dvec3(-across.y, across.x, 0.0);
-  return {j[kLeftHip] + up + back, j[kRightHip] + up + back};
+  return waistGrips(dancer, j[kPelvis], facingOf(j[kLeftHip], j[kRightHip]));
 }
 
 }  // namespace liondance

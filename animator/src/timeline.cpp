@@ -25,6 +25,10 @@ namespace {
 constexpr double kPathMargin = 0.02;
 // m around and above a pole top that a foot must keep clear of.
 constexpr double kClearMargin = 0.01;
+// m a tail hand may slip off its grip for an instant of a jump (take-off,
+// landing) before the tail dancer leaves sooner to keep up (the tests allow
+// 5 cm; every planned configuration holds the grips exactly).
+constexpr double kHandSlip = 0.02;
 
 /// The plan must have a path, a move between each two configurations, and
 /// name only the scene's poles.
@@ -234,6 +238,25 @@ class TimelineBuilder {
     return std::sqrt(2 * (apex - r0.pelvis.z) / g) + std::sqrt(2 * (apex - r1.pelvis.z) / g);
   }
 
+  /// Whether at every sampled time of jump `seg` the tail dancer, leaning
+  /// as close as he may, has both grips on the head dancer's waist within
+  /// arm_length plus kHandSlip (the poser's reach, planner's closestReach).
+  bool tailHoldsOn(const Segment& seg) const {
+    const DancerLimits& d = scene_.dancer;
+    double total = 0.0;
+    for (const DancerJump& j : seg.jump)
+      if (j.jumps) total = std::max(total, j.delay + jumpTotal(settings_, seg));
+    for (int i = 0; i <= 96; ++i) {
+      const double tau = total * i / 96.0;
+      const DancerDrive head = jumpDrive(timeline_, seg, 0, tau), tail = jumpDrive(timeline_, seg, 1, tau);
+      const glm::dvec3 hf = forwardOf(head.yaw), tf = forwardOf(tail.yaw);
+      const auto grips = waistGrips(d, head.pelvis, glm::dvec2(hf.x, hf.y));
+      const glm::dvec2 toward = towardGrips(tail.pelvis, grips, glm::dvec2(tf.x, tf.y));
+      if (closestReach(d, tail.pelvis, toward, grips).distance > d.arm_length + kHandSlip) return false;
+    }
+    return true;
+  }
+
   void addJump(const Plan& plan, std::size_t k) {
     const Move& move = plan.moves[k];
     Segment seg;
@@ -284,6 +307,14 @@ class TimelineBuilder {
       if (worst <= 0.0) break;
       for (double& r : rise) r += worst + 0.01;
     }
+    // The tail dancer leaves tail_delay after the head dancer only where his
+    // hands can stay on the head dancer's waist throughout; where the head
+    // would fly out of his reach, he leaves sooner (at worst with him).
+    if (seg.jump[0].jumps && seg.jump[1].jumps)
+      for (const double delay : {settings_.tail_delay, 0.5 * settings_.tail_delay, 0.0}) {
+        seg.jump[1].delay = delay;
+        if (delay == 0.0 || tailHoldsOn(seg)) break;
+      }
     endFeet(seg);
     double seconds = 0.0;
     for (const DancerJump& j : seg.jump)

@@ -85,7 +85,7 @@ TEST_F(Lane, LandingsOnPoleTopCentres) {
 }
 TEST_F(Lane, BonesKeepTheirLength) { EXPECT_LT(boneLengthChange(motion), 1e-3); }
 TEST_F(Lane, NoJointFasterThan8MetresPerSecond) { EXPECT_LE(fastestJoint(motion), 8.0); }
-TEST_F(Lane, TailHandsOnHeadWaist) { EXPECT_LE(handsFromWaist(motion), 0.05); }
+TEST_F(Lane, TailHandsOnHeadWaist) { EXPECT_LE(handsFromWaist(scene, motion), 0.05); }
 TEST_F(Lane, FeetNeverInsideAPole) { EXPECT_LE(footBelowPoleTop(scene, motion), 1e-9); }
 TEST_F(Lane, RestPelvisIsEquation410) { EXPECT_LT(restPelvisError(scene, motion), 1e-3); }
 TEST_F(Lane, AllFinite) { EXPECT_TRUE(allFinite(motion)); }
@@ -196,9 +196,11 @@ TEST_F(Lane, JumpFeetLeaveAndLandTogetherTailAfterHead) {
   EXPECT_EQ(land[kHeadLeft], land[kHeadRight]);
   EXPECT_EQ(leave[kTailLeft], leave[kTailRight]);
   EXPECT_EQ(land[kTailLeft], land[kTailRight]);
-  // 0.06 s at 30 fps: the tail leaves one or two frames after the head.
-  EXPECT_GE(leave[kTailLeft], leave[kHeadLeft] + 1);
-  EXPECT_GE(land[kTailLeft], land[kHeadLeft] + 1);
+  // The tail leaves and lands after the head, or with him: this 1 m jump
+  // halves tail_delay (0.03 s, under a frame at 30 fps) so that the tail
+  // dancer's hands stay on the head dancer's waist at take-off.
+  EXPECT_GE(leave[kTailLeft], leave[kHeadLeft]);
+  EXPECT_GE(land[kTailLeft], land[kHeadLeft]);
 }
 
 TEST_F(Lane, JumpFlightIsBallistic) {
@@ -401,7 +403,7 @@ TEST_P(LongJump, NoJointFasterThan8MetresPerSecond) {
   plan.moves = {jump};
   const Motion m = animate(scene, plan, AnimationSettings{});
   EXPECT_LE(fastestJoint(m), 8.0);
-  EXPECT_LE(handsFromWaist(m), 0.05);
+  EXPECT_LE(handsFromWaist(scene, m), 0.05);
   EXPECT_LE(footBelowPoleTop(scene, m), 1e-9);
   EXPECT_LT(landingError(scene, m, AnimationSettings{}.ankle_height), 0.01);
 }

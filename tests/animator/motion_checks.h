@@ -3,6 +3,7 @@
 // returns the worst value it found, so a failing test prints how far off it is.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -12,6 +13,7 @@
 #include "liondance/animator/animator.h"
 #include "liondance/animator/skeleton.h"
 #include "liondance/planner/geometry.h"
+#include "liondance/planner/plan.h"
 
 namespace liondance::test {
 
@@ -84,14 +86,76 @@ inline double fastestJoint(const Motion& m) {
   return worst;
 }
 
+/// Where the scene puts the tail dancer's hands on the head dancer's waist
+/// (README, rule 5), from the head dancer's pose: about the pelvis, across
+/// the hips (left to right hip turned by −90° faces forward), half the grip
+/// width to each side, the grip height up, the grip distance behind. Written
+/// here from the definition, not with the animator's or planner's code.
+inline std::array<glm::dvec3, 2> sceneGrips(const DancerLimits& d, const DancerPose& head) {
+  const glm::dvec3 pelvis = head.joints[kPelvis];
+  const glm::dvec3 across = head.joints[kLeftHip] - head.joints[kRightHip];
+  const glm::dvec3 forward = glm::normalize(glm::dvec3(across.y, -across.x, 0.0));
+  const glm::dvec3 right(forward.y, -forward.x, 0.0);
+  const glm::dvec3 centre = pelvis - forward * d.waist_grip_behind + glm::dvec3(0, 0, d.waist_grip_height);
+  return {centre - right * (0.5 * d.waist_grip_width), centre + right * (0.5 * d.waist_grip_width)};
+}
+
 /// m: the farthest a tail dancer's hand is from its grip on the head dancer's waist.
-inline double handsFromWaist(const Motion& m) {
+inline double handsFromWaist(const Scene& scene, const Motion& m) {
   double worst = 0.0;
   for (const MotionFrame& f : m.frames) {
-    const auto grips = waistGrips(f.head);
+    const auto grips = sceneGrips(scene.dancer, f.head);
     worst = std::max(worst, glm::length(f.tail.joints[kLeftHand] - grips[0]));
     worst = std::max(worst, glm::length(f.tail.joints[kRightHand] - grips[1]));
   }
+  return worst;
+}
+
+/// m: the farthest any arm of either dancer (shoulder to elbow plus elbow to
+/// palm) is from the scene's arm_length, over every frame.
+inline double armLengthError(const Scene& scene, const Motion& m) {
+  double worst = 0.0;
+  for (const MotionFrame& f : m.frames)
+    for (int d = 0; d < 2; ++d)
+      for (const auto& arm : {std::array<Joint, 3>{kLeftShoulder, kLeftElbow, kLeftHand},
+                              std::array<Joint, 3>{kRightShoulder, kRightElbow, kRightHand}}) {
+        const auto& j = dancerOf(f, d).joints;
+        const double length = glm::length(j[arm[1]] - j[arm[0]]) + glm::length(j[arm[2]] - j[arm[1]]);
+        worst = std::max(worst, std::abs(length - scene.dancer.arm_length));
+      }
+  return worst;
+}
+
+/// Degrees: the largest angle between the head dancer's and the tail
+/// dancer's hips (left to right hip turned by −90°) over every frame.
+inline double framesFacingDifferenceDeg(const Motion& m) {
+  double worst = 0.0;
+  for (const MotionFrame& f : m.frames) {
+    const glm::dvec3 a = f.head.joints[kLeftHip] - f.head.joints[kRightHip];
+    const glm::dvec3 b = f.tail.joints[kLeftHip] - f.tail.joints[kRightHip];
+    const double c = (a.x * b.x + a.y * b.y) / (std::hypot(a.x, a.y) * std::hypot(b.x, b.y));
+    worst = std::max(worst, std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / 3.14159265358979323846);
+  }
+  return worst;
+}
+
+/// Degrees: the largest angle between the head's and the tail's facings over
+/// the plan's configurations and every walk's configuration between phases,
+/// each facing its feet's left-to-right turned by −90° (SPEC §2).
+inline double largestFacingDifferenceDeg(const Scene& scene, const Plan& plan) {
+  auto facing = [&](PoleIndex l, PoleIndex r) {
+    const Pole& a = scene.poles[static_cast<std::size_t>(l)];
+    const Pole& b = scene.poles[static_cast<std::size_t>(r)];
+    return glm::normalize(glm::dvec2(a.y - b.y, -(a.x - b.x)));
+  };
+  double worst = 0.0;
+  auto measure = [&](const Configuration& q) {
+    const double c = glm::dot(facing(q[kHeadLeft], q[kHeadRight]), facing(q[kTailLeft], q[kTailRight]));
+    worst = std::max(worst, std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / 3.14159265358979323846);
+  };
+  for (const Configuration& q : plan.configurations) measure(q);
+  for (const Move& move : plan.moves)
+    if (move.type == MoveType::kWalk) measure(move.via);
   return worst;
 }
 

@@ -91,7 +91,7 @@ TEST_F(AnimatorPoserLane, TailHandsHoldTheWaistWithinComfortableReach) {
   for (int i = 0; i < timeline.frame_count; ++i) {
     EXPECT_LE(tailReachNeeded(rig, timeline, i), reach) << i;
     const MotionFrame f = sampleFrame(rig, timeline, i);
-    const auto grips = waistGrips(f.head, rig.body);
+    const auto grips = waistGrips(f.head, rig.dancer);
     EXPECT_LT(glm::length(f.tail.joints[kLeftHand] - grips[0]), 1e-6) << i;
     EXPECT_LT(glm::length(f.tail.joints[kRightHand] - grips[1]), 1e-6) << i;
   }

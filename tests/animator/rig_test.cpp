@@ -11,6 +11,7 @@
 #include "liondance/animator/animator.h"
 #include "liondance/animator/timeline.h"
 #include "liondance/base/input_error.h"
+#include "liondance/planner/rules.h"
 #include "motion_checks.h"
 #include "test_scenes.h"
 
@@ -58,7 +59,7 @@ TEST(AnimatorRigValidity, UnfittedRigHasTheSettingsLegsAndEqualArms) {
   EXPECT_EQ(rig.head.shin_length, 0.0);  // automatic: not known before the plan
   EXPECT_EQ(rig.tail.upper_arm_length, rig.head.upper_arm_length);
   EXPECT_EQ(rig.planted_reach, 0.0);
-  EXPECT_EQ(rig.tail_arm_scale, 1.0);
+  EXPECT_DOUBLE_EQ(rig.tail.upper_arm_length + rig.tail.forearm_length, scene.dancer.arm_length);
 }
 
 // --- legs ----------------------------------------------------------------------
@@ -116,32 +117,46 @@ TEST(AnimatorRig, OneGivenLegPartLeavesTheRestToTheOther) {
 
 // --- tail arms -------------------------------------------------------------------
 
-TEST(AnimatorRig, TailArmsAreFittedOnlyWhenTheWaistIsOutOfReach) {
+TEST(AnimatorRig, TailArmsAreTheScenesArmLengthWhateverThePlan) {
   const Scene scene = laneScene();
   const AnimationSettings settings;
-  // Pelvises 1 m apart: the natural arms hold the waist.
+  // Pelvises 1 m apart: the arms reach the waist (rule 5 holds).
   const Rig near = buildRig(scene, holdPlan(rows(2, 0)), settings);
-  EXPECT_EQ(near.tail_arm_scale, 1.0);
+  EXPECT_DOUBLE_EQ(near.tail.upper_arm_length + near.tail.forearm_length, scene.dancer.arm_length);
   EXPECT_EQ(near.tail.upper_arm_length, near.head.upper_arm_length);
-  EXPECT_EQ(near.tail.forearm_length, near.head.forearm_length);
-  // 1.5 m apart: the tail dancer's arms (only) are lengthened until the
-  // hands reach comfortably.
+  EXPECT_LE(near.tail_reach_needed, scene.dancer.arm_length);
+  // 1.5 m apart: rule 5 forbids the configuration, and a plan that holds it
+  // anyway does not get longer arms: the reach it needs is measured, not met.
+  const ConfigurationChecker checker(scene);
+  EXPECT_EQ(checker.check(rows(3, 0)), Rule::kCoupling);
   const Rig far = buildRig(scene, holdPlan(rows(3, 0)), settings);
-  EXPECT_GT(far.tail_arm_scale, 1.2);
-  EXPECT_EQ(far.head.upper_arm_length, near.head.upper_arm_length);
-  EXPECT_DOUBLE_EQ(far.tail.upper_arm_length, far.head.upper_arm_length * far.tail_arm_scale);
-  EXPECT_DOUBLE_EQ(far.tail.forearm_length, far.head.forearm_length * far.tail_arm_scale);
-  const double reach = far.body.comfortable_reach * (far.tail.upper_arm_length + far.tail.forearm_length);
-  EXPECT_NEAR(reach, far.tail_reach_needed + 1e-3, 1e-9);
-  // And the motion's tail hands hold the waist.
-  EXPECT_LE(handsFromWaist(animate(scene, holdPlan(rows(3, 0)), settings)), 0.05);
+  EXPECT_EQ(far.tail.upper_arm_length, near.tail.upper_arm_length);
+  EXPECT_EQ(far.tail.forearm_length, near.tail.forearm_length);
+  EXPECT_GT(far.tail_reach_needed, scene.dancer.arm_length);
+  EXPECT_LE(handsFromWaist(scene, animate(scene, holdPlan(rows(2, 0)), settings)), 1e-6);
+  EXPECT_GT(handsFromWaist(scene, animate(scene, holdPlan(rows(3, 0)), settings)), 0.05);
+}
+
+TEST(AnimatorRig, ArmsAndTorsoAreTheScenesProportions) {
+  Scene scene = laneScene();
+  scene.dancer.arm_length = 0.8;
+  scene.dancer.shoulder_height = 0.5;
+  scene.dancer.shoulder_width = 0.4;
+  const Rig rig = buildRig(scene, holdPlan(rows(2, 0)), AnimationSettings{});
+  for (const SkeletonDimensions* d : {&rig.head, &rig.tail}) {
+    EXPECT_DOUBLE_EQ(d->upper_arm_length + d->forearm_length, 0.8);
+    EXPECT_NEAR(d->upper_arm_length / d->forearm_length, 0.31 / 0.36, 1e-12);
+    EXPECT_DOUBLE_EQ(d->spine_length + d->chest_length + d->shoulder_rise, 0.5);
+    EXPECT_DOUBLE_EQ(d->shoulder_half_width, 0.2);
+  }
 }
 
 // --- scale ---------------------------------------------------------------------
 
 TEST(AnimatorRig, EveryLengthScalesWithR) {
   Scene scene = laneScene();
-  scene.dancer.leg_length = 2 * kReferenceLegLength;
+  // As a scene file with only leg_length set parses: the proportions follow R.
+  scene.dancer = DancerLimits::scaledDefaults(2 * kReferenceLegLength);
   const Rig rig = unfittedRig(scene, AnimationSettings{});
   const SkeletonDimensions skeleton;
   const LionHeadDimensions lion;
@@ -149,6 +164,8 @@ TEST(AnimatorRig, EveryLengthScalesWithR) {
   EXPECT_DOUBLE_EQ(rig.scale, 2.0);
   EXPECT_DOUBLE_EQ(rig.head.spine_length, 2 * skeleton.spine_length);
   EXPECT_DOUBLE_EQ(rig.head.toe_forward, 2 * skeleton.toe_forward);
+  EXPECT_DOUBLE_EQ(rig.head.upper_arm_length, 2 * skeleton.upper_arm_length);
+  EXPECT_DOUBLE_EQ(rig.head.shoulder_half_width, 2 * skeleton.shoulder_half_width);
   EXPECT_DOUBLE_EQ(rig.lion_head.above_chest, 2 * lion.above_chest);
   EXPECT_DOUBLE_EQ(rig.lion_head.grip_half_width, 2 * lion.grip_half_width);
   EXPECT_DOUBLE_EQ(rig.cloth.tail_behind, 2 * cloth.tail_behind);

@@ -67,7 +67,16 @@ TEST_P(EveryScene, LandingsWithinACentimetreOfThePoleTopCentre) {
 }
 TEST_P(EveryScene, BonesKeepTheirLengthWithinAMillimetre) { EXPECT_LT(boneLengthChange(a_->motion), 1e-3); }
 TEST_P(EveryScene, NoJointFasterThan8MetresPerSecond) { EXPECT_LE(fastestJoint(a_->motion), 8.0); }
-TEST_P(EveryScene, TailHandsWithin5CentimetresOfTheHeadWaist) { EXPECT_LE(handsFromWaist(a_->motion), 0.05); }
+TEST_P(EveryScene, TailHandsWithin5CentimetresOfTheHeadWaist) {
+  EXPECT_LE(handsFromWaist(a_->scene, a_->motion), 0.05);
+}
+TEST_P(EveryScene, EveryArmTheDancersArmLengthWithinAMillimetre) {
+  EXPECT_LE(armLengthError(a_->scene, a_->motion), 1e-3);
+}
+TEST_P(EveryScene, FacingDifferenceWithinTheLimit) {
+  EXPECT_LE(largestFacingDifferenceDeg(a_->scene, a_->plan), a_->scene.dancer.max_facing_difference_deg);
+  EXPECT_LE(framesFacingDifferenceDeg(a_->motion), a_->scene.dancer.max_facing_difference_deg + 1e-6);
+}
 TEST_P(EveryScene, NoFootBelowAPoleTopOrInsideAPole) {
   EXPECT_LE(footBelowPoleTop(a_->scene, a_->motion), 1e-9);
 }

@@ -154,8 +154,8 @@ TEST_F(AnimatorTimelineLane, DurationsFollowTheSettings) {
     if (s.kind == SegmentKind::kJump) {
       const double total = settings.jump_crouch_duration + settings.jump_push_duration + s.flight +
                            settings.jump_landing_duration + settings.jump_recovery_duration;
-      EXPECT_GE(s.duration, total + settings.tail_delay - 1e-6);
-      EXPECT_LT(s.duration, total + settings.tail_delay + 1.0 / settings.fps);
+      EXPECT_GE(s.duration, total + s.jump[1].delay - 1e-6);
+      EXPECT_LT(s.duration, total + s.jump[1].delay + 1.0 / settings.fps);
     }
   }
   // Move 4 is a turn: its two phases last at least turn_duration together.
@@ -164,11 +164,36 @@ TEST_F(AnimatorTimelineLane, DurationsFollowTheSettings) {
   EXPECT_GE(turn[0]->duration + turn[1]->duration, settings.turn_duration - 1e-6);
 }
 
+TEST_F(AnimatorTimelineLane, TailDelayIsKeptWhereTheHandsHoldAndShrunkWhereNot) {
+  // A short delay keeps the lion within reach: used as it is.
+  AnimationSettings small = settings;
+  small.tail_delay = 0.01;
+  const Timeline t_small = buildTimeline(unfittedRig(scene, small), scene, plan, small);
+  const Rig rig_small = buildRig(scene, plan, small);
+  for (const Segment& s : t_small.segments)
+    if (s.kind == SegmentKind::kJump) {
+      EXPECT_EQ(s.jump[1].delay, 0.01);
+    }
+  // A long one would leave the tail dancer behind: the tail dancer flies with
+  // the head dancer, and the hands stay on the waist throughout.
+  AnimationSettings large = settings;
+  large.tail_delay = 0.5;
+  const Timeline t_large = buildTimeline(unfittedRig(scene, large), scene, plan, large);
+  for (const Segment& s : t_large.segments)
+    if (s.kind == SegmentKind::kJump) {
+      EXPECT_EQ(s.jump[1].delay, 0.0);
+    }
+  EXPECT_LE(buildRig(scene, plan, large).tail_reach_needed, scene.dancer.arm_length + 0.02);
+  EXPECT_LE(rig_small.tail_reach_needed, scene.dancer.arm_length + 0.02);
+}
+
 TEST_F(AnimatorTimelineLane, JumpFlightIsBallisticAndTheTailFollows) {
   const Segment& jump = *segmentsOf(1).front();
   ASSERT_TRUE(jump.jump[0].jumps && jump.jump[1].jumps);
   EXPECT_EQ(jump.jump[0].delay, 0.0);
-  EXPECT_EQ(jump.jump[1].delay, settings.tail_delay);
+  // With the full tail_delay the head dancer would fly out of the tail
+  // dancer's reach at take-off: he leaves half as late.
+  EXPECT_EQ(jump.jump[1].delay, 0.5 * settings.tail_delay);
   EXPECT_GT(jump.flight, 0.0);
   for (const DancerJump& j : jump.jump) {
     // Take-off velocity carries the pelvis to the landing in the flight time.

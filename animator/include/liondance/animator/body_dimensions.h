@@ -14,9 +14,10 @@ constexpr double kReferenceLegLength = 0.95;
 /// How the dancers hold their bodies: leans, bends and grips (no lengths, so
 /// nothing to scale).
 struct BodyDimensions {
-  // The tail dancer's hands on the head dancer's waist (waistGrips).
-  double waist_grip_rise = 0.5;    ///< fraction of pelvis→spine the grips sit above each hip joint
-  double waist_grip_behind = 0.3;  ///< fraction of the hip-to-hip distance the grips sit behind the hips
+  // Where the tail dancer's hands hold the head dancer's waist, how long the
+  // arms are and how far the tail dancer may lean to reach are the scene's
+  // (DancerLimits: waist_grip_*, arm_length, tail_max_lean_deg), shared with
+  // the planner's rule 5.
 
   // The head dancer, holding the lion's head up in front.
   double head_lean_deg = 8.0;          ///< degrees forward of vertical, standing
@@ -28,11 +29,11 @@ struct BodyDimensions {
   // The tail dancer, bent forward to the head dancer's waist.
   double tail_lean_deg = 35.0;         ///< degrees forward of vertical, natural
   double tail_crouch_lean_deg = 10.0;  ///< degrees more at the deepest crouch
-  double tail_max_lean_deg = 110.0;    ///< degrees, the most the tail dancer bends to reach the grips
   double tail_neck_pitch = 0.85;       ///< fraction of the torso's lean the neck and head take
   double tail_elbow_outward = 0.6;     ///< sideways part of the elbows' bend (down is 1)
   /// Of an arm's full length (shoulder to palm), what a hand reaches without
-  /// locking the elbow: the tail dancer leans, and its arms are fitted, to it.
+  /// locking the elbow: the tail dancer leans no more than it needs to bring
+  /// both grips within it (and as close as it can when none does).
   double comfortable_reach = 0.97;
 
   // Both dancers.

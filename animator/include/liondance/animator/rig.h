@@ -1,9 +1,10 @@
 #pragma once
 // Stage 1 of the animator: the scene, the plan and the settings resolved into
-// the bodies that will dance it — every length of both skeletons (the legs
-// made long enough for every planted foot of the plan, the tail dancer's arms
-// long enough to hold the head dancer's waist throughout), and the postures,
-// the lion's head and the cloth scaled to the scene's leg length R.
+// the bodies that will dance it — every length of both skeletons (the arms
+// and torso the scene's `dancer` proportions, which the planner's rule 5
+// checked the plan against; the legs made long enough for every planted foot
+// of the plan), and the postures, the lion's head and the cloth scaled to the
+// scene's leg length R.
 // Metres.
 
 #include "liondance/animator/animator.h"
@@ -21,18 +22,21 @@ struct Rig {
   /// R / kReferenceLegLength: every length of the skeletons (but the legs),
   /// the lion's head and the cloth is the reference one scaled by it.
   double scale = 1.0;
+  /// The scene's dancers: limits and the proportions both skeletons are built
+  /// from (arm_length, shoulder_height, shoulder_width), the waist grips and
+  /// the tail dancer's largest lean.
+  DancerLimits dancer;
   /// The head dancer: thigh and shin as given in the settings, or automatic.
   SkeletonDimensions head;
-  /// The tail dancer: the head dancer's, with the arms lengthened by tail_arm_scale.
+  /// The tail dancer: the same body (its arms are never lengthened).
   SkeletonDimensions tail;
   /// m, the longest hip-to-ankle distance of a planted foot over every frame
   /// of the plan (what automatic legs reach); 0 before fitting.
   double planted_reach = 0.0;
-  /// m, the farthest the tail dancer's shoulder must be from its grip on the
-  /// head dancer's waist at its closest lean, over every frame; 0 before fitting.
+  /// m, the farthest the tail dancer's shoulder is from its grip on the head
+  /// dancer's waist at its closest lean, over every frame (a measure: at most
+  /// arm_length wherever the hands hold the grips); 0 before fitting.
   double tail_reach_needed = 0.0;
-  /// ≥ 1: how much the tail dancer's arms were lengthened to hold the waist.
-  double tail_arm_scale = 1.0;
   BodyDimensions body;           ///< postures (no lengths)
   LionHeadDimensions lion_head;  ///< scaled
   ClothDimensions cloth;         ///< scaled
@@ -45,8 +49,8 @@ Rig unfittedRig(const Scene& scene, const AnimationSettings& settings);
 
 /// Fits `rig` to the plan that `timeline` was built from: automatic legs
 /// (thigh and shin equal, together the longer of R and planted_reach + 1 mm;
-/// one of them automatic: the rest of that, at least 0.1 R) and the tail
-/// dancer's arms (never shortened).
+/// one of them automatic: the rest of that, at least 0.1 R), and measures
+/// tail_reach_needed.
 void fitRig(Rig& rig, const Timeline& timeline, const AnimationSettings& settings);
 
 /// The whole stage: unfittedRig, the plan's timeline, fitRig.

@@ -9,6 +9,7 @@
 
 #include "liondance/animator/body_dimensions.h"
 #include "liondance/animator/motion.h"
+#include "liondance/planner/scene.h"
 
 namespace liondance {
 
@@ -28,15 +29,16 @@ struct SkeletonDimensions {
   double shin_length = 0.475;         ///< m, knee to ankle
 };
 
-/// Proportions for leg length R (every length but the legs scaled by
-/// R / kReferenceLegLength), thigh and shin as given.
-SkeletonDimensions skeletonFor(double leg_length, double thigh_length, double shin_length);
+/// Proportions for the scene's dancers: the arms (upper arm and forearm in
+/// the defaults' ratio) together `arm_length`, spine, chest and shoulder rise
+/// together `shoulder_height` (in the defaults' ratios), the shoulders
+/// `shoulder_width` apart; every other length but the legs the default
+/// scaled by R / kReferenceLegLength; thigh and shin as given.
+SkeletonDimensions skeletonFor(const DancerLimits& dancer, double thigh_length, double shin_length);
 
-/// Where the tail dancer's hands hold the head dancer's waist: the back of
-/// each side of the waist, half-way from each hip joint up towards the spine
-/// and 60% of the hip half-width behind it (BodyDimensions::waist_grip_rise,
-/// waist_grip_behind). [left, right].
-std::array<glm::dvec3, 2> waistGrips(const DancerPose& head_dancer,
-                                     const BodyDimensions& body = BodyDimensions{});
+/// Where the tail dancer's hands hold the head dancer's waist: the scene's
+/// grips (planner's waistGrips: DancerLimits::waist_grip_width, _height,
+/// _behind) about the head dancer's pelvis, across his hips. [left, right].
+std::array<glm::dvec3, 2> waistGrips(const DancerPose& head_dancer, const DancerLimits& dancer);
 
 }  // namespace liondance

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "independent_checker.h"
+#include "liondance/base/json.h"
+#include "liondance/planner/rules.h"
 #include "liondance/planner/scene.h"
 #include "test_scenes.h"
 
@@ -51,6 +53,38 @@ INSTANTIATE_TEST_SUITE_P(
       std::string name = param_info.param.file;
       return name.substr(0, name.find('.'));
     });
+
+TEST(IndependentChecker, AgreesWithTheRulesOnEveryConfigurationOfTheCompetitionArray) {
+  // All 21^4 configurations of competition21 (the curve's turned pairs
+  // included), under the default limits and under a stricter body: the two
+  // readings of rules 1–5 (the facing limit and the reach included) must
+  // agree on every one, legal or not.
+  for (const char* arm : {"0.67", "0.55"}) {
+    nlohmann::json doc = readJsonFile(test::scenePath("competition21.json"));
+    doc["dancer"] = {{"arm_length", std::stod(arm)}, {"max_facing_difference_deg", 35}};
+    doc["start"] = {4, 5, 0, 1};
+    const Scene scene = parseScene(doc, "competition21.json");
+    const ConfigurationChecker rules(scene);
+    const independent::Checker checker(sceneToJson(scene));
+    const int n = static_cast<int>(scene.poles.size());
+    int legal = 0, reach = 0, facing = 0;
+    for (int a = 0; a < n; ++a)
+      for (int b = 0; b < n; ++b)
+        for (int c = 0; c < n; ++c)
+          for (int d = 0; d < n; ++d) {
+            const Configuration q{a, b, c, d};
+            const std::string why = checker.configuration({a, b, c, d});
+            ASSERT_EQ(why.empty(), rules.isLegal(q)) << arm << " " << a << " " << b << " " << c << " " << d
+                                                     << ": " << why << " / " << rules.explain(q);
+            legal += why.empty();
+            reach += why == "rule 5 (reach)";
+            facing += why == "rule 2c (facing difference)";
+          }
+    EXPECT_GT(legal, 0) << arm;
+    EXPECT_GT(reach, 0) << arm;  // each new rule rejects some configurations here
+    EXPECT_GT(facing, 0) << arm;
+  }
+}
 
 TEST(Search, GapNeedsTheJump) {
   Scene scene = loadScene(test::scenePath("gap.json"));

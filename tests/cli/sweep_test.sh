@@ -22,10 +22,12 @@ fail() {
 }
 rm -rf "$work"
 mkdir -p "$work"
-# Scenes relative to the sweep file; default.json without jumps has no path.
-cp "$scenes/default.json" "$scenes/grid.json" "$work/"
+# Scenes relative to the sweep file; default.json without jumps has no path
+# (lane.json walks either way; grid.json, corner to corner, has no walking
+# path without jumps under natural arms and the facing limit).
+cp "$scenes/default.json" "$scenes/lane.json" "$work/"
 cat >"$work/sweep.json" <<'JSON'
-{"scenes": ["default.json", "grid.json"],
+{"scenes": ["default.json", "lane.json"],
  "set": {"/moves/jumps": [true, false], "/moves/turn_threshold_deg": [45]},
  "render": {"size": "64x36", "frames": "0-1"}}
 JSON
@@ -43,7 +45,7 @@ assert rows[0] == ["variant", "scene", "overrides", "status", "moves", "walks", 
 body = rows[1:]
 assert [r[0] for r in body] == ["v0000", "v0001", "v0002", "v0003"], body
 # Scenes outermost, then the set keys in file order, the last fastest.
-assert [os.path.basename(r[1]) for r in body] == ["default.json", "default.json", "grid.json", "grid.json"]
+assert [os.path.basename(r[1]) for r in body] == ["default.json", "default.json", "lane.json", "lane.json"]
 assert all(os.path.isabs(r[1]) for r in body)
 assert [r[2] for r in body] == ["/moves/jumps=true /moves/turn_threshold_deg=45",
                                 "/moves/jumps=false /moves/turn_threshold_deg=45"] * 2, body

@@ -14,13 +14,25 @@ namespace liondance {
 
 namespace {
 
+/// The dancer's yaw at h of a segment's turn. Each dancer turns from his
+/// rest facing to his next, but the tail turns the way the head turns: their
+/// facings differ by at most max_facing_difference_deg (≤ 90°) at both ends,
+/// so the tail's turn is the head's within ±180°; turned independently the
+/// short way, in a turn near 180° they could swing round opposite ways.
+double turnYaw(const Segment& seg, int dancer, double h) {
+  const double head_turn = wrapAngle(seg.rest_to[0].yaw - seg.rest_from[0].yaw);
+  double turn = wrapAngle(seg.rest_to[dancer].yaw - seg.rest_from[dancer].yaw);
+  if (dancer != 0) turn = head_turn + wrapAngle(turn - head_turn);
+  return seg.rest_from[dancer].yaw + turn * h;
+}
+
 DancerDrive walkDrive(const Timeline& timeline, const Segment& seg, int dancer, double s) {
   DancerDrive d;
   const Rest& r0 = seg.rest_from[dancer];
   const Rest& r1 = seg.rest_to[dancer];
   const double h = smoothstep(s);
   d.pelvis = r0.pelvis + (r1.pelvis - r0.pelvis) * h;
-  d.yaw = lerpAngle(r0.yaw, r1.yaw, h);
+  d.yaw = turnYaw(seg, dancer, h);
   bool swings = false;
   for (int side = 0; side < 2; ++side) {
     const int foot = footOf(dancer, side);
@@ -100,7 +112,7 @@ DancerDrive jumpDrive(const Timeline& timeline, const Segment& seg, int dancer, 
     const double s = t / seg.flight;
     const double h = smoothstep(s);
     d.pelvis = j.takeoff + j.v_takeoff * t - glm::dvec3(0, 0, 0.5 * a.gravity * t * t);
-    d.yaw = lerpAngle(r0.yaw, r1.yaw, h);
+    d.yaw = turnYaw(seg, dancer, h);
     for (int side = 0; side < 2; ++side) {
       const int foot = footOf(dancer, side);
       glm::dvec3 offset = j.offset0[side] + (j.offset1[side] - j.offset0[side]) * h;

@@ -240,7 +240,9 @@ class TimelineBuilder {
 
   /// Whether at every sampled time of jump `seg` the tail dancer, leaning
   /// as close as he may, has both grips on the head dancer's waist within
-  /// arm_length plus kHandSlip (the poser's reach, planner's closestReach).
+  /// arm_length plus kHandSlip (the poser's reach, planner's closestReach),
+  /// and the two facings differ by at most max_facing_difference_deg (in a
+  /// jump that turns far, a late tail would lag the head's turn past it).
   bool tailHoldsOn(const Segment& seg) const {
     const DancerLimits& d = scene_.dancer;
     double total = 0.0;
@@ -250,6 +252,7 @@ class TimelineBuilder {
       const double tau = total * i / 96.0;
       const DancerDrive head = jumpDrive(timeline_, seg, 0, tau), tail = jumpDrive(timeline_, seg, 1, tau);
       const glm::dvec3 hf = forwardOf(head.yaw), tf = forwardOf(tail.yaw);
+      if (std::abs(wrapAngle(head.yaw - tail.yaw)) > d.max_facing_difference_deg * kPi / 180.0) return false;
       const auto grips = waistGrips(d, head.pelvis, glm::dvec2(hf.x, hf.y));
       const glm::dvec2 toward = towardGrips(tail.pelvis, grips, glm::dvec2(tf.x, tf.y));
       if (closestReach(d, tail.pelvis, toward, grips).distance > d.arm_length + kHandSlip) return false;

@@ -27,18 +27,18 @@
 namespace liondance {
 namespace {
 
-// Measured on the demo (llvmpipe, the light as merged on 2026-12-14: sun 2.6,
-// sky fill 0.35, a flat grey floor), at frames 130, 150, 180, 200, 240, 280
-// (those where the camera sees the lion's shadow past the poles): the shadow
-// samples' brightness (PNG, tone-mapped sRGB) is 0.40-0.53 of open floor's
-// with shadows (0.32 against 0.75-0.78; the higher ratios where a few samples
-// sit by the filtered edge), 0.96-0.99 without. A shadow must bring the floor
-// to at most 0.6 of open floor's brightness in each frame checked: clear of
-// both, so tuning the light or the floor's colour does not trip it, while a
-// missing, faint or misplaced shadow does.
+// Measured on the demo (llvmpipe; the light as merged on 2026-12-14, sun 2.6,
+// sky fill 0.35; the board floor; the plan of the coupled-pair rules, 273
+// frames), at frames 100-260 every 20: where the camera sees the lion's
+// shadow past the poles (from frame 180 on; before, the poles and the lion
+// hide it), the shadow samples' brightness (PNG, tone-mapped sRGB) is
+// 0.34-0.37 of open floor's with shadows, 0.88-0.97 without. A shadow must
+// bring the floor to at most 0.6 of open floor's brightness in each frame
+// checked: clear of both, so tuning the light or the floor's colour does not
+// trip it, while a missing, faint or misplaced shadow does.
 constexpr double kMaxShadowRatio = 0.6;
 constexpr int kWidth = 640, kHeight = 360;
-const std::vector<int> kFrames = {130, 180, 280};
+const std::vector<int> kFrames = {180, 220, 260};
 
 struct FloorSamples {
   std::vector<glm::dvec3> shadow, open;

@@ -2,6 +2,8 @@
 // lion's head over the head dancer's shoulders, the tail dancer's head, upper
 // back and hips to the tail, sagging within each span.
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -24,10 +26,25 @@ std::vector<glm::dvec3> clothPoints(const Rig& rig, const MotionFrame& f, double
   const glm::dvec3 spine = t[kChest] - t[kPelvis];
   glm::dvec3 tail_back = glm::cross(rightOf(tail_torso_yaw), spine);
   tail_back = glm::length(tail_back) > 1e-9 ? glm::normalize(tail_back) : kUp;
+  // Over the head dancer's back: behind his chest, but at most half-way back to
+  // the tail dancer's head (the less the tail dancer leans, the closer it
+  // comes). From there to over the tail dancer's head, wherever his lean puts
+  // it, the cloth climbs or drops no more steeply than c.max_slope: the
+  // lower anchor is raised, else a head higher than the head dancer's back
+  // pokes through the cloth in front of it, or the cloth dropping to a head
+  // tucked low behind cuts the head dancer's shoulders.
+  glm::dvec3 over_tail_head = t[kHeadJoint] + kUp * c.above_tail_head;
+  const double gap = std::max(0.0, glm::dot(h[kChest] - t[kHeadJoint], ahead));
+  glm::dvec3 over_head_back =
+      h[kChest] + kUp * c.above_head_chest - ahead * std::min(c.behind_head_chest, 0.5 * gap);
+  const glm::dvec3 run = over_head_back - over_tail_head;
+  const double most_apart = c.max_slope * std::hypot(run.x, run.y);
+  over_head_back.z = std::max(over_head_back.z, over_tail_head.z - most_apart);
+  over_tail_head.z = std::max(over_tail_head.z, over_head_back.z - most_apart);
   const glm::dvec3 anchors[] = {
       f.lion_head.position + f.lion_head.rotation * glm::dvec3(0.0, -c.head_back_behind, c.head_back_above),
-      h[kChest] + kUp * c.above_head_chest - ahead * c.behind_head_chest,
-      t[kHeadJoint] + kUp * c.above_tail_head,
+      over_head_back,
+      over_tail_head,
       t[kChest] + tail_back * c.above_tail_chest,
       t[kPelvis] + tail_back * c.above_tail_pelvis,
       t[kPelvis] - forwardOf(tail_torso_yaw) * c.tail_behind + kUp * c.tail_above,

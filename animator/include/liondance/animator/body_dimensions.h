@@ -64,8 +64,11 @@ struct ClothDimensions {
   double head_back_behind = 0.15;   ///< m the first anchor is behind the lion head's centre, in its frame
   double head_back_above = 0.05;    ///< m the first anchor is above the lion head's centre, in its frame
   double above_head_chest = 0.30;   ///< m above the head dancer's chest joint (over his back)
-  double behind_head_chest = 0.25;  ///< m behind it, along the lion head's facing
+  double behind_head_chest = 0.25;  ///< m behind it, along the lion head's facing (at most half-way)
   double above_tail_head = 0.25;    ///< m above the tail dancer's head joint
+  /// The steepest the cloth climbs or drops from over the head dancer's back
+  /// to over the tail dancer's head (rise over run; a ratio, not scaled).
+  double max_slope = 1.0;
   double above_tail_chest =
       0.24;  ///< m out of the tail dancer's back from his chest joint, square to his spine
   double above_tail_pelvis = 0.22;  ///< m out of his back from his pelvis (over the hips)

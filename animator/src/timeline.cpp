@@ -248,8 +248,12 @@ class TimelineBuilder {
     double total = 0.0;
     for (const DancerJump& j : seg.jump)
       if (j.jumps) total = std::max(total, j.delay + jumpTotal(settings_, seg));
-    for (int i = 0; i <= 96; ++i) {
-      const double tau = total * i / 96.0;
+    // Four samples a frame (at least 96): the facing difference in a far
+    // turn moves about 2 degrees a frame, so coarser samples can step over a
+    // peak just past the limit.
+    const int samples = std::max(96, static_cast<int>(std::ceil(total * fps_ * 4.0)));
+    for (int i = 0; i <= samples; ++i) {
+      const double tau = total * i / samples;
       const DancerDrive head = jumpDrive(timeline_, seg, 0, tau), tail = jumpDrive(timeline_, seg, 1, tau);
       const glm::dvec3 hf = forwardOf(head.yaw), tf = forwardOf(tail.yaw);
       if (std::abs(wrapAngle(head.yaw - tail.yaw)) > d.max_facing_difference_deg * kPi / 180.0) return false;
@@ -268,6 +272,12 @@ class TimelineBuilder {
     seg.turn = move.turn;
     seg.from = plan.configurations[k];
     seg.to = plan.configurations[k + 1];
+    // The rests now, not only in push(): the arc's pole clearance and
+    // tailHoldsOn sample jumpDrive, which starts from and turns between them.
+    for (int dancer = 0; dancer < 2; ++dancer) {
+      seg.rest_from[dancer] = restOf(seg.from, dancer);
+      seg.rest_to[dancer] = restOf(seg.to, dancer);
+    }
     beginFeet(seg);
     double rise[2] = {0, 0};
     std::vector<const Pole*> poles[2];

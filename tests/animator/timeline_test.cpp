@@ -191,9 +191,11 @@ TEST_F(AnimatorTimelineLane, JumpFlightIsBallisticAndTheTailFollows) {
   const Segment& jump = *segmentsOf(1).front();
   ASSERT_TRUE(jump.jump[0].jumps && jump.jump[1].jumps);
   EXPECT_EQ(jump.jump[0].delay, 0.0);
-  // With the full tail_delay the head dancer would fly out of the tail
-  // dancer's reach at take-off: he leaves half as late.
-  EXPECT_EQ(jump.jump[1].delay, 0.5 * settings.tail_delay);
+  // With the full tail_delay the tail dancer's hands stay on the head
+  // dancer's waist throughout this jump, so he keeps it (a larger delay that
+  // would not is dropped: the test above). It read 0.5 x tail_delay while the
+  // check sampled the jump before its rests were set (pelvises at the origin).
+  EXPECT_EQ(jump.jump[1].delay, settings.tail_delay);
   EXPECT_GT(jump.flight, 0.0);
   for (const DancerJump& j : jump.jump) {
     // Take-off velocity carries the pelvis to the landing in the flight time.

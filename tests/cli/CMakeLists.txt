@@ -223,7 +223,7 @@ set_tests_properties(cli.clip PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 # The pipeline: frame specs, shards, resume, progress, camera presets, --set, the built-in scene.
 cli_test(render_frames_bad_step 2 "error: --frames: \"5-1x0\": the step must be at least 1"
          -- ${bin} render --frames 5-1x0 -o ${out}/frames_bad)
-cli_test(render_frames_past_the_end 2 "error: --frames: \"0-400\": frame 400 is past the last frame \\(272\\)"
+cli_test(render_frames_past_the_end 2 "error: --frames: \"0-400\": frame 400 is past the last frame \\([0-9]+\\)"
          -- ${bin} render --frames 0-400 -o ${out}/frames_bad)
 cli_test(render_frames_interleave 2 "OpenCue's interleave A-B:N is not supported"
          -- ${bin} render --frames 0-10:2 -o ${out}/frames_bad)

@@ -28,7 +28,7 @@ namespace liondance {
 namespace {
 
 // Measured on the demo (llvmpipe; the light as merged on 2026-12-14, sun 2.6,
-// sky fill 0.35; the board floor; the plan of the coupled-pair rules, 273
+// sky fill 0.35; the board floor; the plan of the coupled-pair rules, 274
 // frames), at frames 100-260 every 20: where the camera sees the lion's
 // shadow past the poles (from frame 180 on; before, the poles and the lion
 // hide it), the shadow samples' brightness (PNG, tone-mapped sRGB) is

@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
+#include "../shipped_scenes.h"
 #include "liondance/animator/animator.h"
 #include "liondance/animator/body_dimensions.h"
 #include "liondance/planner/scene.h"
@@ -217,15 +218,7 @@ Clearance clothClearance(const Motion& motion, double k,
 /// m between the cloth (and its fringe) and a dancer's body, for R = 0.95 m.
 constexpr double kClothMargin = 0.02;
 
-std::vector<std::string> sceneFiles() {
-  std::vector<std::string> files;
-  for (const auto& entry : std::filesystem::directory_iterator(LIONDANCE_SCENES_DIR))
-    if (entry.path().extension() == ".json" &&
-        entry.path().filename().string().find("schema") == std::string::npos)
-      files.push_back(entry.path().filename().string());
-  std::sort(files.begin(), files.end());
-  return files;
-}
+std::vector<std::string> sceneFiles() { return test::shippedSceneFiles(LIONDANCE_SCENES_DIR); }
 
 class ClothOnEveryScene : public ::testing::TestWithParam<std::string> {};
 

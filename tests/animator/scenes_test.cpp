@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../shipped_scenes.h"
 #include "liondance/animator/animator.h"
 #include "liondance/animator/motion_io.h"
 #include "liondance/planner/scene.h"
@@ -18,15 +19,7 @@ namespace {
 
 using namespace liondance::test;
 
-std::vector<std::string> sceneFiles() {
-  std::vector<std::string> files;
-  for (const auto& entry : std::filesystem::directory_iterator(LIONDANCE_SCENES_DIR))
-    if (entry.path().extension() == ".json" &&
-        entry.path().filename().string().find("schema") == std::string::npos)
-      files.push_back(entry.path().filename().string());
-  std::sort(files.begin(), files.end());
-  return files;
-}
+std::vector<std::string> sceneFiles() { return test::shippedSceneFiles(LIONDANCE_SCENES_DIR); }
 
 struct Animated {
   Scene scene;

@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "../shipped_scenes.h"
 #include "liondance/animator/animator.h"
 #include "liondance/base/input_error.h"
 #include "liondance/offscreen/default_assets.h"
@@ -74,12 +75,7 @@ struct Shipped {
 
 const std::vector<Shipped>& shippedScenes() {
   static const std::vector<Shipped> all = [] {
-    std::vector<std::string> files;
-    for (const auto& entry : std::filesystem::directory_iterator(LIONDANCE_SCENES_DIR))
-      if (entry.path().extension() == ".json" &&
-          entry.path().filename().string().find("schema") == std::string::npos)
-        files.push_back(entry.path().filename().string());
-    std::sort(files.begin(), files.end());
+    const std::vector<std::string> files = test::shippedSceneFiles(LIONDANCE_SCENES_DIR);
     std::vector<Shipped> out;
     for (const std::string& file : files) {
       Shipped s;

@@ -26,7 +26,7 @@ CommandRun addAnimateCommand(CLI::App& app) {
       *sub, o->input, true,
       "Scene file (JSON); its \"animation\" section sets the timing; default: the built-in default scene");
   sub->add_option("--plan", o->plan,
-                  "Plan to animate (liondance-plan/1); without it the scene is planned first");
+                  "Plan to animate (liondance-plan/1.0 to 1.2); without it the scene is planned first");
   sub->add_option("-o,--output", o->output, "Write the motion (liondance-motion/1 JSON) here")->required();
   sub->add_option("--glb", o->glb, "Also write the motion as an animated glTF 2.0 binary");
   sub->footer("Exit codes: 0 animated, 1 the scene has no path (nothing written), 2 bad input, 3 I/O error.");

@@ -24,6 +24,9 @@ struct Target {
   bool (*read)(const std::string&, std::string&);
 };
 
+// Printed by name in ctest's list, not as raw bytes.
+void PrintTo(const Target& target, std::ostream* out) { *out << target.name; }
+
 class Regressions : public ::testing::TestWithParam<Target> {};
 
 TEST_P(Regressions, ReplayCleanly) {

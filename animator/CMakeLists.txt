@@ -13,6 +13,7 @@ add_library(liondance_animator
   src/expression.cpp
   src/cloth.cpp
   src/lion_skin.cpp
+  src/lion_parts.cpp
   src/animate.cpp
   src/gltf_export.cpp)
 add_library(liondance::animator ALIAS liondance_animator)

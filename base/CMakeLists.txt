@@ -1,6 +1,7 @@
 # The foundation under the stages, knowing none of them: input errors, JSON
 # reading and formatting, atomic file writes, enum name tables, the file
-# format versioning rule. Every stage links it; it links only nlohmann_json.
+# format versioning rule, the mesh types (mesh.h). Every stage links it; it
+# links only nlohmann_json and glm (header-only).
 add_library(liondance_base
   src/input_error.cpp
   src/json.cpp
@@ -15,7 +16,7 @@ configure_file(include/liondance/base/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/i
 target_include_directories(liondance_base PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(liondance_base PUBLIC nlohmann_json::nlohmann_json PRIVATE liondance_warnings)
+target_link_libraries(liondance_base PUBLIC nlohmann_json::nlohmann_json glm::glm PRIVATE liondance_warnings)
 
 # The glTF layer: the one tinygltf implementation unit and the one GLB writer
 # (the animator's export, the asset tool). Header-only tinygltf; the

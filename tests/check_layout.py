@@ -2,7 +2,9 @@
 """The layout's rule, checked: base/ includes no stage; a stage includes only
 base/, its own headers, and the contracts of the stages before it (the
 planner's scene, configuration, its derived geometry of SPEC §2, and the plan;
-the animator's motion and the lion's skinned meshes built from it); only cli/ sees everything. Prints each violation."""
+the animator's motion, the lion's skinned meshes built from it, and the parts
+that the renderer and the export both draw); only cli/ sees everything. Prints
+each violation."""
 import pathlib
 import re
 import sys
@@ -10,7 +12,7 @@ import sys
 root = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else '.')
 contracts = {
     'planner': {'scene.h', 'configuration.h', 'geometry.h', 'plan.h'},
-    'animator': {'motion.h', 'lion_skin.h'},
+    'animator': {'motion.h', 'lion_skin.h', 'lion_parts.h'},
 }
 order = ['base', 'planner', 'animator', 'offscreen']
 include = re.compile(r'^\s*#\s*include\s+"liondance/([a-z_]+)/([^"]+)"', re.M)

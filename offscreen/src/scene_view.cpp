@@ -8,6 +8,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "liondance/animator/lion_parts.h"
 #include "liondance/animator/lion_skin.h"
 #include "liondance/offscreen/default_assets.h"
 #include "liondance/offscreen/model.h"
@@ -18,15 +19,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// Tints multiply the assets' base colours (linear RGB).
-const glm::vec4 kHeadDancerTint{0.75f, 0.12f, 0.08f, 1.0f};
-const glm::vec4 kTailDancerTint{0.85f, 0.62f, 0.12f, 1.0f};
-constexpr double kTorsoRadius = 0.11;  ///< m, pelvis to neck
-constexpr double kLimbRadius = 0.05;   ///< m, arms, legs, neck
-
-bool isTorso(const Bone& bone) {
-  return (bone.parent == kPelvis && bone.child == kSpine) || (bone.parent == kSpine && bone.child == kChest);
-}
+// The dancers' tints and limb radii are lion_parts.h's (the export draws them too).
 
 void addDancer(const DancerPose& pose, const SceneModels& models, const glm::vec4& tint,
                std::vector<DrawItem>& items) {
@@ -35,39 +28,25 @@ void addDancer(const DancerPose& pose, const SceneModels& models, const glm::vec
     const glm::dvec3& a = pose.joints[static_cast<std::size_t>(bone.parent)];
     const glm::dvec3& b = pose.joints[static_cast<std::size_t>(bone.child)];
     if (glm::length(b - a) < 1e-6) continue;
-    items.push_back({models.bone, segmentTransform(a, b, isTorso(bone) ? kTorsoRadius : kLimbRadius), tint});
+    items.push_back({models.bone, segmentTransform(a, b, dancerBoneRadius(bone)), tint});
   }
 }
 
-bool startsWith(const std::string& name, const char* prefix) { return name.rfind(prefix, 0) == 0; }
-
-/// The head's parts split into the moving ones (by name, default_assets.h)
+/// The head's parts split into the moving ones (by name, lion_parts.h)
 /// and the rest; each group that has parts becomes a model (-1: none).
 void addLionHead(FrameRenderer& renderer, const Model& head, SceneModels& m) {
-  Model still, jaw, left, right;
-  for (const MeshPart& part : head.parts) {
-    if (startsWith(part.name, kLionJawPart))
-      jaw.parts.push_back(part);
-    else if (startsWith(part.name, kLionEyelidLeftPart))
-      left.parts.push_back(part);
-    else if (startsWith(part.name, kLionEyelidRightPart))
-      right.parts.push_back(part);
-    else
-      still.parts.push_back(part);
-  }
+  Model groups[4];  // by LionHeadPart
+  for (const MeshPart& part : head.parts)
+    groups[static_cast<int>(lionHeadPart(part.name))].parts.push_back(part);
+  const Model& still = groups[static_cast<int>(LionHeadPart::kStill)];
+  const Model& jaw = groups[static_cast<int>(LionHeadPart::kJaw)];
+  const Model& left = groups[static_cast<int>(LionHeadPart::kEyelidLeft)];
+  const Model& right = groups[static_cast<int>(LionHeadPart::kEyelidRight)];
   auto add = [&](const Model& model) { return model.parts.empty() ? -1 : renderer.addModel(model); };
   m.lion_head = add(still);
   m.lion_jaw = add(jaw);
   m.lion_eyelid_left = add(left);
   m.lion_eyelid_right = add(right);
-}
-
-/// Turns by `degrees` about the line through `pivot` along +x (head frame).
-glm::dmat4 hinge(const glm::vec3& pivot, double degrees) {
-  const glm::dvec3 p(pivot);
-  return glm::translate(glm::dmat4(1.0), p) *
-         glm::rotate(glm::dmat4(1.0), glm::radians(degrees), {1.0, 0.0, 0.0}) *
-         glm::translate(glm::dmat4(1.0), -p);
 }
 
 /// The floor, laid in tiles of the ground mesh ([-1, 1]^2, about 2 m as laid)
@@ -168,6 +147,11 @@ void addStage(const Scene& scene, const RenderSettings& settings, const SceneMod
 
 }  // namespace
 
+glm::vec4 lionFurColor(const AssetSettings& assets) {
+  const Model body = loadModel(assets.body_material.empty() ? assets.lion_body : assets.body_material);
+  return body.parts.empty() ? glm::vec4(1.0f) : body.parts.front().base_color;
+}
+
 SceneModels loadSceneModels(FrameRenderer& renderer, const AssetSettings& assets) {
   SceneModels m;
   m.ground = renderer.addModel(loadModel(assets.ground));
@@ -184,8 +168,7 @@ SceneModels loadSceneModels(FrameRenderer& renderer, const AssetSettings& assets
   addLionHead(renderer, loadModel(assets.lion_head), m);
   // The skinned meshes, shaped every frame; the cloth and trousers take the
   // body material's colour (the skin has no texture coordinates).
-  const Model body = loadModel(assets.body_material.empty() ? assets.lion_body : assets.body_material);
-  const glm::vec4 fur = body.parts.empty() ? glm::vec4(1.0f) : body.parts.front().base_color;
+  const glm::vec4 fur = lionFurColor(assets);
   Model lion;
   for (const SkinnedMesh& mesh : lionSkin(MotionFrame{}, 1.0).meshes) {
     MeshPart part;
@@ -355,18 +338,14 @@ FrameScene buildFrame(const Scene& scene, const RenderSettings& settings, const 
   const glm::dmat4 head =
       glm::translate(glm::dmat4(1.0), frame->lion_head.position) * glm::mat4_cast(frame->lion_head.rotation);
   if (models.lion_head >= 0) out.items.push_back({models.lion_head, glm::mat4(head), glm::vec4(1.0f)});
-  const double jaw = std::clamp(frame->lion_head.jaw, 0.0, 1.0);
-  const double lids = std::clamp(frame->lion_head.eyelids, 0.0, 1.0);
-  if (models.lion_jaw >= 0)
-    out.items.push_back(
-        {models.lion_jaw, glm::mat4(head * hinge(kLionJawHinge, -jaw * kLionJawOpenDeg)), glm::vec4(1.0f)});
-  if (models.lion_eyelid_left >= 0)
-    out.items.push_back({models.lion_eyelid_left,
-                         glm::mat4(head * hinge(kLionEyeLeft, -lids * kLionEyelidShutDeg)), glm::vec4(1.0f)});
-  if (models.lion_eyelid_right >= 0)
-    out.items.push_back({models.lion_eyelid_right,
-                         glm::mat4(head * hinge(kLionEyeRight, -lids * kLionEyelidShutDeg)),
-                         glm::vec4(1.0f)});
+  const auto moving = [&](int model, LionHeadPart part) {
+    if (model < 0) return;
+    const glm::dmat4 local = lionHeadPartTransform(part, frame->lion_head.jaw, frame->lion_head.eyelids);
+    out.items.push_back({model, glm::mat4(head * local), glm::vec4(1.0f)});
+  };
+  moving(models.lion_jaw, LionHeadPart::kJaw);
+  moving(models.lion_eyelid_left, LionHeadPart::kEyelidLeft);
+  moving(models.lion_eyelid_right, LionHeadPart::kEyelidRight);
   if (models.lion_body >= 0) {
     const LionSkin skin = lionSkin(*frame, lionScale(scene.dancer.leg_length));
     std::vector<PosedMesh> posed = poseLionSkin(skin, lionJointTransforms(skin, *frame));

@@ -16,28 +16,15 @@
 #include <string>
 #include <vector>
 
+#include "liondance/animator/lion_parts.h"
 #include "liondance/offscreen/model.h"
 
 namespace liondance {
 
-// The moving parts of lion_head.glb, found by the start of their part names
-// (MeshPart::name). The renderer draws them apart from the rest of the head,
-// in the head's frame (x right, y forward, z up, metres):
-// - the lower jaw ("lion_head.jaw", "lion_head.jaw.tongue", ...) turns about
-//   the hinge line through kLionJawHinge along +x by -jaw × kLionJawOpenDeg
-//   (its front goes down; jaw 0 is shut, as modelled);
-// - each eyelid ("lion_head.eyelid_left", "lion_head.eyelid_right") turns
-//   about the line through its eye's centre along +x by -eyelids ×
-//   kLionEyelidShutDeg (the lid comes forward and down over the eye; 0 is
-//   open, as modelled).
-inline constexpr char kLionJawPart[] = "lion_head.jaw";
-inline constexpr char kLionEyelidLeftPart[] = "lion_head.eyelid_left";
-inline constexpr char kLionEyelidRightPart[] = "lion_head.eyelid_right";
-inline const glm::vec3 kLionJawHinge{0.0f, -0.03f, -0.15f};
-inline const glm::vec3 kLionEyeLeft{-0.125f, 0.205f, 0.09f};
-inline const glm::vec3 kLionEyeRight{0.125f, 0.205f, 0.09f};
-constexpr float kLionJawOpenDeg = 35.0f;
-constexpr float kLionEyelidShutDeg = 135.0f;
+// The moving parts of lion_head.glb (kLionJawPart, kLionEyelidLeftPart,
+// kLionEyelidRightPart), their hinges (kLionJawHinge, kLionEyeLeft,
+// kLionEyeRight) and angles are the animator's contract, shared with the glTF
+// export: liondance/animator/lion_parts.h.
 
 struct DefaultAsset {
   std::string file;  ///< file name under the assets directory

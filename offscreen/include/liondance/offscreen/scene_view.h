@@ -42,6 +42,11 @@ constexpr double kFloorTileHalf = 1.0;
 /// this many pixels wide is drawn without them.
 constexpr double kFloorSeamBelowPixels = 1.0;
 
+/// The colour of the lion's cloth and trousers: the first part's base colour
+/// of `body_material`, else of `lion_body` (InputError naming a bad file).
+/// The renderer's and the glTF export's (liondance animate --glb).
+glm::vec4 lionFurColor(const AssetSettings& assets);
+
 /// Loads the assets named by `settings` (InputError naming a bad file) and
 /// uploads them, with the coarse pole when the pole is the default asset.
 SceneModels loadSceneModels(FrameRenderer& renderer, const AssetSettings& assets);

@@ -107,14 +107,35 @@ int GlbWriter::addMaterial(const GlbMaterial& material) {
   m.pbrMetallicRoughness.baseColorFactor.assign(material.base_color.begin(), material.base_color.end());
   m.pbrMetallicRoughness.metallicFactor = material.metallic;
   m.pbrMetallicRoughness.roughnessFactor = material.roughness;
+  m.pbrMetallicRoughness.baseColorTexture.index = material.base_color_texture;
   impl_->model.materials.push_back(m);
   return static_cast<int>(impl_->model.materials.size() - 1);
 }
 
-int GlbWriter::addMesh(const std::string& name, int positions, int normals, int indices, int material) {
+int GlbWriter::addTexture(const std::string& png, int wrap_s, int wrap_t) {
+  tinygltf::Image image;
+  image.mimeType = "image/png";
+  image.bufferView = impl_->addView(png.data(), png.size(), GlbTarget::kNone);
+  impl_->model.images.push_back(image);
+  tinygltf::Sampler sampler;
+  sampler.magFilter = TINYGLTF_TEXTURE_FILTER_LINEAR;
+  sampler.minFilter = TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_LINEAR;
+  sampler.wrapS = wrap_s;
+  sampler.wrapT = wrap_t;
+  impl_->model.samplers.push_back(sampler);
+  tinygltf::Texture texture;
+  texture.source = static_cast<int>(impl_->model.images.size() - 1);
+  texture.sampler = static_cast<int>(impl_->model.samplers.size() - 1);
+  impl_->model.textures.push_back(texture);
+  return static_cast<int>(impl_->model.textures.size() - 1);
+}
+
+int GlbWriter::addMesh(const std::string& name, int positions, int normals, int indices, int material,
+                       int uvs) {
   tinygltf::Primitive primitive;
   primitive.attributes["POSITION"] = positions;
   primitive.attributes["NORMAL"] = normals;
+  if (uvs >= 0) primitive.attributes["TEXCOORD_0"] = uvs;
   primitive.indices = indices;
   primitive.material = material;
   primitive.mode = TINYGLTF_MODE_TRIANGLES;

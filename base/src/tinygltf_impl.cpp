@@ -8,6 +8,10 @@
 // reads no files itself (tinygltf hands it bytes). The loader
 // (offscreen/src/gltf_model.cpp) caps an image's size from its header,
 // through encodedImageSize, before asking for a decode.
+//
+// stb_image_write (PNG only, no files: it hands bytes back) encodes the
+// textures the GLB writer embeds (encodePng). tinygltf's own image writer
+// stays off (TINYGLTF_NO_STB_IMAGE_WRITE): images go in as PNG bytes.
 #include "liondance/base/gltf_image.h"
 
 #define STB_IMAGE_IMPLEMENTATION
@@ -16,9 +20,13 @@
 #define STBI_NO_STDIO
 #define TINYGLTF_IMPLEMENTATION
 #include <tiny_gltf.h>
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#define STBI_WRITE_NO_STDIO
+#include <stb_image_write.h>
 
 #include <cstdint>
 #include <cstring>
+#include <stdexcept>
 
 namespace liondance {
 
@@ -40,6 +48,25 @@ bool encodedImageSize(const unsigned char* bytes, std::size_t size, int& width, 
   }
   int components = 0;
   return stbi_info_from_memory(bytes, static_cast<int>(size), &width, &height, &components) != 0;
+}
+
+namespace {
+
+void appendBytes(void* context, void* data, int size) {
+  static_cast<std::string*>(context)->append(static_cast<const char*>(data), static_cast<std::size_t>(size));
+}
+
+}  // namespace
+
+std::string encodePng(int width, int height, const std::vector<std::uint8_t>& rgba) {
+  if (width <= 0 || height <= 0 || rgba.size() != 4 * static_cast<std::size_t>(width) * height)
+    throw std::invalid_argument("encodePng: the pixels do not match " + std::to_string(width) + "x" +
+                                std::to_string(height) + " RGBA");
+  std::string out;
+  if (stbi_write_png_to_func(appendBytes, &out, width, height, 4, rgba.data(), 4 * width) == 0)
+    throw std::runtime_error("cannot encode a " + std::to_string(width) + "x" + std::to_string(height) +
+                             " PNG");
+  return out;
 }
 
 }  // namespace liondance

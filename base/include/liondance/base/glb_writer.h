@@ -21,6 +21,7 @@ struct GlbMaterial {
   std::array<double, 4> base_color{1.0, 1.0, 1.0, 1.0};  ///< linear RGBA (baseColorFactor)
   double metallic = 0.0;
   double roughness = 0.8;
+  int base_color_texture = -1;  ///< a texture (addTexture) multiplied with base_color; -1: none
 };
 
 struct GlbNode {
@@ -41,8 +42,8 @@ class GlbWriter {
   GlbWriter(const GlbWriter&) = delete;
   GlbWriter& operator=(const GlbWriter&) = delete;
 
-  /// A float accessor of `count` elements of `components` (1: SCALAR, 3: VEC3,
-  /// 4: VEC4) over a new view; with `bounds`, its min and max per component.
+  /// A float accessor of `count` elements of `components` (1: SCALAR, 2: VEC2,
+  /// 3: VEC3, 4: VEC4) over a new view; with `bounds`, its min and max per component.
   int addFloats(const std::vector<float>& values, int components, std::size_t count, GlbTarget target,
                 bool bounds);
   /// An index accessor (SCALAR, unsigned short or unsigned int).
@@ -53,8 +54,12 @@ class GlbWriter {
   /// A MAT4 float accessor (column-major, 16 floats each): inverse bind matrices.
   int addMatrices(const std::vector<float>& values);
   int addMaterial(const GlbMaterial& material);
-  /// A mesh of one triangle primitive.
-  int addMesh(const std::string& name, int positions, int normals, int indices, int material);
+  /// A texture of a PNG image (its bytes, in the buffer) with a sampler of
+  /// glTF wrap modes `wrap_s`, `wrap_t` (10497 repeat, 33071 clamp to edge,
+  /// 33648 mirrored repeat), linear filtering.
+  int addTexture(const std::string& png, int wrap_s, int wrap_t);
+  /// A mesh of one triangle primitive; `uvs`: a VEC2 accessor (TEXCOORD_0), or -1.
+  int addMesh(const std::string& name, int positions, int normals, int indices, int material, int uvs = -1);
   /// A mesh of one skinned triangle primitive (JOINTS_0, WEIGHTS_0 accessors).
   int addSkinnedMesh(const std::string& name, int positions, int normals, int indices, int material,
                      int joints, int weights);

@@ -1,13 +1,22 @@
 // liondance animate [SCENE] [--set POINTER=VALUE]... [--plan plan.json] -o motion.json [--glb lion.glb]
+//                   [--assets-root DIR]...
 
 #include <cstdio>
+#include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
+#include <system_error>
+#include <vector>
 
 #include "commands.h"
 #include "liondance/animator/animator.h"
 #include "liondance/animator/gltf_export.h"
 #include "liondance/animator/motion_io.h"
+#include "liondance/base/input_error.h"
+#include "liondance/offscreen/model.h"
+#include "liondance/offscreen/render_settings.h"
+#include "liondance/offscreen/scene_view.h"
 #include "liondance/planner/plan.h"
 #include "liondance/planner/scene.h"
 #include "liondance/planner/search.h"
@@ -15,10 +24,33 @@
 
 namespace liondance::cli {
 
+namespace {
+
+/// The meshes `render` would draw for `scene` (its render.assets, confined as
+/// render confines them, else the shipped ones), for the export.
+ExportLook loadExportLook(const Scene& scene, const std::vector<std::string>& assets_roots) {
+  for (const std::string& root : assets_roots) {
+    std::error_code error;
+    if (!std::filesystem::is_directory(root, error))
+      throw InputError::option("--assets-root", "\"" + root + "\" is not a folder");
+  }
+  const RenderSettings settings = parseRenderSettings(scene);
+  confineSceneAssets(scene, settings, assets_roots);
+  ExportLook look;
+  look.head = loadModel(settings.assets.lion_head);
+  look.pole = loadModel(settings.assets.pole);
+  look.bone = loadModel(settings.assets.bone);
+  look.fur = lionFurColor(settings.assets);
+  return look;
+}
+
+}  // namespace
+
 CommandRun addAnimateCommand(CLI::App& app) {
   struct Options {
     SceneInput input;
     std::string plan, output, glb;
+    std::vector<std::string> assets_roots;
   };
   auto o = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand("animate", "Animate a plan: timed poses of both dancers and the lion");
@@ -28,12 +60,22 @@ CommandRun addAnimateCommand(CLI::App& app) {
   sub->add_option("--plan", o->plan,
                   "Plan to animate (liondance-plan/1.0 to 1.2); without it the scene is planned first");
   sub->add_option("-o,--output", o->output, "Write the motion (liondance-motion/1 JSON) here")->required();
-  sub->add_option("--glb", o->glb, "Also write the motion as an animated glTF 2.0 binary");
+  sub->add_option("--glb", o->glb,
+                  "Also write the motion as an animated glTF 2.0 binary, with the meshes render draws (the "
+                  "scene's render.assets)");
+  sub->add_option("--assets-root", o->assets_roots,
+                  "With --glb: a folder, besides the scene's own, that may hold the meshes its render.assets "
+                  "names (repeatable, as for render)")
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   sub->footer("Exit codes: 0 animated, 1 the scene has no path (nothing written), 2 bad input, 3 I/O error.");
   return [o]() {
     const Scene scene = loadSceneInput(o->input);
     // Settings first: a typo in the animation section fails before a long search.
     const AnimationSettings settings = parseAnimationSettings(scene);
+    // The export's meshes too: a bad asset fails before anything is written.
+    std::optional<ExportLook> look;
+    if (!o->glb.empty()) look = loadExportLook(scene, o->assets_roots);
     const Plan plan = o->plan.empty() ? planScene(scene) : loadPlan(o->plan, scene);
     if (plan.status != SearchStatus::kFound) {
       std::fprintf(stderr, "liondance: %s: no path to animate (%s)\n",
@@ -42,7 +84,7 @@ CommandRun addAnimateCommand(CLI::App& app) {
     }
     const Motion motion = animate(scene, plan, settings);
     saveMotion(o->output, motion);
-    if (!o->glb.empty()) exportGlb(o->glb, scene, motion);
+    if (look) exportGlb(o->glb, scene, motion, *look);
     std::printf("animated %s: %zu moves, %zu frames at %g fps (%.2f s) -> %s%s%s\n", scene.name.c_str(),
                 plan.moves.size(), motion.frames.size(), motion.fps, motion.frames.back().time,
                 o->output.c_str(), o->glb.empty() ? "" : ", ", o->glb.c_str());

@@ -2,9 +2,11 @@
 
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -12,53 +14,71 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "liondance/animator/lion_parts.h"
 #include "liondance/animator/lion_skin.h"
 #include "liondance/base/glb_writer.h"
+#include "liondance/base/gltf_image.h"
 
 namespace liondance {
 
 namespace {
 
-/// The animator's meshes over the one GLB writer: flat-shaded boxes.
+/// The animator's meshes over the one GLB writer: Model parts, each one mesh
+/// with its material (and its texture, embedded once per image).
 class GlbBuilder {
  public:
   GlbBuilder() : writer_("liondance animator") {}
 
   GlbWriter& writer() { return writer_; }
 
-  int material(const std::string& name, double r, double g, double b) {
+  int material(const std::string& name, const glm::vec4& color, int texture = -1) {
     GlbMaterial m;
     m.name = name;
-    m.base_color = {r, g, b, 1.0};
+    m.base_color = {color.r, color.g, color.b, color.a};
+    m.base_color_texture = texture;
     return writer_.addMaterial(m);
   }
 
-  /// A box from (−½, y0, −½) to (½, y0 + 1, ½), with flat normals.
-  int box(const std::string& name, int material_index, float y0) {
-    std::vector<float> positions, normals;
-    std::vector<std::uint16_t> index;
-    const float n[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-    for (const auto& axis : n) {
-      // Tangents with tu × tv = n, so that every face winds counter-clockwise seen from outside.
-      const float tu[3] = {axis[0] != 0 ? 0.0f : 1.0f, axis[0] != 0 ? 1.0f : 0.0f, 0.0f};
-      const float tv[3] = {axis[1] * tu[2] - axis[2] * tu[1], axis[2] * tu[0] - axis[0] * tu[2],
-                           axis[0] * tu[1] - axis[1] * tu[0]};
-      const auto base = static_cast<std::uint16_t>(positions.size() / 3);
-      const float corners[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
-      for (const auto& c : corners) {
-        for (int k = 0; k < 3; ++k) {
-          float p = 0.5f * (axis[k] + c[0] * tu[k] + c[1] * tv[k]);
-          if (k == 1) p += y0;
-          positions.push_back(p);
-          normals.push_back(axis[k]);
-        }
+  int texture(const std::shared_ptr<const Texture>& t) {
+    for (const auto& [image, index] : textures_)
+      if (image == t.get()) return index;
+    const int index = writer_.addTexture(encodePng(t->width, t->height, t->rgba), t->wrap_s, t->wrap_t);
+    textures_.emplace_back(t.get(), index);
+    return index;
+  }
+
+  /// One mesh per part of `model` that has triangles, its vertices moved by
+  /// `offset`, its base colour times `tint` (-1 for a part without triangles).
+  std::vector<int> meshes(const Model& model, const glm::vec3& offset, const glm::vec4& tint,
+                          const std::string& material_suffix) {
+    std::vector<int> out;
+    for (const MeshPart& part : model.parts) {
+      if (part.indices.empty() || part.positions.empty()) {
+        out.push_back(-1);
+        continue;
       }
-      for (int k : {0, 1, 2, 0, 2, 3}) index.push_back(static_cast<std::uint16_t>(base + k));
+      if (part.normals.size() != part.positions.size())
+        throw std::invalid_argument("exportGlb: part \"" + part.name + "\" has not one normal per position");
+      std::vector<float> positions, normals, uvs;
+      for (const glm::vec3& p : part.positions) {
+        const glm::vec3 q = p + offset;
+        positions.insert(positions.end(), {q.x, q.y, q.z});
+      }
+      for (const glm::vec3& n : part.normals) normals.insert(normals.end(), {n.x, n.y, n.z});
+      const std::size_t count = part.positions.size();
+      int texture_index = -1, uv = -1;
+      if (part.base_color_texture && part.uvs.size() == count) {
+        texture_index = texture(part.base_color_texture);
+        for (const glm::vec2& t : part.uvs) uvs.insert(uvs.end(), {t.x, t.y});
+        uv = writer_.addFloats(uvs, 2, count, GlbTarget::kVertices, false);
+      }
+      const int m = material(part.name + material_suffix, part.base_color * tint, texture_index);
+      out.push_back(writer_.addMesh(part.name,
+                                    writer_.addFloats(positions, 3, count, GlbTarget::kVertices, true),
+                                    writer_.addFloats(normals, 3, count, GlbTarget::kVertices, false),
+                                    writer_.addIndices(part.indices), m, uv));
     }
-    const int p = writer_.addFloats(positions, 3, 24, GlbTarget::kVertices, true);
-    const int nrm = writer_.addFloats(normals, 3, 24, GlbTarget::kVertices, false);
-    const int i = writer_.addIndices(index);
-    return writer_.addMesh(name, p, nrm, i, material_index);
+    return out;
   }
 
   int node(const std::string& name, int mesh, const glm::dvec3& scale) {
@@ -69,20 +89,31 @@ class GlbBuilder {
     return writer_.addNode(n);
   }
 
+  /// A child of `parent` per mesh of `meshes` (skipping -1), named `prefix`
+  /// and the name of its part of `model`.
+  void attach(int parent, const Model& model, const std::vector<int>& meshes, const std::string& prefix) {
+    for (std::size_t i = 0; i < meshes.size(); ++i) {
+      if (meshes[i] < 0) continue;
+      const int child = node(prefix + model.parts[i].name, meshes[i], glm::dvec3(1.0));
+      writer_.node(parent).children.push_back(child);
+    }
+  }
+
  private:
   GlbWriter writer_;
+  std::vector<std::pair<const Texture*, int>> textures_;
 };
 
-/// Rotation taking +y to unit `dir`, the shorter way round; `previous` keeps
+/// Rotation taking +z to unit `dir`, the shorter way round; `previous` keeps
 /// the sequence on one hemisphere so that linear blending does not flip.
-glm::dquat rotationFromY(const glm::dvec3& dir, const glm::dquat& previous) {
-  const glm::dvec3 y(0, 1, 0);
-  const double c = glm::dot(y, dir);
+glm::dquat rotationFromZ(const glm::dvec3& dir, const glm::dquat& previous) {
+  const glm::dvec3 z(0, 0, 1);
+  const double c = glm::dot(z, dir);
   glm::dquat q;
   if (c < -1.0 + 1e-9) {
-    q = glm::angleAxis(3.14159265358979323846, glm::dvec3(0, 0, 1));
+    q = glm::angleAxis(3.14159265358979323846, glm::dvec3(1, 0, 0));
   } else {
-    const glm::dvec3 axis = glm::cross(y, dir);
+    const glm::dvec3 axis = glm::cross(z, dir);
     q = glm::normalize(glm::dquat(1.0 + c, axis.x, axis.y, axis.z));
   }
   if (glm::dot(q, previous) < 0) q = -q;
@@ -100,35 +131,25 @@ void push(std::vector<float>& out, const glm::dquat& q) {
 
 }  // namespace
 
-void exportGlb(const std::string& path, const Scene& scene, const Motion& motion) {
+void exportGlb(const std::string& path, const Scene& scene, const Motion& motion, const ExportLook& look) {
   if (motion.frames.empty()) throw std::runtime_error("cannot export a motion without frames to " + path);
   GlbBuilder b;
-  const double k = scene.dancer.leg_length / 0.95;
-  const int m_head = b.material("head_dancer", 0.8f, 0.12f, 0.1f);
-  const int m_tail = b.material("tail_dancer", 0.9f, 0.7f, 0.1f);
-  const int m_lion = b.material("lion_head", 0.95f, 0.25f, 0.05f);
-  const int m_pole = b.material("pole", 0.45f, 0.3f, 0.18f);
-  const int bone_mesh[2] = {b.box("head_dancer_bone", m_head, 0.0f), b.box("tail_dancer_bone", m_tail, 0.0f)};
-  const int lion_mesh = b.box("lion_head", m_lion, -0.5f);
-  const int m_lid = b.material("lion_eyelids", 0.95f, 0.78f, 0.2f);
-  const int jaw_mesh = b.box("lion_jaw", m_lion, -0.5f);
-  const int lid_mesh = b.box("lion_eyelids", m_lid, -0.5f);
-  const int pole_mesh = b.box("pole", m_pole, -0.5f);
+  GlbWriter& w = b.writer();
 
   // The motion is z up; glTF is y up: one root turns the whole scene.
   GlbNode root;
   root.name = "liondance";
   root.rotation = {-std::sqrt(0.5), 0.0, 0.0, std::sqrt(0.5)};
-  GlbWriter& w = b.writer();
   const int root_node = w.addNode(root);
   std::vector<int> children;
 
+  // The poles as the renderer lays them: the unit pole scaled to radius and height.
+  const std::vector<int> pole_meshes = b.meshes(look.pole, glm::vec3(0.0f), glm::vec4(1.0f), "");
   for (std::size_t i = 0; i < scene.poles.size(); ++i) {
     const Pole& p = scene.poles[i];
-    const int n = b.node("pole." + std::to_string(i), pole_mesh, {2 * p.radius, p.height, 2 * p.radius});
-    // The box mesh's long axis is y; the pole stands along z.
-    w.node(n).rotation = {std::sqrt(0.5), 0.0, 0.0, std::sqrt(0.5)};
-    w.node(n).translation = {p.x, p.y, 0.5 * p.height};
+    const int n = b.node("pole." + std::to_string(i), -1, {p.radius, p.radius, p.height});
+    w.node(n).translation = {p.x, p.y, 0.0};
+    b.attach(n, look.pole, pole_meshes, w.node(n).name + "/");
     children.push_back(n);
   }
 
@@ -138,20 +159,24 @@ void exportGlb(const std::string& path, const Scene& scene, const Motion& motion
   const int time_accessor = w.addFloats(times, 1, frames, GlbTarget::kNone, true);
 
   const int animation = w.addAnimation("lion_dance");
-  // Channels of 3 components are translations, of 4 rotations; the node's
-  // rest value is the first frame's.
+  // The node's rest value is the first frame's.
   const auto channel = [&](int node, const char* path_name, const std::vector<float>& values,
                            int components) {
     w.addChannel(animation, node, path_name, time_accessor,
                  w.addFloats(values, components, frames, GlbTarget::kNone, false));
     GlbNode& n = w.node(node);
-    if (components == 3)
-      n.translation = {values[0], values[1], values[2]};
+    std::vector<double> rest(values.begin(), values.begin() + components);
+    if (std::string(path_name) == "translation")
+      n.translation = rest;
+    else if (std::string(path_name) == "rotation")
+      n.rotation = rest;
     else
-      n.rotation = {values[0], values[1], values[2], values[3]};
+      n.scale = rest;
   };
 
+  // The limbs: bone.glb between the joints, tinted per dancer (lion_parts.h).
   const char* dancer_names[2] = {"head", "tail"};
+  const glm::vec4 tints[2] = {kHeadDancerTint, kTailDancerTint};
   for (int d = 0; d < 2; ++d) {
     const auto pose = [&](const MotionFrame& f) -> const DancerPose& { return d == 0 ? f.head : f.tail; };
     for (int j = 0; j < kJointCount; ++j) {
@@ -163,29 +188,36 @@ void exportGlb(const std::string& path, const Scene& scene, const Motion& motion
       channel(n, "translation", t, 3);
       children.push_back(n);
     }
+    const std::vector<int> bone_meshes =
+        b.meshes(look.bone, glm::vec3(0.0f), tints[d], std::string(".") + dancer_names[d]);
     for (const Bone& bone : kBones) {
       if (isCoveredLegBone(bone)) continue;  // the trousers and shoes below
-      std::vector<float> t, r;
+      std::vector<float> t, r, sc;
       glm::dquat previous(1, 0, 0, 0);
-      const auto& j0 = pose(motion.frames.front()).joints;
-      const double length = glm::length(j0[bone.child] - j0[bone.parent]);
+      const double radius = dancerBoneRadius(bone);
       for (const MotionFrame& f : motion.frames) {
         const auto& j = pose(f).joints;
         const glm::dvec3 v = j[bone.child] - j[bone.parent];
         const double l = glm::length(v);
-        previous = rotationFromY(l > 1e-12 ? v / l : glm::dvec3(0, 1, 0), previous);
+        // A bone of no length is not drawn (as the renderer skips it): scale 0, the last turn.
+        if (l >= 1e-6) previous = rotationFromZ(v / l, previous);
         push(t, j[bone.parent]);
         push(r, previous);
+        push(sc, l >= 1e-6 ? glm::dvec3(radius, radius, l) : glm::dvec3(0.0));
       }
       const int n = b.node(
-          std::string(dancer_names[d]) + "." + kJointNames[bone.parent] + "-" + kJointNames[bone.child],
-          bone_mesh[d], {0.045 * k, length, 0.045 * k});
+          std::string(dancer_names[d]) + "." + kJointNames[bone.parent] + "-" + kJointNames[bone.child], -1,
+          glm::dvec3(1.0));
       channel(n, "translation", t, 3);
       channel(n, "rotation", r, 4);
+      channel(n, "scale", sc, 3);
+      b.attach(n, look.bone, bone_meshes, w.node(n).name + "/");
       children.push_back(n);
     }
   }
 
+  // The lion's head: its still parts under the animated head node, each
+  // moving group under a hinge node at its pivot (lion_parts.h).
   {
     std::vector<float> t, r;
     glm::dquat previous(1, 0, 0, 0);
@@ -194,30 +226,34 @@ void exportGlb(const std::string& path, const Scene& scene, const Motion& motion
       previous = glm::dot(f.lion_head.rotation, previous) < 0 ? -f.lion_head.rotation : f.lion_head.rotation;
       push(r, glm::normalize(previous));
     }
-    const int n = b.node("lion_head", lion_mesh, glm::dvec3(0.6, 0.7, 0.5) * k);
-    channel(n, "translation", t, 3);
-    channel(n, "rotation", r, 4);
-    children.push_back(n);
+    const int head = b.node("lion_head", -1, glm::dvec3(1.0));
+    channel(head, "translation", t, 3);
+    channel(head, "rotation", r, 4);
+    children.push_back(head);
 
-    // The expression, in the head's own (unit box) frame, +y ahead, z up:
-    // the jaw hinges down under the front by up to kJawOpenDeg; the lids
-    // close over the front of the eyes by growing down from the brow.
-    constexpr double kJawOpenDeg = 35.0;
-    std::vector<float> jaw, lids;
-    for (const MotionFrame& f : motion.frames) {
-      push(jaw, glm::angleAxis(-f.lion_head.jaw * kJawOpenDeg * 3.14159265358979323846 / 180.0,
-                               glm::dvec3(1, 0, 0)));
-      push(lids, glm::dvec3(0.7, 0.04, 0.02 + 0.3 * f.lion_head.eyelids));
+    Model groups[4];  // by LionHeadPart
+    for (const MeshPart& part : look.head.parts)
+      groups[static_cast<int>(lionHeadPart(part.name))].parts.push_back(part);
+    b.attach(head, groups[0], b.meshes(groups[0], glm::vec3(0.0f), glm::vec4(1.0f), ""), "");
+    const std::pair<LionHeadPart, const char*> moving[] = {
+        {LionHeadPart::kJaw, "lion_head.jaw_hinge"},
+        {LionHeadPart::kEyelidLeft, "lion_head.eyelid_left_hinge"},
+        {LionHeadPart::kEyelidRight, "lion_head.eyelid_right_hinge"}};
+    for (const auto& [part, name] : moving) {
+      const Model& group = groups[static_cast<int>(part)];
+      if (group.parts.empty()) continue;
+      const glm::dvec3 pivot = lionHeadHinge(part, 0.0, 0.0).pivot;
+      std::vector<float> turn;
+      for (const MotionFrame& f : motion.frames) {
+        const LionHeadHinge h = lionHeadHinge(part, f.lion_head.jaw, f.lion_head.eyelids);
+        push(turn, glm::angleAxis(glm::radians(h.degrees), glm::dvec3(1, 0, 0)));
+      }
+      const int n = b.node(name, -1, glm::dvec3(1.0));
+      w.node(n).translation = {pivot.x, pivot.y, pivot.z};
+      channel(n, "rotation", turn, 4);
+      b.attach(n, group, b.meshes(group, -glm::vec3(pivot), glm::vec4(1.0f), ""), "");
+      w.node(head).children.push_back(n);
     }
-    const int jaw_node = b.node("lion_head.jaw", jaw_mesh, {0.8, 0.5, 0.12});
-    w.node(jaw_node).translation = {0.0, 0.25, -0.5};
-    channel(jaw_node, "rotation", jaw, 4);
-    const int lid_node = b.node("lion_head.eyelids", lid_mesh, {1.0, 1.0, 1.0});
-    w.node(lid_node).translation = {0.0, 0.52, 0.3};
-    w.addChannel(animation, lid_node, "scale", time_accessor,
-                 w.addFloats(lids, 3, frames, GlbTarget::kNone, false));
-    w.node(lid_node).scale = {lids[0], lids[1], lids[2]};
-    w.node(n).children = {jaw_node, lid_node};
   }
   // The lion's skinned meshes (lion_skin.h, as the renderer draws them):
   // one joint node per skin joint under the root, animated by translation and
@@ -252,11 +288,14 @@ void exportGlb(const std::string& path, const Scene& scene, const Motion& motion
       inverse_bind.insert(inverse_bind.end(), glm::value_ptr(ibm), glm::value_ptr(ibm) + 16);
     }
     const int skin_index = w.addSkin("lion", joint_nodes, w.addMatrices(inverse_bind));
+    // The cloth and the trousers in the fur colour, as the renderer draws them.
     int materials[4];
     for (LionMaterial m :
          {LionMaterial::kCloth, LionMaterial::kFringe, LionMaterial::kTrousers, LionMaterial::kShoes}) {
       const std::array<float, 4> c = lionMaterialColor(m);
-      materials[static_cast<int>(m)] = b.material(lionMaterialName(m), c[0], c[1], c[2]);
+      const bool fur = m == LionMaterial::kCloth || m == LionMaterial::kTrousers;
+      materials[static_cast<int>(m)] =
+          b.material(lionMaterialName(m), fur ? look.fur : glm::vec4(c[0], c[1], c[2], c[3]));
     }
     const glm::dmat3 up3(up);
     for (const SkinnedMesh& mesh : skin.meshes) {

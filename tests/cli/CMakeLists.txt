@@ -195,6 +195,31 @@ add_test(NAME cli.render_body_material
 cli_test(render_body_material_confined 2 "/render/assets/body_material: \".*/inside\\.glb\" resolves to .*, outside the scene's folder"
          -- ${bin} render ${scenes}/default.json --set /render/assets/body_material=${acs}/inside.glb --frames 0 -o ${ac}/body_refused)
 list(APPEND asset_tests cli.render_body_material cli.render_body_material_confined)
+# `animate --glb` exports the meshes render would draw: the shipped head
+# (every triangle of lion_head.glb, its jaw and eyelids on hinge nodes), or
+# the scene's own render.assets.lion_head (here inside.glb: one textured
+# triangle, its PNG embedded), confined as render confines it; a bad asset is
+# exit 2 naming it, and neither the motion nor the .glb is written.
+set(check_glb "${LIONDANCE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_glb.py")
+add_test(NAME cli.animate_glb_shipped_head
+         COMMAND bash -c "set -e; ${bin} animate ${scenes}/default.json -o ${ac}/glb_default.json --glb ${ac}/glb_default.glb; ${check_glb} ${ac}/glb_default.glb lion_head ${scenes}/assets/lion_head.glb --images 0; for hinge in jaw eyelid_left eyelid_right; do ${check_glb} ${ac}/glb_default.glb lion_head.\${hinge}_hinge ${scenes}/assets/lion_head.glb:lion_head.\${hinge}; done")
+add_test(NAME cli.animate_glb_scene_head
+         COMMAND bash -c "set -e; ${bin} animate ${scenes}/default.json --set /render/assets/lion_head=${acs}/inside.glb --assets-root ${ac}/scenes -o ${ac}/glb_own.json --glb ${ac}/glb_own.glb; ${check_glb} ${ac}/glb_own.glb lion_head 1 --images 1 --no-node lion_head.jaw_hinge --no-node lion_head.eyelid_left_hinge")
+cli_test(animate_glb_head_confined 2 "/render/assets/lion_head: \".*/inside\\.glb\" resolves to .*, outside the scene's folder"
+         --absent ${ac}/glb_refused.json --absent ${ac}/glb_refused.glb
+         -- ${bin} animate ${scenes}/default.json --set /render/assets/lion_head=${acs}/inside.glb -o ${ac}/glb_refused.json --glb ${ac}/glb_refused.glb)
+cli_test(animate_glb_bad_asset 2 "passwd\\.glb: /buffers/0/uri: \"\\.\\./\\.\\./\\.\\./\\.\\./etc/passwd\": resolves to .*, outside the asset's folder"
+         --absent ${ac}/glb_bad.json --absent ${ac}/glb_bad.glb
+         -- ${bin} animate ${scenes}/default.json --set /render/assets/pole=${acs}/passwd.glb --assets-root ${ac}/scenes -o ${ac}/glb_bad.json --glb ${ac}/glb_bad.glb)
+cli_test(animate_glb_root_missing 2 "error: --assets-root: \".*/nowhere\" is not a folder"
+         --absent ${ac}/glb_nr.json -- ${bin} animate ${scenes}/default.json --assets-root ${ac}/nowhere -o ${ac}/glb_nr.json --glb ${ac}/glb_nr.glb)
+# The export with the scene's textured head (its PNG embedded) passes the
+# Khronos validator too.
+add_test(NAME cli.animate_glb_scene_head_validates
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/animator/validate_glb.sh ${bin} ${scenes}/default.json ${ac}/glb_validate
+                 --set /render/assets/lion_head=${acs}/inside.glb --assets-root ${ac}/scenes)
+list(APPEND asset_tests cli.animate_glb_shipped_head cli.animate_glb_scene_head cli.animate_glb_scene_head_validates
+     cli.animate_glb_head_confined cli.animate_glb_bad_asset cli.animate_glb_root_missing)
 set_tests_properties(${asset_tests} cli.render_asset_inside cli.render_scene_asset_outside cli.render_scene_asset_link
                      cli.render_scene_asset_absolute cli.render_scene_asset_other_root cli.render_scene_asset_root_missing
                      PROPERTIES FIXTURES_REQUIRED asset_cases)

@@ -41,6 +41,9 @@ ExportLook loadExportLook(const Scene& scene, const std::vector<std::string>& as
   look.pole = loadModel(settings.assets.pole);
   look.bone = loadModel(settings.assets.bone);
   look.fur = lionFurColor(settings.assets);
+  look.ground = loadModel(settings.assets.ground);
+  for (const glm::dmat4& m : floorTiles(scene, settings))  // translate · scale
+    look.ground_tiles.push_back({glm::dvec2(m[3]), glm::dvec2(m[0][0], m[1][1])});
   return look;
 }
 

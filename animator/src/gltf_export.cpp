@@ -153,6 +153,18 @@ void exportGlb(const std::string& path, const Scene& scene, const Motion& motion
     children.push_back(n);
   }
 
+  // The floor, tile by tile as the renderer lays it.
+  if (!look.ground_tiles.empty()) {
+    const std::vector<int> ground_meshes = b.meshes(look.ground, glm::vec3(0.0f), glm::vec4(1.0f), "");
+    for (std::size_t i = 0; i < look.ground_tiles.size(); ++i) {
+      const ExportLook::Tile& tile = look.ground_tiles[i];
+      const int n = b.node("ground." + std::to_string(i), -1, {tile.half.x, tile.half.y, 1.0});
+      w.node(n).translation = {tile.centre.x, tile.centre.y, 0.0};
+      b.attach(n, look.ground, ground_meshes, w.node(n).name + "/");
+      children.push_back(n);
+    }
+  }
+
   const std::size_t frames = motion.frames.size();
   std::vector<float> times;
   for (const MotionFrame& f : motion.frames) times.push_back(static_cast<float>(f.time));

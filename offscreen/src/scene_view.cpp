@@ -183,6 +183,31 @@ SceneModels loadSceneModels(FrameRenderer& renderer, const AssetSettings& assets
   return m;
 }
 
+std::vector<glm::dmat4> floorTiles(const Scene& scene, const RenderSettings& settings) {
+  glm::dvec2 lo(0.0), hi(0.0);
+  if (!scene.poles.empty()) {
+    lo = glm::dvec2(1e300);
+    hi = glm::dvec2(-1e300);
+    for (const Pole& p : scene.poles) {
+      lo = glm::min(lo, glm::dvec2(p.x - p.radius, p.y - p.radius));
+      hi = glm::max(hi, glm::dvec2(p.x + p.radius, p.y + p.radius));
+    }
+  }
+  const glm::dvec2 centre = 0.5 * (lo + hi);
+  const glm::dvec2 half = glm::max(0.5 * (hi - lo) + glm::dvec2(settings.ground_margin), glm::dvec2(0.5));
+  const glm::ivec2 tiles(std::max(1, static_cast<int>(std::lround(half.x / kFloorTileHalf))),
+                         std::max(1, static_cast<int>(std::lround(half.y / kFloorTileHalf))));
+  const glm::dvec2 tile_half = half / glm::dvec2(tiles);
+  std::vector<glm::dmat4> out;
+  for (int j = 0; j < tiles.y; ++j)
+    for (int i = 0; i < tiles.x; ++i) {
+      const glm::dvec2 c = centre - half + tile_half * glm::dvec2(2 * i + 1, 2 * j + 1);
+      out.push_back(
+          glm::scale(glm::translate(glm::dmat4(1.0), glm::dvec3(c, 0.0)), glm::dvec3(tile_half, 1.0)));
+    }
+  return out;
+}
+
 std::vector<glm::dvec3> lionPoints(const MotionFrame& frame) {
   std::vector<glm::dvec3> points(frame.head.joints.begin(), frame.head.joints.end());
   points.insert(points.end(), frame.tail.joints.begin(), frame.tail.joints.end());

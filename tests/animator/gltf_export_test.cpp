@@ -17,6 +17,8 @@
 #include "liondance/animator/lion_parts.h"
 #include "liondance/animator/lion_skin.h"
 #include "liondance/offscreen/model.h"
+#include "liondance/offscreen/render_settings.h"
+#include "liondance/offscreen/scene_view.h"
 #include "test_scenes.h"
 
 namespace liondance {
@@ -329,6 +331,36 @@ TEST_F(Exported, PolesAreThePoleMeshScaledToEachPole) {
   std::size_t want = 0;
   for (const MeshPart& part : look.pole.parts) want += part.triangleCount();
   EXPECT_EQ(subtreeTriangles(model, node("pole.0")), want);
+}
+
+// The floor is ground.glb laid tile by tile where the renderer lays it
+// (floorTiles), one mesh per part shared by every tile.
+TEST_F(Exported, FloorIsTheGroundMeshOnTheRenderersTiles) {
+  EXPECT_LT(node("ground.0"), 0);  // no tiles given, no floor
+  look.ground = loadModel(std::string(LIONDANCE_SCENES_DIR) + "/assets/ground.glb");
+  const std::vector<glm::dmat4> tiles = floorTiles(scene, parseRenderSettings(scene));
+  ASSERT_GT(tiles.size(), 4u);
+  for (const glm::dmat4& m : tiles)
+    look.ground_tiles.push_back({glm::dvec2(m[3]), glm::dvec2(m[0][0], m[1][1])});
+  exportGlb(path, scene, motion, look);
+  ASSERT_TRUE(reload());
+  std::size_t want = 0;
+  for (const MeshPart& part : look.ground.parts) want += part.triangleCount();
+  for (std::size_t k = 0; k < tiles.size(); ++k) {
+    const int n = node("ground." + std::to_string(k));
+    ASSERT_GE(n, 0) << k;
+    const tinygltf::Node& tile = model.nodes[static_cast<std::size_t>(n)];
+    ASSERT_EQ(tile.translation.size(), 3u);
+    ASSERT_EQ(tile.scale.size(), 3u);
+    const glm::dmat4 m =
+        glm::scale(glm::translate(glm::dmat4(1.0),
+                                  glm::dvec3(tile.translation[0], tile.translation[1], tile.translation[2])),
+                   glm::dvec3(tile.scale[0], tile.scale[1], tile.scale[2]));
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r) EXPECT_NEAR(m[c][r], tiles[k][c][r], 1e-12) << k;
+    EXPECT_EQ(subtreeTriangles(model, n), want);
+  }
+  EXPECT_LT(node("ground." + std::to_string(tiles.size())), 0);
 }
 
 // A limb is bone.glb from its parent joint to its child joint, at the

@@ -196,13 +196,14 @@ cli_test(render_body_material_confined 2 "/render/assets/body_material: \".*/ins
          -- ${bin} render ${scenes}/default.json --set /render/assets/body_material=${acs}/inside.glb --frames 0 -o ${ac}/body_refused)
 list(APPEND asset_tests cli.render_body_material cli.render_body_material_confined)
 # `animate --glb` exports the meshes render would draw: the shipped head
-# (every triangle of lion_head.glb, its jaw and eyelids on hinge nodes), or
+# (every triangle of lion_head.glb, its jaw and eyelids on hinge nodes),
+# poles and floor tiles, or
 # the scene's own render.assets.lion_head (here inside.glb: one textured
 # triangle, its PNG embedded), confined as render confines it; a bad asset is
 # exit 2 naming it, and neither the motion nor the .glb is written.
 set(check_glb "${LIONDANCE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_glb.py")
 add_test(NAME cli.animate_glb_shipped_head
-         COMMAND bash -c "set -e; ${bin} animate ${scenes}/default.json -o ${ac}/glb_default.json --glb ${ac}/glb_default.glb; ${check_glb} ${ac}/glb_default.glb lion_head ${scenes}/assets/lion_head.glb --images 0; for hinge in jaw eyelid_left eyelid_right; do ${check_glb} ${ac}/glb_default.glb lion_head.\${hinge}_hinge ${scenes}/assets/lion_head.glb:lion_head.\${hinge}; done")
+         COMMAND bash -c "set -e; ${bin} animate ${scenes}/default.json -o ${ac}/glb_default.json --glb ${ac}/glb_default.glb; ${check_glb} ${ac}/glb_default.glb lion_head ${scenes}/assets/lion_head.glb --images 0; for hinge in jaw eyelid_left eyelid_right; do ${check_glb} ${ac}/glb_default.glb lion_head.\${hinge}_hinge ${scenes}/assets/lion_head.glb:lion_head.\${hinge}; done; ${check_glb} ${ac}/glb_default.glb pole.0 ${scenes}/assets/pole.glb; ${check_glb} ${ac}/glb_default.glb ground.0 ${scenes}/assets/ground.glb")
 add_test(NAME cli.animate_glb_scene_head
          COMMAND bash -c "set -e; ${bin} animate ${scenes}/default.json --set /render/assets/lion_head=${acs}/inside.glb --assets-root ${ac}/scenes -o ${ac}/glb_own.json --glb ${ac}/glb_own.glb; ${check_glb} ${ac}/glb_own.glb lion_head 1 --images 1 --no-node lion_head.jaw_hinge --no-node lion_head.eyelid_left_hinge")
 cli_test(animate_glb_head_confined 2 "/render/assets/lion_head: \".*/inside\\.glb\" resolves to .*, outside the scene's folder"

@@ -320,6 +320,30 @@ TEST(Floor, TilesCoverTheLayoutAndMarginExactly) {
   EXPECT_LT(near, 16);
 }
 
+// floorTiles (what the glTF export lays) is the floor buildFrame draws, tile
+// for tile, whichever level of detail each tile gets.
+TEST(Floor, FloorTilesAreTheTilesDrawn) {
+  const Scene scene = test::tinyScene();
+  for (double margin : {3.0, 0.2, 11.0}) {
+    RenderSettings s = parseRenderSettings(scene);
+    s.ground_margin = margin;
+    SceneModels models;
+    models.ground = 0;
+    models.pole = 1;
+    models.ground_coarse = 2;
+    Camera camera;
+    camera.target = {1.0, 0.5, 0.0};
+    camera.eye = {1.0, -3.0, 2.0};
+    const std::vector<DrawItem> drawn = itemsOf(buildFrame(scene, s, models, nullptr, camera), {0, 2});
+    const std::vector<glm::dmat4> tiles = floorTiles(scene, s);
+    ASSERT_EQ(tiles.size(), drawn.size());
+    ASSERT_FALSE(tiles.empty());
+    for (std::size_t i = 0; i < tiles.size(); ++i)
+      for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) EXPECT_NEAR(tiles[i][c][r], drawn[i].transform[c][r], 1e-6) << i;
+  }
+}
+
 // The jaw turns about its hinge and the eyelids about their eyes, in the
 // head's frame; a head without moving parts is one item.
 TEST(LionHead, MovingPartsTurnAboutTheirHinges) {

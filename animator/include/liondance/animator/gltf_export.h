@@ -5,7 +5,9 @@
 // animation whose channels reproduce the motion file.
 
 #include <string>
+#include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
 
 #include "liondance/animator/motion.h"
@@ -21,12 +23,21 @@ struct ExportLook {
   Model pole;           ///< one pole of unit height and plate radius 1, scaled to each pole
   Model bone;           ///< the unit cylinder (radius 1, z from 0 to 1) of each limb, tinted per dancer
   glm::vec4 fur{1.0f};  ///< linear RGBA of the cloth and the trousers (the body material's)
+  /// One floor tile ([-1, 1]^2 at z = 0) and where the renderer lays it:
+  /// each tile's centre (x, y) and half size; no tiles: no floor.
+  Model ground;
+  struct Tile {
+    glm::dvec2 centre{0.0}, half{1.0};
+  };
+  std::vector<Tile> ground_tiles;
 };
 
 /// Writes `motion` with `look` (the scene's poles static) to `path` through a
 /// temporary file. Nodes, z up under one root turned to glTF's y up:
 /// - "pole.I": translation (x, y, 0), scale (radius, radius, height), a child
 ///   node per part of look.pole (one mesh per part, shared by every pole);
+/// - "ground.K" per floor tile: translation (centre, 0), scale (half, 1), a
+///   child node per part of look.ground (shared likewise);
 /// - "head.J" / "tail.J" per joint (translation channel) and "head.A-B" per
 ///   bone not covered by the trousers: translation, rotation and scale
 ///   channels placing look.bone between the joints (radius dancerBoneRadius);

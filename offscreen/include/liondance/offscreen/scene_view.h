@@ -51,6 +51,13 @@ glm::vec4 lionFurColor(const AssetSettings& assets);
 /// uploads them, with the coarse pole when the pole is the default asset.
 SceneModels loadSceneModels(FrameRenderer& renderer, const AssetSettings& assets);
 
+/// The floor's tiles as the renderer lays them (every level of detail alike):
+/// the model matrix, translate · scale, of each ground tile ([-1, 1]^2 at
+/// z = 0) covering the layout's bounding box plus `ground_margin`, in tiles of
+/// about 2 m (kFloorTileHalf). For the glTF export; a test holds it to what
+/// buildFrame draws.
+std::vector<glm::dmat4> floorTiles(const Scene& scene, const RenderSettings& settings);
+
 /// The points a framing camera keeps in the picture: every joint of both
 /// dancers, the lion's head and the cloth body's control points. World space, m.
 std::vector<glm::dvec3> lionPoints(const MotionFrame& frame);

@@ -63,14 +63,16 @@ CommandRun addAnimateCommand(CLI::App& app) {
   sub->add_option("--plan", o->plan,
                   "Plan to animate (liondance-plan/1.0 to 1.2); without it the scene is planned first");
   sub->add_option("-o,--output", o->output, "Write the motion (liondance-motion/1 JSON) here")->required();
-  sub->add_option("--glb", o->glb,
-                  "Also write the motion as an animated glTF 2.0 binary, with the meshes render draws (the "
-                  "scene's render.assets)");
+  auto* glb_option = sub->add_option(
+      "--glb", o->glb,
+      "Also write the motion as an animated glTF 2.0 binary, with the meshes render draws (the "
+      "scene's render.assets)");
   sub->add_option("--assets-root", o->assets_roots,
                   "With --glb: a folder, besides the scene's own, that may hold the meshes its render.assets "
                   "names (repeatable, as for render)")
       ->allow_extra_args(false)
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->needs(glb_option);
   sub->footer("Exit codes: 0 animated, 1 the scene has no path (nothing written), 2 bad input, 3 I/O error.");
   return [o]() {
     const Scene scene = loadSceneInput(o->input);

@@ -219,7 +219,9 @@ cli_test(animate_glb_root_missing 2 "error: --assets-root: \".*/nowhere\" is not
 add_test(NAME cli.animate_glb_scene_head_validates
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/animator/validate_glb.sh ${bin} ${scenes}/default.json ${ac}/glb_validate
                  --set /render/assets/lion_head=${acs}/inside.glb --assets-root ${ac}/scenes)
-list(APPEND asset_tests cli.animate_glb_shipped_head cli.animate_glb_scene_head cli.animate_glb_scene_head_validates
+cli_test(animate_assets_root_needs_glb 2 "--assets-root requires --glb"
+         --absent ${ac}/glb_ng.json -- ${bin} animate ${scenes}/default.json --assets-root ${ac}/scenes -o ${ac}/glb_ng.json)
+list(APPEND asset_tests cli.animate_assets_root_needs_glb cli.animate_glb_shipped_head cli.animate_glb_scene_head cli.animate_glb_scene_head_validates
      cli.animate_glb_head_confined cli.animate_glb_bad_asset cli.animate_glb_root_missing)
 set_tests_properties(${asset_tests} cli.render_asset_inside cli.render_scene_asset_outside cli.render_scene_asset_link
                      cli.render_scene_asset_absolute cli.render_scene_asset_other_root cli.render_scene_asset_root_missing

@@ -139,7 +139,7 @@ disk_full_frames)
 disk_full_files)
   # The plan, the motion, the glTF binary, a --svg: each into a disk too
   # small for it (the plan, 1.3 KiB, into a full one; the SVG, 7.7 KiB, with
-  # 4 KiB left; the motion, 440 KiB, and the .glb, 556 KiB, into 200 KiB), each
+  # 4 KiB left; the motion, 440 KiB, and the .glb, 1.0 MiB, into 200 KiB), each
   # exit 3 naming the file and the reason, nothing left.
   tiny_disk "$scratch/full"
   "$bin" animate -o "$scratch/motion.json" >/dev/null || fail "animate"

@@ -51,6 +51,22 @@ const std::array<std::uint8_t, 65536>& pngTable(float exposure) {
   return table;
 }
 
+}  // namespace
+
+const std::array<std::uint8_t, 256>& displayToSrgb8() {
+  static const std::array<std::uint8_t, 256> table = [] {
+    std::array<std::uint8_t, 256> t{};
+    for (int code = 0; code < 256; ++code) {
+      const float root = static_cast<float>(code) / 255.0f;
+      t[static_cast<std::size_t>(code)] = linearToSrgb8(root * root);
+    }
+    return t;
+  }();
+  return table;
+}
+
+namespace {
+
 // --- libpng -----------------------------------------------------------------
 // libpng reports errors by longjmp. The calls that may fail run in small
 // functions of their own (pngEncodeRows, pngReadHeader, pngReadRows) whose
@@ -331,9 +347,23 @@ std::vector<std::uint8_t> encodePng(const FramePixels& frame, int compression_le
     throw std::invalid_argument("PNG compression level must be 0..9, not " +
                                 std::to_string(compression_level));
   const std::size_t w = static_cast<std::size_t>(frame.width), h = static_cast<std::size_t>(frame.height);
-  const auto& table = pngTable(frame.exposure);
   std::vector<std::uint8_t> rgb(w * h * 3);
-  for (std::size_t y = 0; y < h; ++y) {
+  if (!frame.display.empty()) {
+    if (frame.display.size() != w * h * 4)
+      throw std::invalid_argument("encodePng: display is not width x height x 4 bytes");
+    const std::array<std::uint8_t, 256>& srgb = displayToSrgb8();
+    for (std::size_t y = 0; y < h; ++y) {
+      const std::uint8_t* src = frame.display.data() + (h - 1 - y) * w * 4;  // GL rows are bottom-up
+      std::uint8_t* dst = rgb.data() + y * w * 3;
+      for (std::size_t x = 0; x < w; ++x) {
+        dst[3 * x] = srgb[src[4 * x]];
+        dst[3 * x + 1] = srgb[src[4 * x + 1]];
+        dst[3 * x + 2] = srgb[src[4 * x + 2]];
+      }
+    }
+  }
+  const auto& table = pngTable(frame.exposure);
+  for (std::size_t y = 0; frame.display.empty() && y < h; ++y) {
     const std::uint16_t* src = frame.rgba.data() + (h - 1 - y) * w * 4;  // GL rows are bottom-up
     std::uint8_t* dst = rgb.data() + y * w * 3;
     for (std::size_t x = 0; x < w; ++x) {
@@ -377,6 +407,9 @@ ExrCompression parseExrCompression(const std::string& text, const std::string& o
 
 std::vector<std::uint8_t> encodeExr(const FramePixels& frame, ExrCompression compression) {
   const std::size_t w = static_cast<std::size_t>(frame.width), h = static_cast<std::size_t>(frame.height);
+  if (frame.rgba.size() != w * h * 4)
+    throw std::invalid_argument(
+        "encodeExr: needs linear half RGBA (a frame rendered with ColorOutput::kLinear)");
   const std::vector<float> distance = cameraDistance(frame);
   // The file's channels interleaved, rows top first: R, G, B, A half, Z float.
   struct Pixel {

@@ -20,6 +20,16 @@ namespace liondance {
 
 namespace {
 
+// Lighting is computed per vertex (Gouraud): Lambert with one directional
+// light and a sky/ground hemisphere fill, in linear space; the fragment
+// shader only looks up the sun's shadow and multiplies. llvmpipe runs the
+// fragment shader once per sample, so with 4x MSAA every fragment
+// instruction costs four times: per-pixel normals and a 4-tap filter cost
+// more than the rest of the frame (measured, offscreen/README.md). The
+// meshes are tessellated finely enough that the interpolated lighting is
+// smooth; the floor and plates are flat, where it is exact.
+// Two-sided: a surface seen from behind (bones, discs, the cloth's inside)
+// is lit on the side facing the camera.
 const char* const kVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
@@ -30,23 +40,32 @@ layout(location = 9) in vec4 i_tint;
 layout(location = 10) in vec2 a_uv;  // TEXCOORD_0 (0 where the part has none)
 uniform vec4 u_base_color;
 uniform mat4 u_view_projection;
+uniform vec3 u_eye;
 uniform mat4 u_shadow_matrix;  // world -> sun depth map [0, 1]^3
 uniform vec3 u_light_direction;
+uniform vec3 u_light_color;
+uniform vec3 u_ambient;
+uniform vec3 u_ground;
 uniform float u_normal_offset;  // metres, at grazing light
-out vec3 v_normal;
+// centroid: with MSAA a pixel partly covered is shaded inside the triangle,
+// not extrapolated past its edge (thin triangles would overshoot).
+centroid out vec3 v_fill;
+centroid out vec3 v_sun;
 out vec3 v_shadow;
 out vec2 v_uv;
 flat out vec4 v_color;
 void main() {
   v_uv = a_uv;
   vec4 world = i_model * vec4(a_position, 1.0);
-  v_normal = i_normal_matrix * a_normal;
+  vec3 n = normalize(i_normal_matrix * a_normal);
+  if (dot(n, u_eye - world.xyz) < 0.0) n = -n;
   v_color = u_base_color * i_tint;
+  v_fill = mix(u_ground, u_ambient, 0.5 + 0.5 * n.z);
+  float c = dot(n, u_light_direction);
+  v_sun = u_light_color * max(c, 0.0);
   // Normal offset: the depth map is looked up a little off the surface,
   // towards the light side, by up to u_normal_offset where the light grazes
   // it (sin of the angle), nothing where it faces the light.
-  vec3 n = normalize(v_normal);
-  float c = dot(n, u_light_direction);
   vec3 towards = c < 0.0 ? -n : n;
   float grazing = sqrt(max(1.0 - c * c, 0.0));
   v_shadow = (u_shadow_matrix * vec4(world.xyz + towards * (u_normal_offset * grazing), 1.0)).xyz;
@@ -54,59 +73,64 @@ void main() {
 }
 )";
 
-// Lambert with one directional light, its shadow (percentage-closer: 4 taps
-// at +-0.5 texel, each a hardware bilinear 2x2 comparison, so a 3x3-texel
-// tent filter; 9 taps cost llvmpipe 25 % more draw time and looked the same),
-// and a sky/ground hemisphere fill, in linear space; the framebuffer is
-// linear half float, tone mapped and encoded to sRGB only for PNG. The base
-// colour is baseColorFactor × tint × baseColorTexture: the texture is
-// GL_SRGB8_ALPHA8, so texels are decoded to linear light before filtering.
-const char* const kFragmentShader = R"(#version 330 core
-in vec3 v_normal;
+// The colour a sample stores: linear light (kLinear), or for display
+// (kDisplay) exposure and the filmic tone map, per sample, then the square
+// root, stored in 8 bits (frame_renderer.h, ColorOutput). The tone curve
+// must match filmicToneMap (frame_image.cpp).
+#define LIONDANCE_OUTPUT_GLSL                                                                 \
+  "uniform bool u_display;\n"                                                                 \
+  "uniform float u_exposure;\n"                                                               \
+  "vec3 toOutput(vec3 linear) {\n"                                                            \
+  "  if (!u_display) return linear;\n"                                                        \
+  "  vec3 x = u_exposure * linear;\n"                                                         \
+  "  return sqrt(clamp(x * (2.51 * x + 0.03) / (x * (2.43 * x + 0.59) + 0.14), 0.0, 1.0));\n" \
+  "}\n"
+
+// The sun's shadow, percentage-closer: 4 taps at +-0.5 texel, each a
+// hardware bilinear 2x2 comparison, so a 3x3-texel tent filter (one tap
+// costs as much with MSAA here and speckles where the cloth shades itself).
+const char* const kFragmentShader = "#version 330 core\n" LIONDANCE_OUTPUT_GLSL R"(
+centroid in vec3 v_fill;
+centroid in vec3 v_sun;
 in vec3 v_shadow;
 in vec2 v_uv;
 flat in vec4 v_color;
 uniform bool u_textured;
 uniform sampler2D u_base_texture;
-uniform vec3 u_light_direction;
-uniform vec3 u_light_color;
-uniform vec3 u_ambient;
-uniform vec3 u_ground;
 uniform bool u_shadows;
 uniform sampler2DShadow u_shadow_map;
 uniform float u_shadow_texel;  // 1 / map size
 uniform float u_shadow_fade;   // where the map's edge fade starts (1: none), see kShadowReach
 layout(location = 0) out vec4 o_color;
-float sunVisible() {
-  vec2 d = vec2(0.5 * u_shadow_texel);
-  float visible = 0.25 * (texture(u_shadow_map, vec3(v_shadow.xy + vec2(-d.x, -d.y), v_shadow.z)) +
-                          texture(u_shadow_map, vec3(v_shadow.xy + vec2(d.x, -d.y), v_shadow.z)) +
-                          texture(u_shadow_map, vec3(v_shadow.xy + vec2(-d.x, d.y), v_shadow.z)) +
-                          texture(u_shadow_map, vec3(v_shadow.xy + vec2(d.x, d.y), v_shadow.z)));
-  if (u_shadow_fade < 1.0) {
-    vec2 e = abs(v_shadow.xy - 0.5) * 2.0;
-    visible = mix(visible, 1.0, smoothstep(u_shadow_fade, 1.0, max(e.x, e.y)));
-  }
-  return visible;
-}
 void main() {
-  vec3 n = normalize(v_normal);
-  if (!gl_FrontFacing) n = -n;
-  float sun = max(dot(n, u_light_direction), 0.0);
-  if (u_shadows && sun > 0.0) sun *= sunVisible();
-  vec3 fill = mix(u_ground, u_ambient, 0.5 + 0.5 * n.z);
+  vec3 sun = v_sun;
+  if (u_shadows) {
+    vec2 d = vec2(0.5 * u_shadow_texel);
+    float visible = 0.25 * (texture(u_shadow_map, vec3(v_shadow.xy + vec2(-d.x, -d.y), v_shadow.z)) +
+                            texture(u_shadow_map, vec3(v_shadow.xy + vec2(d.x, -d.y), v_shadow.z)) +
+                            texture(u_shadow_map, vec3(v_shadow.xy + vec2(-d.x, d.y), v_shadow.z)) +
+                            texture(u_shadow_map, vec3(v_shadow.xy + vec2(d.x, d.y), v_shadow.z)));
+    if (u_shadow_fade < 1.0) {
+      vec2 e = abs(v_shadow.xy - 0.5) * 2.0;
+      visible = mix(visible, 1.0, smoothstep(u_shadow_fade, 1.0, max(e.x, e.y)));
+    }
+    sun *= visible;
+  }
   vec3 base = v_color.rgb;
   if (u_textured) base *= texture(u_base_texture, v_uv).rgb;
-  o_color = vec4(base * (fill + u_light_color * sun), 1.0);
+  o_color = vec4(toOutput(base * (v_fill + sun)), 1.0);
 }
 )";
 
-// The sky where nothing was drawn: one triangle over the screen at the far
-// plane, depth test LEQUAL against the cleared 1 and no depth write, so the
-// background keeps depth 1 (EXR Z = +inf). Horizon to zenith by the
-// elevation of each pixel's view ray: mix(horizon, zenith, sqrt(max(e, 0))).
-// The view ray is interpolated unnormalised (for a pinhole camera it is
-// linear across the screen), so a pixel costs one normalisation.
+// The sky where nothing was drawn, after the resolve, one sample a pixel:
+// the colour buffer was cleared to (0, 0, 0, 0) and every drawn sample has
+// alpha 1, so a resolved pixel holds its drawn samples' mean and alpha its
+// coverage; the sky is blended under it (ONE_MINUS_DST_ALPHA, ONE), which
+// is what drawing the sky into the uncovered samples gives, at a quarter of
+// the cost with 4x MSAA. One triangle over the screen; horizon to zenith by
+// the elevation of each pixel's view ray: mix(horizon, zenith, sqrt(max(e,
+// 0))). The view ray is interpolated unnormalised (for a pinhole camera it
+// is linear across the screen), so a pixel costs one normalisation.
 const char* const kSkyVertexShader = R"(#version 330 core
 uniform mat4 u_inverse_view_projection;
 out vec3 v_ray;
@@ -118,14 +142,14 @@ void main() {
   gl_Position = vec4(ndc, 1.0, 1.0);
 }
 )";
-const char* const kSkyFragmentShader = R"(#version 330 core
+const char* const kSkyFragmentShader = "#version 330 core\n" LIONDANCE_OUTPUT_GLSL R"(
 in vec3 v_ray;
 uniform vec3 u_horizon;
 uniform vec3 u_zenith;
 layout(location = 0) out vec4 o_color;
 void main() {
   float e = normalize(v_ray).z;
-  o_color = vec4(mix(u_horizon, u_zenith, sqrt(max(e, 0.0))), 1.0);
+  o_color = vec4(toOutput(mix(u_horizon, u_zenith, sqrt(max(e, 0.0)))), 1.0);
 }
 )";
 
@@ -213,17 +237,18 @@ void pointInstances(std::size_t first) {
 
 // The sun's depth map, against acne and floating shadows (measured on
 // llvmpipe with the default scene and the tests' lit planes):
-// - slope-scaled polygon offset when drawing the map: factor 2 (two texels'
-//   worth of the surface's depth slope, which covers the filter's reach of
-//   1.5 texels: taps at +-0.5 plus bilinear comparison), units 4 (4 x 2^-24 of the
-//   map's depth range, i.e. micrometres);
-// - normal offset of the lookup: 1.5 texels (world size) times the sine of
+// - slope-scaled polygon offset when drawing the map: factor 4 (four texels'
+//   worth of the surface's depth slope: the filter reaches 1.5 texels, taps
+//   at +-0.5 plus bilinear comparison, and the cloth's creases, where smooth
+//   vertex normals and the facets disagree, speckled at 2), units 4 (4 x
+//   2^-24 of the map's depth range, i.e. micrometres);
+// - normal offset of the lookup: 2 texels (world size) times the sine of
 //   the light's angle to the surface, so grazing surfaces are lifted most.
 // Both stay under 2 cm at the default scene's ~8 mm texels, so feet on the
 // plates and poles on the floor stay joined to their shadows.
-constexpr float kShadowSlopeFactor = 2.0f;
+constexpr float kShadowSlopeFactor = 4.0f;
 constexpr float kShadowUnits = 4.0f;
-constexpr double kShadowNormalOffsetTexels = 1.5;
+constexpr double kShadowNormalOffsetTexels = 2.0;
 
 // How far the sun's shadows reach: the map is fitted to what the camera sees
 // within kShadowReach times the distance from the eye to the point it looks
@@ -244,6 +269,17 @@ struct InstanceSet {
   GlBuffer buffer;
   std::vector<float> data;  // reused from frame to frame
   std::vector<InstanceBatch> batches;
+};
+
+/// Where one ColorOutput is drawn: a multisampled colour and depth target
+/// (with more than one sample) and the single-sampled one that is read back
+/// (drawn into directly with one sample).
+struct ColorTarget {
+  ColorOutput output = ColorOutput::kLinear;
+  GlFramebuffer msaa_fbo;
+  GlTexture msaa_color, msaa_depth;
+  GlFramebuffer resolve_fbo;
+  GlRenderbuffer resolve_color, resolve_depth;
 };
 
 struct GpuPart {
@@ -269,12 +305,14 @@ struct FrameRenderer::Gpu {
   GlProgram program;
   GLint u_base_color = -1, u_view_projection = -1, u_light_direction = -1, u_light_color = -1, u_ambient = -1;
   GLint u_textured = -1, u_base_texture = -1;
-  GLint u_ground = -1, u_shadows = -1, u_shadow_map = -1, u_shadow_texel = -1, u_shadow_matrix = -1,
-        u_normal_offset = -1, u_shadow_fade = -1;
+  GLint u_ground = -1, u_shadows = -1, u_shadow_map = -1, u_shadow_texel = -1, u_eye = -1,
+        u_shadow_matrix = -1, u_normal_offset = -1, u_shadow_fade = -1;
   GlProgram depth_program;
   GLint depth_u_view_projection = -1;
   GlProgram sky_program;
-  GLint sky_u_inverse_view_projection = -1, sky_u_horizon = -1, sky_u_zenith = -1;
+  GLint u_display = -1, u_exposure = -1;
+  GLint sky_u_inverse_view_projection = -1, sky_u_horizon = -1, sky_u_zenith = -1, sky_u_display = -1,
+        sky_u_exposure = -1;
   GlVertexArray sky_vao;  // no attributes: the sky's triangle comes from gl_VertexID
   // The sun's depth map (GL_DEPTH_COMPONENT24, hardware comparison), made
   // when a frame first asks for its size.
@@ -283,12 +321,7 @@ struct FrameRenderer::Gpu {
   int shadow_map_size = 0;
   InstanceSet camera_items, shadow_items;          // seen by the camera; casting into its view
   std::vector<std::vector<std::size_t>> by_model;  // item indices per model, reused
-  // Multisampled target: colour and depth textures.
-  GlFramebuffer msaa_fbo;
-  GlTexture msaa_color, msaa_depth;
-  // Single-sampled target: what is read back (and drawn into directly with one sample).
-  GlFramebuffer resolve_fbo;
-  GlRenderbuffer resolve_color, resolve_depth;
+  std::vector<ColorTarget> targets;                // kDisplay first, then kLinear, as asked for
   std::vector<std::vector<GpuPart>> models;
   std::vector<GpuTexture> textures;
   std::vector<std::size_t> triangles;
@@ -318,8 +351,8 @@ glm::dmat4 viewMatrix(const Camera& camera) {
   return glm::lookAt(camera.eye, camera.target, up);
 }
 
-FrameRenderer::FrameRenderer(GlContext& context, int width, int height, int samples)
-    : gpu_(std::make_unique<Gpu>()), width_(width), height_(height), samples_(samples) {
+FrameRenderer::FrameRenderer(GlContext& context, int width, int height, int samples, ColorOutputs outputs)
+    : gpu_(std::make_unique<Gpu>()), width_(width), height_(height), samples_(samples), outputs_(outputs) {
   context.makeCurrent();
   GLint max_samples = 0, max_size = 0;
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
@@ -344,7 +377,10 @@ FrameRenderer::FrameRenderer(GlContext& context, int width, int height, int samp
   g.u_ground = glGetUniformLocation(program, "u_ground");
   g.u_shadows = glGetUniformLocation(program, "u_shadows");
   g.u_shadow_map = glGetUniformLocation(program, "u_shadow_map");
+  g.u_eye = glGetUniformLocation(program, "u_eye");
   g.u_shadow_texel = glGetUniformLocation(program, "u_shadow_texel");
+  g.u_display = glGetUniformLocation(program, "u_display");
+  g.u_exposure = glGetUniformLocation(program, "u_exposure");
   g.u_shadow_matrix = glGetUniformLocation(program, "u_shadow_matrix");
   g.u_normal_offset = glGetUniformLocation(program, "u_normal_offset");
   g.u_textured = glGetUniformLocation(program, "u_textured");
@@ -354,6 +390,8 @@ FrameRenderer::FrameRenderer(GlContext& context, int width, int height, int samp
   g.sky_u_inverse_view_projection = glGetUniformLocation(g.sky_program.id(), "u_inverse_view_projection");
   g.sky_u_horizon = glGetUniformLocation(g.sky_program.id(), "u_horizon");
   g.sky_u_zenith = glGetUniformLocation(g.sky_program.id(), "u_zenith");
+  g.sky_u_display = glGetUniformLocation(g.sky_program.id(), "u_display");
+  g.sky_u_exposure = glGetUniformLocation(g.sky_program.id(), "u_exposure");
   g.sky_vao = GlVertexArray::create();
   g.depth_program = link(kVertexShader, kDepthFragmentShader);
   g.depth_u_view_projection = glGetUniformLocation(g.depth_program.id(), "u_view_projection");
@@ -363,34 +401,43 @@ FrameRenderer::FrameRenderer(GlContext& context, int width, int height, int samp
     if (status != GL_FRAMEBUFFER_COMPLETE)
       throw std::runtime_error(std::string(what) + " framebuffer incomplete: " + hex(status));
   };
-  g.resolve_fbo = GlFramebuffer::create();
-  glBindFramebuffer(GL_FRAMEBUFFER, g.resolve_fbo.id());
-  g.resolve_color = GlRenderbuffer::create();
-  glBindRenderbuffer(GL_RENDERBUFFER, g.resolve_color.id());
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA16F, width, height);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, g.resolve_color.id());
-  g.resolve_depth = GlRenderbuffer::create();
-  glBindRenderbuffer(GL_RENDERBUFFER, g.resolve_depth.id());
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, width, height);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, g.resolve_depth.id());
-  glBindRenderbuffer(GL_RENDERBUFFER, 0);
-  complete("resolve");
-  if (samples > 1) {
-    g.msaa_fbo = GlFramebuffer::create();
-    glBindFramebuffer(GL_FRAMEBUFFER, g.msaa_fbo.id());
-    g.msaa_color = GlTexture::create();
-    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, g.msaa_color.id());
-    glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, samples, GL_RGBA16F, width, height, GL_TRUE);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D_MULTISAMPLE, g.msaa_color.id(),
-                           0);
-    g.msaa_depth = GlTexture::create();
-    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, g.msaa_depth.id());
-    glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, samples, GL_DEPTH_COMPONENT32F, width, height,
-                            GL_TRUE);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D_MULTISAMPLE, g.msaa_depth.id(),
-                           0);
-    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
-    complete("multisampled");
+  if (!outputs.display && !outputs.linear)
+    throw std::invalid_argument("FrameRenderer: no colour output asked for");
+  for (ColorOutput output : {ColorOutput::kDisplay, ColorOutput::kLinear}) {
+    if (!(output == ColorOutput::kDisplay ? outputs.display : outputs.linear)) continue;
+    ColorTarget t;
+    t.output = output;
+    const GLenum color_format = output == ColorOutput::kDisplay ? GL_RGBA8 : GL_RGBA16F;
+    t.resolve_fbo = GlFramebuffer::create();
+    glBindFramebuffer(GL_FRAMEBUFFER, t.resolve_fbo.id());
+    t.resolve_color = GlRenderbuffer::create();
+    glBindRenderbuffer(GL_RENDERBUFFER, t.resolve_color.id());
+    glRenderbufferStorage(GL_RENDERBUFFER, color_format, width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, t.resolve_color.id());
+    t.resolve_depth = GlRenderbuffer::create();
+    glBindRenderbuffer(GL_RENDERBUFFER, t.resolve_depth.id());
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.resolve_depth.id());
+    glBindRenderbuffer(GL_RENDERBUFFER, 0);
+    complete("resolve");
+    if (samples > 1) {
+      t.msaa_fbo = GlFramebuffer::create();
+      glBindFramebuffer(GL_FRAMEBUFFER, t.msaa_fbo.id());
+      t.msaa_color = GlTexture::create();
+      glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, t.msaa_color.id());
+      glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, samples, color_format, width, height, GL_TRUE);
+      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D_MULTISAMPLE,
+                             t.msaa_color.id(), 0);
+      t.msaa_depth = GlTexture::create();
+      glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, t.msaa_depth.id());
+      glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, samples, GL_DEPTH_COMPONENT32F, width, height,
+                              GL_TRUE);
+      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D_MULTISAMPLE,
+                             t.msaa_depth.id(), 0);
+      glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
+      complete("multisampled");
+    }
+    g.targets.push_back(std::move(t));
   }
   g.camera_items.buffer = GlBuffer::create();
   g.shadow_items.buffer = GlBuffer::create();
@@ -737,60 +784,87 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
     shadow_matrix = bias * light_view_projection;
   }
 
-  glBindFramebuffer(GL_FRAMEBUFFER, samples_ > 1 ? g.msaa_fbo.id() : g.resolve_fbo.id());
-  glViewport(0, 0, width_, height_);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
-  glDisable(GL_CULL_FACE);  // bones and discs are seen from both sides
-  // No colour clear: every sample is either drawn or gets the sky below.
-  glClearDepth(1.0);
-  glClear(GL_DEPTH_BUFFER_BIT);
-  glUseProgram(g.program.id());
-  glUniformMatrix4fv(g.u_view_projection, 1, GL_FALSE, glm::value_ptr(view_projection));
-  glUniform3fv(g.u_light_direction, 1, glm::value_ptr(light.direction));
-  glUniform3fv(g.u_light_color, 1, glm::value_ptr(light.color));
-  glUniform3fv(g.u_ambient, 1, glm::value_ptr(light.ambient));
-  glUniform3fv(g.u_ground, 1, glm::value_ptr(light.ground));
-  glUniform1i(g.u_shadows, shadows ? 1 : 0);
-  glUniform1i(g.u_shadow_map, 0);
-  glUniform1i(g.u_base_texture, 1);
-  glUniform1f(g.u_shadow_texel, shadows ? 1.0f / static_cast<float>(light.shadow_map_size) : 0.0f);
-  glUniformMatrix4fv(g.u_shadow_matrix, 1, GL_FALSE, glm::value_ptr(shadow_matrix));
-  glUniform1f(g.u_normal_offset, static_cast<float>(kShadowNormalOffsetTexels) * texel_world);
-  glUniform1f(g.u_shadow_fade, shadow_fade);
-  glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, shadows ? g.shadow_map.id() : 0);
-  drawBatches(g.camera_items, true);
-  // The sky where nothing was drawn (depth still 1).
-  glDepthFunc(GL_LEQUAL);
-  glDepthMask(GL_FALSE);
-  glUseProgram(g.sky_program.id());
-  const glm::mat4 inverse_view_projection(glm::inverse(view_projection_d));
-  glUniformMatrix4fv(g.sky_u_inverse_view_projection, 1, GL_FALSE, glm::value_ptr(inverse_view_projection));
-  glUniform3fv(g.sky_u_horizon, 1, glm::value_ptr(light.background));
-  glUniform3fv(g.sky_u_zenith, 1, glm::value_ptr(light.zenith));
-  glBindVertexArray(g.sky_vao.id());
-  glDrawArrays(GL_TRIANGLES, 0, 3);
-  glBindVertexArray(0);
-  glDepthMask(GL_TRUE);
-  glDepthFunc(GL_LESS);
-  glActiveTexture(GL_TEXTURE1);
-  glBindTexture(GL_TEXTURE_2D, 0);
-  glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, 0);
-  if (timings) timings->triangles = triangles;
+  out.width = width_;
+  out.height = height_;
+  out.inverse_projection = glm::inverse(projection);
+  out.exposure = light.exposure;
+  out.rgba.clear();
+  out.display.clear();
+  out.depth.clear();
+  const std::size_t pixels = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
   if (timings) {
-    glFinish();
-    timings->draw = seconds(start);
-    start = std::chrono::steady_clock::now();
+    timings->triangles = triangles;
+    timings->draw = timings->resolve = timings->read_back = 0.0;
   }
+  // Each output draws the frame (sharing the shadow map); the depth comes
+  // with the last.
+  for (std::size_t k = 0; k < g.targets.size(); ++k) {
+    const ColorTarget& target = g.targets[k];
+    const bool display = target.output == ColorOutput::kDisplay;
+    const bool depth_here = with_depth && k + 1 == g.targets.size();
+    glBindFramebuffer(GL_FRAMEBUFFER, samples_ > 1 ? target.msaa_fbo.id() : target.resolve_fbo.id());
+    glViewport(0, 0, width_, height_);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_CULL_FACE);  // bones and discs are seen from both sides
+    // Alpha 0 where nothing is drawn: the sky goes there after the resolve.
+    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    glClearDepth(1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glUseProgram(g.program.id());
+    glUniformMatrix4fv(g.u_view_projection, 1, GL_FALSE, glm::value_ptr(view_projection));
+    glUniform3fv(g.u_light_direction, 1, glm::value_ptr(light.direction));
+    glUniform3fv(g.u_light_color, 1, glm::value_ptr(light.color));
+    glUniform3fv(g.u_ambient, 1, glm::value_ptr(light.ambient));
+    glUniform3fv(g.u_ground, 1, glm::value_ptr(light.ground));
+    glUniform1i(g.u_shadows, shadows ? 1 : 0);
+    glUniform1i(g.u_shadow_map, 0);
+    glUniform1i(g.u_base_texture, 1);
+    glUniform3fv(g.u_eye, 1, glm::value_ptr(glm::vec3(scene.camera.eye)));
+    glUniform1i(g.u_display, display ? 1 : 0);
+    glUniform1f(g.u_shadow_texel, shadows ? 1.0f / static_cast<float>(light.shadow_map_size) : 0.0f);
+    glUniform1f(g.u_exposure, light.exposure);
+    glUniformMatrix4fv(g.u_shadow_matrix, 1, GL_FALSE, glm::value_ptr(shadow_matrix));
+    glUniform1f(g.u_normal_offset, static_cast<float>(kShadowNormalOffsetTexels) * texel_world);
+    glUniform1f(g.u_shadow_fade, shadow_fade);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, shadows ? g.shadow_map.id() : 0);
+    drawBatches(g.camera_items, true);
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    if (timings) {
+      glFinish();
+      timings->draw += seconds(start);
+      start = std::chrono::steady_clock::now();
+    }
 
-  if (samples_ > 1) {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, g.msaa_fbo.id());
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, g.resolve_fbo.id());
-    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    if (with_depth) {
-      glBindFramebuffer(GL_FRAMEBUFFER, g.resolve_fbo.id());
+    if (samples_ > 1) {
+      glBindFramebuffer(GL_READ_FRAMEBUFFER, target.msaa_fbo.id());
+      glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.resolve_fbo.id());
+      glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    }
+    // The sky under what was drawn (see kSkyFragmentShader), one sample a pixel.
+    glBindFramebuffer(GL_FRAMEBUFFER, target.resolve_fbo.id());
+    glDisable(GL_DEPTH_TEST);
+    glDepthMask(GL_FALSE);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE_MINUS_DST_ALPHA, GL_ONE);
+    glUseProgram(g.sky_program.id());
+    const glm::mat4 inverse_view_projection(glm::inverse(view_projection_d));
+    glUniformMatrix4fv(g.sky_u_inverse_view_projection, 1, GL_FALSE, glm::value_ptr(inverse_view_projection));
+    glUniform3fv(g.sky_u_horizon, 1, glm::value_ptr(light.background));
+    glUniform3fv(g.sky_u_zenith, 1, glm::value_ptr(light.zenith));
+    glUniform1i(g.sky_u_display, display ? 1 : 0);
+    glUniform1f(g.sky_u_exposure, light.exposure);
+    glBindVertexArray(g.sky_vao.id());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
+    glDisable(GL_BLEND);
+    glDepthMask(GL_TRUE);
+    glEnable(GL_DEPTH_TEST);
+    if (samples_ > 1 && depth_here) {
       glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
       glDepthFunc(GL_LESS);
       glClear(GL_DEPTH_BUFFER_BIT);
@@ -799,32 +873,33 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
       drawBatches(g.camera_items, false);
       glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     }
-  }
-  if (timings) {
-    glFinish();
-    timings->resolve = seconds(start);
-    start = std::chrono::steady_clock::now();
-  }
+    if (timings) {
+      glFinish();
+      timings->resolve += seconds(start);
+      start = std::chrono::steady_clock::now();
+    }
 
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, g.resolve_fbo.id());
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  out.width = width_;
-  out.height = height_;
-  out.inverse_projection = glm::inverse(projection);
-  out.exposure = light.exposure;
-  const std::size_t pixels = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
-  out.rgba.resize(4 * pixels);
-  glReadBuffer(GL_COLOR_ATTACHMENT0);
-  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_HALF_FLOAT, out.rgba.data());
-  if (with_depth) {
-    out.depth.resize(pixels);
-    glReadPixels(0, 0, width_, height_, GL_DEPTH_COMPONENT, GL_FLOAT, out.depth.data());
-  } else {
-    out.depth.clear();
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, target.resolve_fbo.id());
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    if (display) {
+      out.display.resize(4 * pixels);
+      glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, out.display.data());
+    } else {
+      out.rgba.resize(4 * pixels);
+      glReadPixels(0, 0, width_, height_, GL_RGBA, GL_HALF_FLOAT, out.rgba.data());
+    }
+    if (depth_here) {
+      out.depth.resize(pixels);
+      glReadPixels(0, 0, width_, height_, GL_DEPTH_COMPONENT, GL_FLOAT, out.depth.data());
+    }
+    if (timings) {
+      timings->read_back += seconds(start);
+      start = std::chrono::steady_clock::now();
+    }
   }
   glBindBuffer(GL_ARRAY_BUFFER, 0);
   checkGl("frame");
-  if (timings) timings->read_back = seconds(start);
 }
 
 }  // namespace liondance

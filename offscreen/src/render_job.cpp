@@ -119,7 +119,13 @@ RenderReport renderSequence(const Scene& scene, const Motion* motion, const Rend
   const bool with_depth =
       std::find(options.formats.begin(), options.formats.end(), ImageFormat::kExr) != options.formats.end();
   {
-    FrameRenderer renderer(*context, settings.width, settings.height, settings.samples);
+    // PNG from the display output (tone mapped per sample), EXR from the
+    // linear one; both: the frame is drawn twice (frame_renderer.h).
+    ColorOutputs outputs;
+    outputs.display =
+        std::find(options.formats.begin(), options.formats.end(), ImageFormat::kPng) != options.formats.end();
+    outputs.linear = with_depth;
+    FrameRenderer renderer(*context, settings.width, settings.height, settings.samples, outputs);
     const SceneModels models = loadSceneModels(renderer, settings.assets);
     // Every frame's camera from the whole motion, whichever frames this run draws.
     const std::vector<Camera> cameras = cameraTrack(settings, motion);

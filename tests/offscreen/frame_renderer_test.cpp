@@ -149,6 +149,64 @@ TEST_P(RendererOnBackend, MultisamplingSmoothsEdges) {
   expectColour(linearAt(one, plate), linearAt(four, plate), "plate, 1 vs 4 samples");
 }
 
+TEST_P(RendererOnBackend, DisplayOutputIsThePngOfTheLinearOne) {
+  // Both outputs of one frame: the display one (tone mapped per sample, 8
+  // bits of its square root) and the PNG's tone map of the linear one agree
+  // to a code inside surfaces (sqrt quantisation, then the nearest sRGB
+  // code) and differ only at edges (averaged before or after the tone map).
+  ContextRequest request;
+  request.backend = GetParam();
+  std::unique_ptr<GlContext> context = createContext(request);
+  const Scene scene = test::tinyScene();
+  const RenderSettings settings = parseRenderSettings(scene);
+  FramePixels both, display_only;
+  {
+    FrameRenderer renderer(*context, settings.width, settings.height, 4, ColorOutputs{true, true});
+    const SceneModels models = loadSceneModels(renderer, settings.assets);
+    renderer.render(buildFrame(scene, settings, models, nullptr, cameraTrack(settings, nullptr)[0]), false,
+                    both);
+  }
+  {
+    FrameRenderer renderer(*context, settings.width, settings.height, 4, ColorOutputs{true, false});
+    const SceneModels models = loadSceneModels(renderer, settings.assets);
+    renderer.render(buildFrame(scene, settings, models, nullptr, cameraTrack(settings, nullptr)[0]), false,
+                    display_only);
+  }
+  ASSERT_EQ(both.display.size(), both.rgba.size());
+  EXPECT_TRUE(display_only.rgba.empty());
+  EXPECT_EQ(display_only.display, both.display) << "the display output depends on the other one";
+  const auto& srgb = displayToSrgb8();
+  int within_one = 0, far = 0;
+  const int channels = static_cast<int>(both.rgba.size() / 4 * 3);
+  for (std::size_t i = 0; i < both.rgba.size(); ++i) {
+    if (i % 4 == 3) continue;
+    const int shown = srgb[both.display[i]];
+    const int png = toneMappedSrgb8(halfToFloat(both.rgba[i]), both.exposure);
+    if (std::abs(shown - png) <= 1) ++within_one;
+    if (std::abs(shown - png) > 24) ++far;
+  }
+  EXPECT_GT(within_one, channels * 95 / 100);
+  EXPECT_LT(far, channels / 100) << "more than edges differ";
+}
+
+TEST(DisplayCodes, MapToTheNearestSrgbCodeOfTheirSquare) {
+  const auto& srgb = displayToSrgb8();
+  EXPECT_EQ(srgb[0], 0);
+  EXPECT_EQ(srgb[255], 255);
+  for (int code = 1; code < 256; ++code) {
+    EXPECT_GE(srgb[code], srgb[code - 1]) << code;
+    const float root = static_cast<float>(code) / 255.0f;
+    EXPECT_EQ(srgb[code], linearToSrgb8(root * root)) << code;
+  }
+  // Any tone-mapped value y stored as round(255 sqrt(y)) comes back within
+  // one sRGB code of y's own.
+  for (int i = 0; i <= 10000; ++i) {
+    const float y = static_cast<float>(i) / 10000.0f;
+    const int code = static_cast<int>(std::lround(255.0 * std::sqrt(y)));
+    EXPECT_LE(std::abs(static_cast<int>(srgb[code]) - static_cast<int>(linearToSrgb8(y))), 1) << y;
+  }
+}
+
 TEST_P(RendererOnBackend, SameInputSamePixels) {
   const Rendered a = renderTiny(GetParam(), 4);
   const Rendered b = renderTiny(GetParam(), 4);

@@ -26,6 +26,9 @@ std::uint8_t linearToSrgb8(float linear);
 float filmicToneMap(float linear);
 /// What a PNG stores for a linear value: linearToSrgb8(filmicToneMap(exposure × linear)).
 std::uint8_t toneMappedSrgb8(float linear, float exposure);
+/// A kDisplay frame's code (the square root of the tone-mapped value, x 255)
+/// -> its 8-bit sRGB code: linearToSrgb8((code / 255)^2).
+const std::array<std::uint8_t, 256>& displayToSrgb8();
 /// IEEE half (its bit pattern) -> float, through Imath's half.
 float halfToFloat(std::uint16_t half);
 

@@ -68,7 +68,11 @@ struct FrameScene {
 struct FramePixels {
   int width = 0;
   int height = 0;
-  std::vector<std::uint16_t> rgba;     ///< half floats, linear, 4 per pixel
+  std::vector<std::uint16_t> rgba;  ///< half floats, linear, 4 per pixel (ColorOutput::kLinear)
+  /// 8-bit RGBA, 4 per pixel (ColorOutput::kDisplay): the square root of
+  /// the tone-mapped value, sqrt(filmicToneMap(exposure x linear)) x 255;
+  /// each is filled when its output was asked for (ColorOutputs), else empty.
+  std::vector<std::uint8_t> display;
   std::vector<float> depth;            ///< window depth in [0, 1], 1 per pixel; empty unless asked for
   glm::dmat4 inverse_projection{1.0};  ///< clip -> eye space of the frame's camera
   float exposure = 1.0f;               ///< for the PNG's tone map (frame_image.h); `rgba` is not scaled
@@ -83,12 +87,33 @@ struct FrameTimings {
   std::size_t triangles = 0;  ///< drawn, after frustum culling
 };
 
+/// What the colour buffer holds. kLinear: linear light, RGBA16F, for EXR
+/// (and PNG tone mapped on the CPU from it). kDisplay: what a PNG shows,
+/// exposure and the filmic tone map applied per sample in the shader, stored
+/// as its square root in 8 bits (GL_RGBA8; encodePng maps each code to the
+/// nearest sRGB code). On llvmpipe with 4x MSAA this is a quarter of the
+/// frame's CPU cost less than RGBA16F: half the bytes per sample, and 8-bit
+/// unorm has llvmpipe's fast paths, where GL_SRGB8_ALPHA8 costs more than it
+/// saves (measured, offscreen/README.md). The square root is the cheap
+/// perceptual encoding (one instruction; sRGB's power costs a tenth of the
+/// frame): 8 bits of it are within one code of sRGB's everywhere. The two
+/// outputs differ where samples of one pixel differ (edges): kDisplay
+/// averages encoded tone-mapped colours, kLinear tone-maps the average.
+enum class ColorOutput { kLinear, kDisplay };
+/// The outputs a renderer draws, each into its own target: with both, the
+/// frame is drawn twice (sharing the shadow map), so that a PNG is the same
+/// bytes whether or not an EXR is written beside it.
+struct ColorOutputs {
+  bool display = false;  ///< FramePixels::display (PNG)
+  bool linear = true;    ///< FramePixels::rgba (EXR, and PNG without `display`)
+};
+
 class FrameRenderer {
  public:
   /// `context` must stay current on this thread while the renderer lives.
   /// Throws InputError when the size or sample count exceeds the context's
   /// limits, std::runtime_error on GL failures.
-  FrameRenderer(GlContext& context, int width, int height, int samples);
+  FrameRenderer(GlContext& context, int width, int height, int samples, ColorOutputs outputs = {});
   ~FrameRenderer();
   FrameRenderer(const FrameRenderer&) = delete;
   FrameRenderer& operator=(const FrameRenderer&) = delete;
@@ -118,6 +143,7 @@ class FrameRenderer {
   int width_;
   int height_;
   int samples_;
+  ColorOutputs outputs_;
 };
 
 /// The projection the renderer uses for `camera` at `aspect` (width / height).

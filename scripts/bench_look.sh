@@ -10,14 +10,21 @@
 # Runs alternate between the cases (RUNS each, medians), so that a machine
 # shared with other work loads them alike; the load average is printed.
 #
-#   scripts/bench_look.sh [BUILD] [--runs N] [--frames N] [--size WxH]
+# With --against BIN (a liondance binary of another build, e.g. one of
+# 8f2a421, before the look), its 720p draw time is measured in the same
+# alternation and the full look is also given against it: issue 9's "plain
+# look" was that build's (boxes, cylinders, per-pixel Lambert).
+#
+#   scripts/bench_look.sh [BUILD] [--runs N] [--frames N] [--size WxH] [--against BIN]
 set -euo pipefail
 build=build/release
 runs=3
 frames=30
 size=640x360
+against=
 while (($#)); do
   case "$1" in
+    --against) against=$(realpath "$2"); shift 2 ;;
     --runs) runs=$2; shift 2 ;;
     --frames) frames=$2; shift 2 ;;
     --size) size=$2; shift 2 ;;
@@ -30,11 +37,11 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-# One render; prints "fps draw_ms cpu_s rss_mib".
+# One render; prints "fps draw_ms cpu_s rss_mib". RENDER_BIN overrides the binary.
 render() {
   local scene=$1; shift
   rm -rf "$work/out"
-  /usr/bin/time -v -o "$work/time" "$bin" render "$root/scenes/$scene.json" -o "$work/out" \
+  /usr/bin/time -v -o "$work/time" "${RENDER_BIN:-$bin}" render "$root/scenes/$scene.json" -o "$work/out" \
     --frames "0:$((frames - 1))" --quiet --timings "$@" > "$work/log" 2>&1
   local fps draw cpu rss
   fps=$(sed -n 's/.*(\([0-9.]*\) fps).*/\1/p' "$work/log")
@@ -53,6 +60,9 @@ echo "load before: $(cut -d' ' -f1-3 /proc/loadavg) ($(nproc) cores)"
 for ((i = 0; i < runs; ++i)); do
   render default --size 1280x720 --samples 4 >> "$work/full720"
   render default --size 1280x720 --samples 4 --set /render/light/shadows=false >> "$work/plain720"
+  if [[ -n $against ]]; then
+    RENDER_BIN=$against render default --size 1280x720 --samples 4 >> "$work/against720"
+  fi
   render default --size "$size" --camera follow >> "$work/default"
   render field80 --size "$size" --camera follow >> "$work/field80"
 done
@@ -65,6 +75,11 @@ for look in full plain; do
   echo "| $look | $(col ${look}720 2) | $(col ${look}720 1) | $(col ${look}720 3) | $(col ${look}720 4) |"
 done
 awk -v f="$(col full720 2)" -v p="$(col plain720 2)" 'BEGIN {printf "full / plain draw time: %.2fx\n", f / p}'
+if [[ -n $against ]]; then
+  echo "| $against | $(col against720 2) | $(col against720 1) | $(col against720 3) | $(col against720 4) |"
+  awk -v f="$(col full720 2)" -v p="$(col against720 2)" -v cf="$(col full720 3)" -v cp="$(col against720 3)" \
+    'BEGIN {printf "full / --against draw time: %.2fx (CPU %.2fx)\n", f / p, cf / cp}'
+fi
 echo
 echo "follow camera, $size, 4x MSAA, PNG, $frames frames, medians of $runs"
 echo "| scene | fps | draw ms | CPU s | peak RSS MiB |"

@@ -347,30 +347,22 @@ std::vector<std::uint8_t> encodePng(const FramePixels& frame, int compression_le
     throw std::invalid_argument("PNG compression level must be 0..9, not " +
                                 std::to_string(compression_level));
   const std::size_t w = static_cast<std::size_t>(frame.width), h = static_cast<std::size_t>(frame.height);
+  // RGB rows top first from GL's bottom-up RGBA ones, each channel through `code`.
   std::vector<std::uint8_t> rgb(w * h * 3);
+  const auto pack = [&rgb, w, h](const auto* pixels, const auto& code) {
+    for (std::size_t y = 0; y < h; ++y) {
+      const auto* src = pixels + (h - 1 - y) * w * 4;
+      std::uint8_t* dst = rgb.data() + y * w * 3;
+      for (std::size_t x = 0; x < w; ++x)
+        for (std::size_t c = 0; c < 3; ++c) dst[3 * x + c] = code[src[4 * x + c]];
+    }
+  };
   if (!frame.display.empty()) {
     if (frame.display.size() != w * h * 4)
       throw std::invalid_argument("encodePng: display is not width x height x 4 bytes");
-    const std::array<std::uint8_t, 256>& srgb = displayToSrgb8();
-    for (std::size_t y = 0; y < h; ++y) {
-      const std::uint8_t* src = frame.display.data() + (h - 1 - y) * w * 4;  // GL rows are bottom-up
-      std::uint8_t* dst = rgb.data() + y * w * 3;
-      for (std::size_t x = 0; x < w; ++x) {
-        dst[3 * x] = srgb[src[4 * x]];
-        dst[3 * x + 1] = srgb[src[4 * x + 1]];
-        dst[3 * x + 2] = srgb[src[4 * x + 2]];
-      }
-    }
-  }
-  const auto& table = pngTable(frame.exposure);
-  for (std::size_t y = 0; frame.display.empty() && y < h; ++y) {
-    const std::uint16_t* src = frame.rgba.data() + (h - 1 - y) * w * 4;  // GL rows are bottom-up
-    std::uint8_t* dst = rgb.data() + y * w * 3;
-    for (std::size_t x = 0; x < w; ++x) {
-      dst[3 * x] = table[src[4 * x]];
-      dst[3 * x + 1] = table[src[4 * x + 1]];
-      dst[3 * x + 2] = table[src[4 * x + 2]];
-    }
+    pack(frame.display.data(), displayToSrgb8());
+  } else {
+    pack(frame.rgba.data(), pngTable(frame.exposure));
   }
   std::vector<std::uint8_t> bytes;
   bytes.reserve(w * h / 8);  // rendered frames compress to about 1/16 of their RGB bytes

@@ -56,38 +56,21 @@ void addLionHead(FrameRenderer& renderer, const Model& head, SceneModels& m) {
 /// casts none (nothing is under it).
 void addFloor(const Scene& scene, const RenderSettings& settings, const SceneModels& models,
               const Camera& camera, double pixels_per_metre, std::vector<DrawItem>& items) {
-  glm::dvec2 lo(0.0), hi(0.0);
-  if (!scene.poles.empty()) {
-    lo = glm::dvec2(1e300);
-    hi = glm::dvec2(-1e300);
-    for (const Pole& p : scene.poles) {
-      lo = glm::min(lo, glm::dvec2(p.x - p.radius, p.y - p.radius));
-      hi = glm::max(hi, glm::dvec2(p.x + p.radius, p.y + p.radius));
+  for (const glm::dmat4& placed : floorTiles(scene, settings)) {
+    const glm::dvec2 c(placed[3]);
+    const glm::dvec2 tile_half(placed[0][0], placed[1][1]);
+    int model = models.ground;
+    if (models.ground_coarse >= 0) {
+      // The tile's nearest point is at least this far from the eye.
+      const double distance =
+          std::max(glm::length(glm::dvec3(c, 0.0) - camera.eye) - glm::length(tile_half), 1e-6);
+      if (kFloorSeamWidth * tile_half.x * pixels_per_metre < kFloorSeamBelowPixels * distance)
+        model = models.ground_coarse;
     }
+    DrawItem tile{model, glm::mat4(placed), glm::vec4(1.0f)};
+    tile.casts_shadow = false;
+    items.push_back(tile);
   }
-  const glm::dvec2 centre = 0.5 * (lo + hi);
-  const glm::dvec2 half = glm::max(0.5 * (hi - lo) + glm::dvec2(settings.ground_margin), glm::dvec2(0.5));
-  const glm::ivec2 tiles(std::max(1, static_cast<int>(std::lround(half.x / kFloorTileHalf))),
-                         std::max(1, static_cast<int>(std::lround(half.y / kFloorTileHalf))));
-  const glm::dvec2 tile_half = half / glm::dvec2(tiles);
-  const double reach = glm::length(tile_half);
-  for (int j = 0; j < tiles.y; ++j)
-    for (int i = 0; i < tiles.x; ++i) {
-      const glm::dvec2 c = centre - half + tile_half * glm::dvec2(2 * i + 1, 2 * j + 1);
-      int model = models.ground;
-      if (models.ground_coarse >= 0) {
-        // The tile's nearest point is at least this far from the eye.
-        const double distance = std::max(glm::length(glm::dvec3(c, 0.0) - camera.eye) - reach, 1e-6);
-        if (kFloorSeamWidth * tile_half.x * pixels_per_metre < kFloorSeamBelowPixels * distance)
-          model = models.ground_coarse;
-      }
-      DrawItem tile{model,
-                    glm::mat4(glm::scale(glm::translate(glm::dmat4(1.0), glm::dvec3(c, 0.0)),
-                                         glm::dvec3(tile_half, 1.0))),
-                    glm::vec4(1.0f)};
-      tile.casts_shadow = false;
-      items.push_back(tile);
-    }
 }
 
 /// The transform turning a pole's impostor (facing -y) about its axis so

@@ -27,14 +27,15 @@ struct Rendered {
   Model pole, ground;
 };
 
-Rendered renderTiny(Backend backend, int samples, const Scene& scene = test::tinyScene()) {
+Rendered renderTiny(Backend backend, int samples, const Scene& scene = test::tinyScene(),
+                    ColorOutputs outputs = {}) {
   ContextRequest request;
   request.backend = backend;
   std::unique_ptr<GlContext> context = createContext(request);
   RenderSettings settings = parseRenderSettings(scene);
   Rendered r;
   {
-    FrameRenderer renderer(*context, settings.width, settings.height, samples);
+    FrameRenderer renderer(*context, settings.width, settings.height, samples, outputs);
     const SceneModels models = loadSceneModels(renderer, settings.assets);
     r.view = buildFrame(scene, settings, models, nullptr, cameraTrack(settings, nullptr)[0]);
     renderer.render(r.view, true, r.pixels);
@@ -154,24 +155,9 @@ TEST_P(RendererOnBackend, DisplayOutputIsThePngOfTheLinearOne) {
   // bits of its square root) and the PNG's tone map of the linear one agree
   // to a code inside surfaces (sqrt quantisation, then the nearest sRGB
   // code) and differ only at edges (averaged before or after the tone map).
-  ContextRequest request;
-  request.backend = GetParam();
-  std::unique_ptr<GlContext> context = createContext(request);
-  const Scene scene = test::tinyScene();
-  const RenderSettings settings = parseRenderSettings(scene);
-  FramePixels both, display_only;
-  {
-    FrameRenderer renderer(*context, settings.width, settings.height, 4, ColorOutputs{true, true});
-    const SceneModels models = loadSceneModels(renderer, settings.assets);
-    renderer.render(buildFrame(scene, settings, models, nullptr, cameraTrack(settings, nullptr)[0]), false,
-                    both);
-  }
-  {
-    FrameRenderer renderer(*context, settings.width, settings.height, 4, ColorOutputs{true, false});
-    const SceneModels models = loadSceneModels(renderer, settings.assets);
-    renderer.render(buildFrame(scene, settings, models, nullptr, cameraTrack(settings, nullptr)[0]), false,
-                    display_only);
-  }
+  const FramePixels both = renderTiny(GetParam(), 4, test::tinyScene(), ColorOutputs{true, true}).pixels;
+  const FramePixels display_only =
+      renderTiny(GetParam(), 4, test::tinyScene(), ColorOutputs{true, false}).pixels;
   ASSERT_EQ(both.display.size(), both.rgba.size());
   EXPECT_TRUE(display_only.rgba.empty());
   EXPECT_EQ(display_only.display, both.display) << "the display output depends on the other one";

@@ -283,17 +283,29 @@ TEST(LevelOfDetail, FarPolesGetImpostorsThatFaceTheCamera) {
   EXPECT_EQ(far[0].model, models.pole);
 }
 
-TEST(Floor, TilesCoverTheLayoutAndMarginExactly) {
-  Scene scene = test::tinyScene();  // poles at (0, 0) r 0.4 and (2, 1) r 0.3
-  RenderSettings s = parseRenderSettings(scene);
-  s.ground_margin = 3.0;
+/// Model indices for the floor tests: the ground, a pole, the seamless tile.
+SceneModels floorModels() {
   SceneModels models;
   models.ground = 0;
   models.pole = 1;
   models.ground_coarse = 2;
+  return models;
+}
+
+/// A camera 3.5 m in front of the tiny scene's layout, looking at its middle.
+Camera floorCamera() {
   Camera camera;
   camera.target = {1.0, 0.5, 0.0};
   camera.eye = {1.0, -3.0, 2.0};
+  return camera;
+}
+
+TEST(Floor, TilesCoverTheLayoutAndMarginExactly) {
+  Scene scene = test::tinyScene();  // poles at (0, 0) r 0.4 and (2, 1) r 0.3
+  RenderSettings s = parseRenderSettings(scene);
+  s.ground_margin = 3.0;
+  const SceneModels models = floorModels();
+  const Camera camera = floorCamera();
   const std::vector<DrawItem> tiles = itemsOf(buildFrame(scene, s, models, nullptr, camera), {0, 2});
   // The layout spans x -0.4..2.3, y -0.4..1.3; plus 3 m: 8.7 x 7.7 m, in
   // tiles of about 2 m: 4 x 4.
@@ -327,13 +339,8 @@ TEST(Floor, FloorTilesAreTheTilesDrawn) {
   for (double margin : {3.0, 0.2, 11.0}) {
     RenderSettings s = parseRenderSettings(scene);
     s.ground_margin = margin;
-    SceneModels models;
-    models.ground = 0;
-    models.pole = 1;
-    models.ground_coarse = 2;
-    Camera camera;
-    camera.target = {1.0, 0.5, 0.0};
-    camera.eye = {1.0, -3.0, 2.0};
+    const SceneModels models = floorModels();
+    const Camera camera = floorCamera();
     const std::vector<DrawItem> drawn = itemsOf(buildFrame(scene, s, models, nullptr, camera), {0, 2});
     const std::vector<glm::dmat4> tiles = floorTiles(scene, s);
     ASSERT_EQ(tiles.size(), drawn.size());

@@ -122,6 +122,9 @@ void addVertex(SkinnedMesh& m, const glm::dvec3& p, const glm::dvec3& n, const I
   bind(m, influence);
 }
 
+/// Two triangles a-b-c, a-c-d: a, b, c, d go counter-clockwise seen from
+/// the side the normals point to (glTF's front face; Blender shades a face
+/// wound against its normals dark).
 void quad(SkinnedMesh& m, std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) {
   m.indices.insert(m.indices.end(), {a, b, c, a, c, d});
 }
@@ -230,7 +233,7 @@ void addCloth(LionSkin& skin, const BodyLayout& b, double length, const LionSkin
   for (int r = 0; r + 1 < R; ++r)
     for (int k = 0; k + 1 < K; ++k) {
       const auto i = static_cast<std::uint32_t>(r * K + k);
-      quad(cloth, i, i + 1, i + 1 + static_cast<std::uint32_t>(K), i + static_cast<std::uint32_t>(K));
+      quad(cloth, i, i + static_cast<std::uint32_t>(K), i + 1 + static_cast<std::uint32_t>(K), i + 1);
     }
   // Closes the tail's tip.
   {
@@ -365,7 +368,7 @@ void addShoe(LionSkin& skin, const std::string& name, const glm::dvec3& ankle, d
     for (int k = 0; k < kShoeAround; ++k) {
       const auto a = static_cast<std::uint32_t>(i * kShoeAround + k);
       const auto b = static_cast<std::uint32_t>(i * kShoeAround + (k + 1) % kShoeAround);
-      quad(m, a, b, b + kShoeAround, a + kShoeAround);
+      quad(m, a, a + kShoeAround, b + kShoeAround, b);
     }
   skin.meshes.push_back(std::move(m));
 }

@@ -296,6 +296,28 @@ TEST_F(Skinned, WeightsAreNormalisedOverDistinctJointsAsGltfWants) {
   }
 }
 
+// glTF's front faces wind counter-clockwise: every triangle's winding agrees
+// with its vertices' normals (Blender shades a face wound against them dark,
+// as it did the cloth and the shoes).
+TEST_F(Skinned, TrianglesWindCounterClockwiseAroundTheirNormals) {
+  for (const SkinnedMesh& m : skin.meshes) {
+    int against = 0, triangles = 0;
+    for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+      const glm::dvec3 a(m.positions[m.indices[t]]), b(m.positions[m.indices[t + 1]]),
+          c(m.positions[m.indices[t + 2]]);
+      const glm::dvec3 n = glm::dvec3(m.normals[m.indices[t]]) + glm::dvec3(m.normals[m.indices[t + 1]]) +
+                           glm::dvec3(m.normals[m.indices[t + 2]]);
+      const glm::dvec3 face = glm::cross(b - a, c - a);
+      if (glm::length(face) < 1e-12) continue;  // degenerate (a shoe's closed end)
+      ++triangles;
+      if (glm::dot(face, n) < 0.0) ++against;
+    }
+    EXPECT_GT(triangles, 0) << m.name;
+    EXPECT_EQ(against, 0) << m.name << ": " << against << " of " << triangles
+                          << " triangles wound against their normals";
+  }
+}
+
 // The cloth's ends sit on the curve's ends; the ridge follows the body curve
 // (a cubic B-spline of its points); the shoes stay on the feet.
 TEST_F(Skinned, MeshesFollowTheirJoints) {

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include "../shipped_scenes.h"
 #include "liondance/animator/animator.h"
 #include "liondance/animator/motion_io.h"
@@ -86,8 +88,10 @@ TEST_P(EveryScene, EveryMoveIsPlayed) {
 }
 TEST_P(EveryScene, SameInputGivesAByteIdenticalFile) {
   const Motion again = animate(a_->scene, a_->plan, a_->settings);
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("liondance_rerun_" + GetParam());
+  // This process's own folder: two test runs at once (a CI job beside a
+  // developer's) must not write each other's files.
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("liondance_rerun_" + std::to_string(::getpid()) + "_" + GetParam());
   std::filesystem::create_directories(dir);
   saveMotion((dir / "a.json").string(), a_->motion);
   saveMotion((dir / "b.json").string(), again);

@@ -13,6 +13,7 @@
 #include <map>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -247,6 +248,11 @@ class Reader {
     const std::size_t room = view.byteLength - a.byteOffset;  // bytes from begin to the view's end
     if (a.count > 0 && (element > room || (a.count - 1) > (room - element) / stride))
       fail(pointer, "accessor reads past its buffer view");
+    // Indices are unsigned integers (glTF 2.0, 3.7.2.1): a float would be cast
+    // to an index, NaN and 1e30 included.
+    if (std::is_integral<Out>::value && a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT)
+      fail(pointer,
+           "indices must be unsigned bytes, shorts or ints (componentType 5121, 5123, 5125), not floats");
     const double scale = !a.normalized                                               ? 1.0
                          : a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE  ? 1.0 / 255.0
                          : a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ? 1.0 / 65535.0

@@ -114,7 +114,6 @@ RenderReport renderSequence(const Scene& scene, const Motion* motion, const Rend
          << context->version() << ")\n";
 
   if (!naming.directory().empty()) std::filesystem::create_directories(naming.directory());
-  writeRenderInfo(scene, motion, settings, available, naming.directory());
   if (options.skip_existing) report.stale_temporaries = removeStaleTemporaries(naming.directory());
   const bool with_depth =
       std::find(options.formats.begin(), options.formats.end(), ImageFormat::kExr) != options.formats.end();
@@ -127,6 +126,8 @@ RenderReport renderSequence(const Scene& scene, const Motion* motion, const Rend
     outputs.linear = with_depth;
     FrameRenderer renderer(*context, settings.width, settings.height, settings.samples, outputs);
     const SceneModels models = loadSceneModels(renderer, settings.assets);
+    // After the meshes load: a bad asset leaves no render.json behind either.
+    writeRenderInfo(scene, motion, settings, available, naming.directory());
     // Every frame's camera from the whole motion, whichever frames this run draws.
     const std::vector<Camera> cameras = cameraTrack(settings, motion);
     report.width = settings.width;

@@ -162,7 +162,7 @@ foreach(case
   list(GET parts 0 name)
   list(GET parts 1 regex)
   cli_test(render_asset_${name} 2 "${regex}" --absent ${ac}/out_${name}/frame_0000.png
-           -- ${bin} render ${acs}/${name}.json --still -o ${ac}/out_${name})
+           --absent ${ac}/out_${name}/render.json -- ${bin} render ${acs}/${name}.json --still -o ${ac}/out_${name})
   list(APPEND asset_tests cli.render_asset_${name})
 endforeach()
 # Inside the folder: a buffer file and a PNG texture beside the mesh render.

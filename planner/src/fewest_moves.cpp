@@ -7,6 +7,8 @@
 #include <queue>
 #include <vector>
 
+#include "search_run.h"
+
 namespace liondance {
 
 MoveDistance::MoveDistance(const PoleGraph& graph, const Configuration& goal) {
@@ -169,22 +171,13 @@ template <typename Keys>
 Plan search(const ConfigurationChecker& checker, const MoveGenerator& moves, const CostModel& cost,
             const MoveDistance& distance, const Configuration& start, const Configuration& goal,
             std::uint64_t max_expansions, const AnytimeSchedule& schedule) {
-  const auto began = std::chrono::steady_clock::now();
-  Plan plan;
-  plan.start = start;
-  plan.goal = goal;
+  SearchRun run(start, goal);
+  Plan& plan = run.plan();
   plan.search.kind = SearchKind::kFewestMoves;
-  auto finish = [&](SearchStatus status) {
-    plan.status = status;
-    plan.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
-    return plan;
-  };
-  if (!checker.isLegal(start)) return finish(SearchStatus::kInvalidStart);
-  if (!checker.isLegal(goal)) return finish(SearchStatus::kInvalidGoal);
-  if (start == goal) {
-    plan.configurations.push_back(start);
-    plan.search.solutions.push_back({1.0, 0, 0});
-    return finish(SearchStatus::kFound);
+  auto finish = [&run](SearchStatus status) { return run.finish(status); };
+  if (const std::optional<SearchStatus> settled = run.settledBeforeSearch(checker)) {
+    if (*settled == SearchStatus::kFound) plan.search.solutions.push_back({1.0, 0, 0});
+    return finish(*settled);
   }
   const std::uint32_t h_start = distance.at(start);
   const double c_start = cost.cost(start);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "liondance/planner/fewest_moves.h"
+#include "search_run.h"
 
 namespace liondance {
 namespace {
@@ -28,21 +29,10 @@ struct OpenEntry {
 
 Plan bestFirstSearch(const ConfigurationChecker& checker, const MoveGenerator& moves, const CostModel& cost,
                      const Configuration& start, const Configuration& goal, const SearchLimits& limits) {
-  const auto began = std::chrono::steady_clock::now();
-  Plan plan;
-  plan.start = start;
-  plan.goal = goal;
-  auto finish = [&](SearchStatus status) {
-    plan.status = status;
-    plan.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
-    return plan;
-  };
-  if (!checker.isLegal(start)) return finish(SearchStatus::kInvalidStart);
-  if (!checker.isLegal(goal)) return finish(SearchStatus::kInvalidGoal);
-  if (start == goal) {
-    plan.configurations.push_back(start);
-    return finish(SearchStatus::kFound);
-  }
+  SearchRun run(start, goal);
+  Plan& plan = run.plan();
+  auto finish = [&run](SearchStatus status) { return run.finish(status); };
+  if (const std::optional<SearchStatus> settled = run.settledBeforeSearch(checker)) return finish(*settled);
   // A foot whose start pole is not connected to its goal pole: nothing can reach the goal.
   if (!std::isfinite(cost.cost(start))) return finish(SearchStatus::kNoPath);
 

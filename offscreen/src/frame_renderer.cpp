@@ -122,15 +122,20 @@ void main() {
 }
 )";
 
-// The sky where nothing was drawn, after the resolve, one sample a pixel:
-// the colour buffer was cleared to (0, 0, 0, 0) and every drawn sample has
-// alpha 1, so a resolved pixel holds its drawn samples' mean and alpha its
-// coverage; the sky is blended under it (ONE_MINUS_DST_ALPHA, ONE), which
-// is what drawing the sky into the uncovered samples gives, at a quarter of
-// the cost with 4x MSAA. One triangle over the screen; horizon to zenith by
-// the elevation of each pixel's view ray: mix(horizon, zenith, sqrt(max(e,
-// 0))). The view ray is interpolated unnormalised (for a pinhole camera it
-// is linear across the screen), so a pixel costs one normalisation.
+// The sky where nothing was drawn, one sample a pixel: the colour buffer
+// was cleared to (0, 0, 0, 0) and every drawn sample has alpha 1, so a
+// resolved pixel holds its drawn samples' mean and alpha its coverage, and
+// the sky goes under it: mean + (1 - coverage) x sky, which is what drawing
+// the sky into the uncovered samples gives, at a quarter of the cost with 4x
+// MSAA. With MSAA this pass is also the resolve: it reads the samples
+// (texelFetch) and writes the single-sampled target, one full-screen pass
+// where a blit and then a blended sky were two (about 7 ms a 720p frame
+// less on llvmpipe, measured). With one sample the sky is blended under what
+// was drawn (ONE_MINUS_DST_ALPHA, ONE). One triangle over the screen;
+// horizon to zenith by the elevation of each pixel's view ray: mix(horizon,
+// zenith, sqrt(max(e, 0))). The view ray is interpolated unnormalised (for
+// a pinhole camera it is linear across the screen), so a pixel costs one
+// normalisation.
 const char* const kSkyVertexShader = R"(#version 330 core
 uniform mat4 u_inverse_view_projection;
 out vec3 v_ray;
@@ -142,19 +147,32 @@ void main() {
   gl_Position = vec4(ndc, 1.0, 1.0);
 }
 )";
-const char* const kSkyFragmentShader = "#version 330 core\n" LIONDANCE_OUTPUT_GLSL R"(
+// LIONDANCE_SAMPLES (defined before this with MSAA): the samples to resolve.
+const char* const kSkyFragmentShader = LIONDANCE_OUTPUT_GLSL R"(
 in vec3 v_ray;
 uniform vec3 u_horizon;
 uniform vec3 u_zenith;
+#ifdef LIONDANCE_SAMPLES
+uniform sampler2DMS u_drawn;
+#endif
 layout(location = 0) out vec4 o_color;
 void main() {
   float e = normalize(v_ray).z;
-  o_color = vec4(toOutput(mix(u_horizon, u_zenith, sqrt(max(e, 0.0)))), 1.0);
+  vec3 sky = toOutput(mix(u_horizon, u_zenith, sqrt(max(e, 0.0))));
+#ifdef LIONDANCE_SAMPLES
+  ivec2 pixel = ivec2(gl_FragCoord.xy);
+  vec4 drawn = vec4(0.0);
+  for (int i = 0; i < LIONDANCE_SAMPLES; ++i) drawn += texelFetch(u_drawn, pixel, i);
+  drawn *= 1.0 / float(LIONDANCE_SAMPLES);
+  o_color = vec4(drawn.rgb + (1.0 - drawn.a) * sky, 1.0);
+#else
+  o_color = vec4(sky, 1.0);
+#endif
 }
 )";
 
-// Colour is resolved by glBlitFramebuffer (the driver averages the samples,
-// in linear light since the buffer is linear). Depth cannot be averaged (an
+// Colour is resolved by the sky pass above (the mean of the samples, in
+// linear light for the linear target). Depth cannot be averaged (an
 // edge would get a surface that is not there) and a depth blit keeps a sample
 // of the driver's choosing; a shader that reads the samples costs llvmpipe
 // more than drawing again. So the depth that is read back comes from a
@@ -312,7 +330,7 @@ struct FrameRenderer::Gpu {
   GlProgram sky_program;
   GLint u_display = -1, u_exposure = -1;
   GLint sky_u_inverse_view_projection = -1, sky_u_horizon = -1, sky_u_zenith = -1, sky_u_display = -1,
-        sky_u_exposure = -1;
+        sky_u_exposure = -1, sky_u_drawn = -1;
   GlVertexArray sky_vao;  // no attributes: the sky's triangle comes from gl_VertexID
   // The sun's depth map (GL_DEPTH_COMPONENT24, hardware comparison), made
   // when a frame first asks for its size.
@@ -386,7 +404,12 @@ FrameRenderer::FrameRenderer(GlContext& context, int width, int height, int samp
   g.u_textured = glGetUniformLocation(program, "u_textured");
   g.u_base_texture = glGetUniformLocation(program, "u_base_texture");
   g.u_shadow_fade = glGetUniformLocation(program, "u_shadow_fade");
-  g.sky_program = link(kSkyVertexShader, kSkyFragmentShader);
+  const std::string sky_fragment =
+      std::string("#version 330 core\n") +
+      (samples > 1 ? "#define LIONDANCE_SAMPLES " + std::to_string(samples) + "\n" : std::string()) +
+      kSkyFragmentShader;
+  g.sky_program = link(kSkyVertexShader, sky_fragment.c_str());
+  g.sky_u_drawn = glGetUniformLocation(g.sky_program.id(), "u_drawn");
   g.sky_u_inverse_view_projection = glGetUniformLocation(g.sky_program.id(), "u_inverse_view_projection");
   g.sky_u_horizon = glGetUniformLocation(g.sky_program.id(), "u_horizon");
   g.sky_u_zenith = glGetUniformLocation(g.sky_program.id(), "u_zenith");
@@ -840,17 +863,17 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
       start = std::chrono::steady_clock::now();
     }
 
-    if (samples_ > 1) {
-      glBindFramebuffer(GL_READ_FRAMEBUFFER, target.msaa_fbo.id());
-      glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.resolve_fbo.id());
-      glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    }
-    // The sky under what was drawn (see kSkyFragmentShader), one sample a pixel.
+    // The sky, and with MSAA the resolve (see kSkyFragmentShader), one sample a pixel.
     glBindFramebuffer(GL_FRAMEBUFFER, target.resolve_fbo.id());
     glDisable(GL_DEPTH_TEST);
     glDepthMask(GL_FALSE);
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_ONE_MINUS_DST_ALPHA, GL_ONE);
+    if (samples_ > 1) {
+      glActiveTexture(GL_TEXTURE0);
+      glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, target.msaa_color.id());
+    } else {
+      glEnable(GL_BLEND);
+      glBlendFunc(GL_ONE_MINUS_DST_ALPHA, GL_ONE);
+    }
     glUseProgram(g.sky_program.id());
     const glm::mat4 inverse_view_projection(glm::inverse(view_projection_d));
     glUniformMatrix4fv(g.sky_u_inverse_view_projection, 1, GL_FALSE, glm::value_ptr(inverse_view_projection));
@@ -858,10 +881,12 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
     glUniform3fv(g.sky_u_zenith, 1, glm::value_ptr(light.zenith));
     glUniform1i(g.sky_u_display, display ? 1 : 0);
     glUniform1f(g.sky_u_exposure, light.exposure);
+    if (samples_ > 1) glUniform1i(g.sky_u_drawn, 0);
     glBindVertexArray(g.sky_vao.id());
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glBindVertexArray(0);
     glDisable(GL_BLEND);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
     glDepthMask(GL_TRUE);
     glEnable(GL_DEPTH_TEST);
     if (samples_ > 1 && depth_here) {

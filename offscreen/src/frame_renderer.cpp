@@ -22,10 +22,12 @@ namespace {
 
 // Lighting is computed per vertex (Gouraud): Lambert with one directional
 // light and a sky/ground hemisphere fill, in linear space; the fragment
-// shader only looks up the sun's shadow and multiplies. llvmpipe runs the
-// fragment shader once per sample, so with 4x MSAA every fragment
-// instruction costs four times: per-pixel normals and a 4-tap filter cost
-// more than the rest of the frame (measured, offscreen/README.md). The
+// shader only looks up the sun's shadow and multiplies. With MSAA,
+// llvmpipe's fragment code tests depth per sample but does not skip a quad
+// whose samples all fail (its source, lp_state_fs.c), and shades partly
+// covered edge pixels too: at 720p with 4x MSAA the fragment shader costs
+// 45 ms a frame against 23 with one sample (measured), so per-pixel normals
+// and a 4-tap filter cost more than the rest of the frame (offscreen/README.md). The
 // meshes are tessellated finely enough that the interpolated lighting is
 // smooth; the floor and plates are flat, where it is exact.
 // Two-sided: a surface seen from behind (bones, discs, the cloth's inside)
@@ -129,7 +131,7 @@ void main() {
 // the sky into the uncovered samples gives, at a quarter of the cost with 4x
 // MSAA. With MSAA this pass is also the resolve: it reads the samples
 // (texelFetch) and writes the single-sampled target, one full-screen pass
-// where a blit and then a blended sky were two (about 7 ms a 720p frame
+// where a blit and then a blended sky were two (about 4 ms a 720p frame
 // less on llvmpipe, measured). With one sample the sky is blended under what
 // was drawn (ONE_MINUS_DST_ALPHA, ONE). One triangle over the screen;
 // horizon to zenith by the elevation of each pixel's view ray: mix(horizon,
@@ -370,7 +372,7 @@ glm::dmat4 viewMatrix(const Camera& camera) {
 }
 
 FrameRenderer::FrameRenderer(GlContext& context, int width, int height, int samples, ColorOutputs outputs)
-    : gpu_(std::make_unique<Gpu>()), width_(width), height_(height), samples_(samples), outputs_(outputs) {
+    : gpu_(std::make_unique<Gpu>()), width_(width), height_(height), samples_(samples) {
   context.makeCurrent();
   GLint max_samples = 0, max_size = 0;
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);

@@ -143,7 +143,6 @@ class FrameRenderer {
   int width_;
   int height_;
   int samples_;
-  ColorOutputs outputs_;
 };
 
 /// The projection the renderer uses for `camera` at `aspect` (width / height).

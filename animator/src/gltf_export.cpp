@@ -317,7 +317,9 @@ void exportGlb(const std::string& path, const Scene& scene, const Motion& motion
       for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
         push(positions, up3 * glm::dvec3(mesh.positions[v]));
         push(normals, up3 * glm::dvec3(mesh.normals[v]));
-        joint_indices.insert(joint_indices.end(), mesh.joints[v].begin(), mesh.joints[v].end());
+        // glTF: a joint whose weight is zero is written as 0 (the validator warns otherwise).
+        for (std::size_t k = 0; k < mesh.joints[v].size(); ++k)
+          joint_indices.push_back(mesh.weights[v][k] == 0.0f ? std::uint16_t{0} : mesh.joints[v][k]);
         weights.insert(weights.end(), mesh.weights[v].begin(), mesh.weights[v].end());
       }
       const std::size_t count = mesh.positions.size();

@@ -24,7 +24,7 @@ if(TARGET liondance)
   set(work ${CMAKE_CURRENT_BINARY_DIR}/cli)
   file(MAKE_DIRECTORY ${work})
 
-  # The .glb of the default scene passes the Khronos glTF validator with no errors.
+  # The .glb of the default scene passes the Khronos glTF validator with no errors or warnings.
   add_test(NAME animator.glb_passes_gltf_validator
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/validate_glb.sh ${cli} ${LIONDANCE_SCENES_DIR}/default.json ${work})
 

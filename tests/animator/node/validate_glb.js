@@ -1,6 +1,7 @@
 #!/usr/bin/env node
 // Validates a glTF binary (.glb) with the Khronos glTF validator and exits
-// non-zero when it reports any error. Usage: node validate_glb.js FILE.glb
+// non-zero when it reports any error or warning (infos and hints are
+// printed as counts only). Usage: node validate_glb.js FILE.glb
 'use strict';
 const fs = require('fs');
 const path = require('path');
@@ -27,7 +28,7 @@ async function main() {
   console.log(`${file}: ${issues.numErrors} errors, ${issues.numWarnings} warnings, ` +
               `${issues.numInfos} infos, ${issues.numHints} hints; ` +
               `${info.animationCount || 0} animations, ${info.materialCount || 0} materials, ${info.drawCallCount || 0} draw calls`);
-  return issues.numErrors === 0 ? 0 : 1;
+  return issues.numErrors === 0 && issues.numWarnings === 0 ? 0 : 1;
 }
 
 main().then((code) => process.exit(code), (err) => {

@@ -48,6 +48,7 @@ glm::dmat4 nodeMatrix(const tinygltf::Node& node) {
 struct LoadContext {
   std::filesystem::path folder;  ///< the asset's folder: every file it names stays inside
   std::string pointer, why;      ///< set by a callback that refused
+  GltfModelCaps caps;
 };
 
 [[noreturn]] void refuse(const std::string& file, const std::string& pointer, const std::string& why) {
@@ -211,7 +212,8 @@ void checkDeclarations(const std::string& json_text, const std::string& file,
 
 class Reader {
  public:
-  Reader(const tinygltf::Model& model, const std::string& file) : model_(model), file_(file) {}
+  Reader(const tinygltf::Model& model, const std::string& file, const GltfModelCaps& caps)
+      : model_(model), file_(file), caps_(caps) {}
 
   [[noreturn]] void fail(const std::string& pointer, const std::string& why) const {
     throw InputError(file_, pointer, why);
@@ -337,7 +339,7 @@ class Reader {
     return out;
   }
 
-  void addMesh(int mesh_index, const glm::dmat4& transform, Model& out) const {
+  void addMesh(int mesh_index, const glm::dmat4& transform, Model& out) {
     const std::string mesh_pointer = "/meshes/" + std::to_string(mesh_index);
     if (mesh_index < 0 || static_cast<std::size_t>(mesh_index) >= model_.meshes.size())
       fail(mesh_pointer, "mesh index out of range");
@@ -350,10 +352,12 @@ class Reader {
         fail(pointer + "/mode", "only triangles (mode 4) are supported");
       const auto position = primitive.attributes.find("POSITION");
       if (position == primitive.attributes.end()) fail(pointer + "/attributes", "no POSITION");
+      count(parts_, 1, caps_.parts, "parts (primitives)", pointer);
       MeshPart part;
       part.name = mesh.name;
       const std::vector<float> xyz =
           read<float>(position->second, TINYGLTF_TYPE_VEC3, pointer + "/attributes/POSITION");
+      count(vertices_, xyz.size() / 3, caps_.vertices, "vertices", pointer + "/attributes/POSITION");
       for (std::size_t i = 0; i + 2 < xyz.size(); i += 3)
         part.positions.emplace_back(transform * glm::dvec4(xyz[i], xyz[i + 1], xyz[i + 2], 1.0));
       if (primitive.indices >= 0) {
@@ -362,6 +366,7 @@ class Reader {
         for (std::uint32_t i = 0; i < part.positions.size(); ++i) part.indices.push_back(i);
       }
       if (part.indices.size() % 3 != 0) fail(pointer + "/indices", "not a whole number of triangles");
+      count(triangles_, part.indices.size() / 3, caps_.triangles, "triangles", pointer + "/indices");
       for (std::uint32_t i : part.indices)
         if (i >= part.positions.size()) fail(pointer + "/indices", "index out of range");
       if (primitive.material >= 0 && static_cast<std::size_t>(primitive.material) < model_.materials.size()) {
@@ -397,6 +402,8 @@ class Reader {
           part.normals.emplace_back(glm::normalize(normal_matrix * glm::dvec3(n[i], n[i + 1], n[i + 2])));
       } else {
         // Flat normals: one vertex per triangle corner.
+        count(vertices_, part.indices.size() - std::min(part.indices.size(), part.positions.size()),
+              caps_.vertices, "vertices", pointer + "/attributes");
         MeshPart flat;
         flat.name = part.name;
         flat.base_color = part.base_color;
@@ -439,10 +446,21 @@ class Reader {
   }
 
  private:
+  /// Adds `n` to `total`, failing at `pointer` past `cap` (kMaxGltfModel*).
+  void count(std::size_t& total, std::size_t n, std::size_t cap, const char* what,
+             const std::string& pointer) const {
+    total += n;
+    if (total > cap)
+      fail(pointer, std::string("the model's parts would hold more than the cap of ") + std::to_string(cap) +
+                        " " + what + " together (each mesh counted once per node that places it)");
+  }
+
   const tinygltf::Model& model_;
   const std::string& file_;
   mutable std::map<int, std::shared_ptr<const Texture>> textures_;
   std::vector<bool> visited_;  ///< nodes already placed
+  GltfModelCaps caps_;
+  std::size_t parts_ = 0, vertices_ = 0, triangles_ = 0;  ///< of the parts placed so far
 };
 
 }  // namespace
@@ -450,8 +468,8 @@ class Reader {
 namespace {
 
 /// The default scene's meshes of a parsed glTF (or every mesh where there is no scene).
-Model modelFromGltf(const tinygltf::Model& gltf, const std::string& name) {
-  Reader reader(gltf, name);
+Model modelFromGltf(const tinygltf::Model& gltf, const std::string& name, const GltfModelCaps& caps) {
+  Reader reader(gltf, name, caps);
   Model model;
   if (!gltf.scenes.empty()) {
     const std::size_t scene = gltf.defaultScene >= 0 ? static_cast<std::size_t>(gltf.defaultScene) : 0;
@@ -496,7 +514,7 @@ Model loadConfined(const std::vector<unsigned char>& bytes, const std::string& n
                                                       static_cast<unsigned int>(json_text.size()), base_dir);
   if (!context.why.empty()) throw InputError(name, context.pointer, context.why);
   if (!ok) throw InputError(name, "", "cannot read glTF: " + (error.empty() ? warning : error));
-  return modelFromGltf(gltf, name);
+  return modelFromGltf(gltf, name, context.caps);
 }
 
 }  // namespace
@@ -510,10 +528,11 @@ Model loadModel(const std::string& path) {
   return loadConfined(bytes, path, context);
 }
 
-Model loadModelFromBytes(const std::string& bytes, const std::string& name) {
+Model loadModelFromBytes(const std::string& bytes, const std::string& name, const GltfModelCaps& caps) {
   if (bytes.size() > kMaxGltfFileBytes)
     throw InputError(name, "", "holds more than the cap of " + std::to_string(kMaxGltfFileBytes) + " bytes");
   LoadContext context;  // no folder: every file URI is refused
+  context.caps = caps;
   return loadConfined(std::vector<unsigned char>(bytes.begin(), bytes.end()), name, context);
 }
 

@@ -238,6 +238,61 @@ TEST(GltfModelConfinement, DeclaredSizesAreCappedBeforeAllocating) {
             std::string::npos);
 }
 
+// kTriangleGltf's triangle as `primitives` primitives of one mesh, placed
+// by `nodes` nodes: nodes x primitives parts from one 36-byte buffer.
+std::string reusedTriangle(int nodes, int primitives) {
+  std::string prims, node_list, scene;
+  for (int p = 0; p < primitives; ++p)
+    prims += std::string(p ? "," : "") + R"({"attributes": {"POSITION": 0}})";
+  for (int n = 0; n < nodes; ++n) {
+    node_list += std::string(n ? "," : "") + R"({"mesh": 0})";
+    scene += (n ? "," : "") + std::to_string(n);
+  }
+  std::string text = kTriangleGltf;
+  text = replaced(text, R"("scenes": [{"nodes": [0]}])", R"("scenes": [{"nodes": [)" + scene + "]}]");
+  text = replaced(text, R"([{"translation": [0, 0, 2], "children": [1]}, {"scale": [3, 3, 3], "mesh": 0}])",
+                  "[" + node_list + "]");
+  return replaced(text, R"([{"attributes": {"POSITION": 0}, "material": 0}])", "[" + prims + "]");
+}
+
+std::string capError(const std::string& text, const GltfModelCaps& caps) {
+  try {
+    loadModelFromBytes(text, "reused.gltf", caps);
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "reused.gltf");
+    return e.pointer() + ": " + e.reason();
+  }
+  return "";
+}
+
+TEST(GltfModelConfinement, PartsPlacedTogetherAreCapped) {
+  // Reuse counts: 3 nodes placing a mesh of 2 primitives are 6 parts.
+  const Model six = loadModelFromBytes(reusedTriangle(3, 2), "six.gltf");
+  EXPECT_EQ(six.parts.size(), 6u);
+  // The real cap on parts: 1 100 nodes x 64 primitives of one triangle
+  // (a 150 KiB file) would be 70 400 parts.
+  EXPECT_NE(
+      capError(reusedTriangle(1100, 64), {})
+          .find(": the model's parts would hold more than the cap of 65536 parts (primitives) together"),
+      std::string::npos);
+  // Vertices and triangles, with the caps lowered (the real ones, 2^24,
+  // take gigabytes to reach): 40 triangles placed.
+  GltfModelCaps caps;
+  caps.vertices = 100;
+  EXPECT_NE(capError(reusedTriangle(20, 2), caps).find("more than the cap of 100 vertices together"),
+            std::string::npos);
+  caps = GltfModelCaps{};
+  caps.triangles = 30;
+  const std::string triangles = capError(reusedTriangle(20, 2), caps);
+  EXPECT_NE(
+      triangles.find(
+          "/meshes/0/primitives/0/indices: the model's parts would hold more than the cap of 30 triangles"),
+      std::string::npos)
+      << triangles;
+  caps.triangles = 40;  // exactly at the cap: loads
+  EXPECT_EQ(loadModelFromBytes(reusedTriangle(20, 2), "forty.gltf", caps).parts.size(), 40u);
+}
+
 TEST(GltfModelConfinement, TheFileItselfIsCheckedBeforeReading) {
   const auto dir = test::scratchDir();
   std::filesystem::create_directories(dir / "folder.glb");

@@ -12,6 +12,26 @@
 
 namespace liondance {
 
+/// The caps loadModel enforces.
+constexpr std::size_t kMaxGltfFileBytes = std::size_t{256} << 20;  ///< the .glb/.gltf, and each file it names
+constexpr std::size_t kMaxGltfBufferBytes = std::size_t{256} << 20;  ///< all buffers' byteLength together
+constexpr std::size_t kMaxGltfAccessorCount = std::size_t{1} << 24;  ///< elements of one accessor
+constexpr int kMaxGltfImageSide = 8192;                              ///< pixels, each side of an image
+constexpr std::size_t kMaxGltfImagePixels = std::size_t{1} << 24;  ///< pixels of one image (64 MiB as RGBA8)
+/// What all the parts hold together, as placed: a mesh that n nodes place
+/// (or a primitive listed n times) counts n times, so a small file that
+/// reuses one accessor cannot expand to gigabytes.
+constexpr std::size_t kMaxGltfModelParts = std::size_t{1} << 16;
+constexpr std::size_t kMaxGltfModelVertices = std::size_t{1} << 24;
+constexpr std::size_t kMaxGltfModelTriangles = std::size_t{1} << 24;
+
+/// The caps on a model's parts together (kMaxGltfModel* unless a test lowers them).
+struct GltfModelCaps {
+  std::size_t parts = kMaxGltfModelParts;
+  std::size_t vertices = kMaxGltfModelVertices;
+  std::size_t triangles = kMaxGltfModelTriangles;
+};
+
 /// Reads a .glb or .gltf file: the default scene's nodes (matrix or TRS,
 /// accumulated down the tree), their meshes' triangle primitives (POSITION,
 /// NORMAL, optional indices; flat normals when NORMAL is absent) and each
@@ -27,14 +47,7 @@ Model loadModel(const std::string& path);
 /// from memory (the fuzz target's entry point): buffers and images must be
 /// inside (the GLB chunk or data: URIs); one naming a file is an error.
 /// `name` stands for the file in errors.
-Model loadModelFromBytes(const std::string& bytes, const std::string& name);
-
-/// The caps loadModel enforces.
-constexpr std::size_t kMaxGltfFileBytes = std::size_t{256} << 20;  ///< the .glb/.gltf, and each file it names
-constexpr std::size_t kMaxGltfBufferBytes = std::size_t{256} << 20;  ///< all buffers' byteLength together
-constexpr std::size_t kMaxGltfAccessorCount = std::size_t{1} << 24;  ///< elements of one accessor
-constexpr int kMaxGltfImageSide = 8192;                              ///< pixels, each side of an image
-constexpr std::size_t kMaxGltfImagePixels = std::size_t{1} << 24;  ///< pixels of one image (64 MiB as RGBA8)
+Model loadModelFromBytes(const std::string& bytes, const std::string& name, const GltfModelCaps& caps = {});
 
 /// Writes `model` as a binary glTF (.glb), one node and mesh per part, through
 /// a temporary file. The bytes depend only on `model`. Base colour factors

@@ -381,11 +381,20 @@ Model makePoleMesh(int segments) {
   return Model{{post, bands, rim, plate}};
 }
 
-Model makePoleImpostor(bool banded) {
+float plateImpostorRadius(int corners) {
+  // A regular n-gon of circumradius R has area (n / 2) R^2 sin(2 pi / n).
+  const double n = corners;
+  return static_cast<float>(
+      std::sqrt(3.14159265358979323846 / (0.5 * n * std::sin(2.0 * 3.14159265358979323846 / n))));
+}
+
+Model makePoleImpostor(bool banded, int corners) {
   // Quads across the pole's axis (the post's width), turned by the renderer
   // to face the camera (or the sun), whose edges' normals point left and
   // right and towards the camera (-y), so the shading goes round as on the
-  // post; and the plate as a polygon (a fan from its first corner) on top.
+  // post; and the plate as a polygon (a fan from its first corner) on top,
+  // with the disc's area (see kPlateImpostorCorners).
+  if (corners < 3) throw std::invalid_argument("makePoleImpostor: a plate needs 3 corners or more");
   MeshPart post;
   post.name = "pole";
   post.base_color = kPostRed;
@@ -412,10 +421,10 @@ Model makePoleImpostor(bool banded) {
   MeshPart plate;
   plate.name = "plate";
   plate.base_color = kPlateColour;
-  const int corners = banded ? 10 : 6;
+  const float radius = plateImpostorRadius(corners);
   for (int i = 0; i < corners; ++i) {
     const float a = 2.0f * kPi * static_cast<float>(i) / static_cast<float>(corners);
-    plate.positions.push_back({std::cos(a), std::sin(a), 1.0f});
+    plate.positions.push_back({radius * std::cos(a), radius * std::sin(a), 1.0f});
     plate.normals.push_back({0.0f, 0.0f, 1.0f});
   }
   for (int i = 1; i + 1 < corners; ++i)

@@ -85,10 +85,10 @@ glm::dmat4 facing(const Pole& p, glm::dvec2 towards) {
 }
 
 /// Every pole at its real height, scaled to its plate radius, with the
-/// level of detail its plate's projected radius calls for: the full mesh
-/// near, the banded impostor, and the bare one farthest. An impostor faces
-/// the camera and casts no shadow; a second, bare one turned to the sun
-/// (which the camera does not draw) casts the post's shadow instead.
+/// level of detail its plate's projected radius calls for (scene_view.h):
+/// the full mesh near, the banded impostors, and the bare one farthest. An
+/// impostor faces the camera and casts no shadow; a bare twin turned to the
+/// sun (which the camera does not draw) casts the pole's shadow instead.
 void addPoles(const Scene& scene, const RenderSettings& settings, const SceneModels& models,
               const Camera& camera, double pixels_per_metre, std::vector<DrawItem>& items) {
   const glm::dvec2 sun(settings.light.direction);
@@ -97,9 +97,11 @@ void addPoles(const Scene& scene, const RenderSettings& settings, const SceneMod
     const double distance = std::max(glm::length(top - camera.eye), 1e-6);
     const double plate_pixels = p.radius * pixels_per_metre / distance;
     int impostor = -1;
-    if (models.pole_far >= 0 && plate_pixels < kFarPoleBelowPixels)
+    if (plate_pixels < kFarPoleBelowPixels)
       impostor = models.pole_far;
-    else if (models.pole_coarse >= 0 && plate_pixels < kCoarsePoleBelowPixels)
+    else if (plate_pixels < kMidPoleBelowPixels)
+      impostor = models.pole_mid;
+    else if (plate_pixels < kCoarsePoleBelowPixels)
       impostor = models.pole_coarse;
     if (impostor < 0) {
       items.push_back({models.pole,
@@ -112,7 +114,8 @@ void addPoles(const Scene& scene, const RenderSettings& settings, const SceneMod
                   glm::vec4(1.0f)};
     seen.casts_shadow = false;
     items.push_back(seen);
-    DrawItem shadow{models.pole_far, glm::mat4(facing(p, sun)), glm::vec4(1.0f)};
+    const int twin = impostor == models.pole_far || models.pole_twin < 0 ? models.pole_far : models.pole_twin;
+    DrawItem shadow{twin, glm::mat4(facing(p, sun)), glm::vec4(1.0f)};
     shadow.drawn = false;
     items.push_back(shadow);
   }
@@ -142,8 +145,10 @@ SceneModels loadSceneModels(FrameRenderer& renderer, const AssetSettings& assets
   // Levels of detail only for the shipped meshes (a scene's own are drawn as they are).
   const std::filesystem::path shipped(defaultAssetsDir());
   if (std::filesystem::path(assets.pole) == shipped / "pole.glb") {
-    m.pole_coarse = renderer.addModel(makePoleImpostor(true));
-    m.pole_far = renderer.addModel(makePoleImpostor(false));
+    m.pole_coarse = renderer.addModel(makePoleImpostor(true, kCoarsePlateCorners));
+    m.pole_mid = renderer.addModel(makePoleImpostor(true, kMidPlateCorners));
+    m.pole_far = renderer.addModel(makePoleImpostor(false, kFarPlateCorners));
+    m.pole_twin = renderer.addModel(makePoleImpostor(false, kTwinPlateCorners));
   }
   if (std::filesystem::path(assets.ground) == shipped / "ground.glb")
     m.ground_coarse = renderer.addModel(makeGroundCoarse());

@@ -59,6 +59,35 @@ TEST(DefaultAssets, PoleIsAPaintedPostUnderAPlateOfRadiusOne) {
   EXPECT_GT(pole.parts[1].base_color.g, pole.parts[0].base_color.g);  // gold bands on a red post
 }
 
+TEST(DefaultAssets, ImpostorPlatesHaveTheDiscsAreaWithTheirCorners) {
+  for (int corners : {4, 6, 8}) {
+    for (bool banded : {false, true}) {
+      const Model impostor = makePoleImpostor(banded, corners);
+      ASSERT_EQ(impostor.parts.size(), banded ? 3u : 2u);
+      const MeshPart& plate = impostor.parts.back();
+      EXPECT_EQ(plate.name, "plate");
+      EXPECT_EQ(plate.positions.size(), static_cast<std::size_t>(corners));
+      EXPECT_EQ(plate.triangleCount(), static_cast<std::size_t>(corners - 2));
+      // The fan's area against the unit disc's (pi): the same within float error.
+      double area = 0.0;
+      for (std::size_t t = 0; t + 2 < plate.indices.size(); t += 3) {
+        const glm::vec3 a = plate.positions[plate.indices[t]], b = plate.positions[plate.indices[t + 1]],
+                        c = plate.positions[plate.indices[t + 2]];
+        area += 0.5 * glm::cross(b - a, c - a).z;
+      }
+      EXPECT_NEAR(area, 3.14159265358979, 1e-5) << corners << " corners";
+      EXPECT_NEAR(plate.positions[0].x, plateImpostorRadius(corners), 1e-6f);  // a corner at +x
+      // The post: 1 ribbon bare, 3 banded, 2 triangles each.
+      std::size_t post_triangles = 0;
+      for (std::size_t i = 0; i + 1 < impostor.parts.size(); ++i)
+        post_triangles += impostor.parts[i].triangleCount();
+      EXPECT_EQ(post_triangles, banded ? 6u : 2u);
+    }
+  }
+  EXPECT_NEAR(plateImpostorRadius(4), std::sqrt(3.14159265358979 / 2.0), 1e-6);  // a square of area pi
+  EXPECT_THROW(makePoleImpostor(false, 2), std::invalid_argument);
+}
+
 TEST(DefaultAssets, FloorTileIsBoardsAndSeamsWithoutOverlap) {
   const Model ground = defaultAssets()[0].make();
   ASSERT_EQ(defaultAssets()[0].file, "ground.glb");

@@ -245,28 +245,35 @@ TEST(LevelOfDetail, FarPolesGetImpostorsThatFaceTheCamera) {
   models.pole = 1;
   models.pole_coarse = 2;
   models.pole_far = 3;
+  models.pole_mid = 4;
+  models.pole_twin = 5;
   Camera camera;
   camera.target = {0.0, 0.0, scene.poles[0].height};
   // 360 px high, 45 degrees: a 0.15 m plate is 65 px wide over the distance in metres.
   auto poles = [&](const glm::dvec3& offset) {
     camera.eye = camera.target + offset;
-    return itemsOf(buildFrame(scene, s, models, nullptr, camera), {1, 2, 3});
+    return itemsOf(buildFrame(scene, s, models, nullptr, camera), {1, 2, 3, 4, 5});
   };
   std::vector<DrawItem> near = poles({0.0, -4.0, 1.0});  // ~16 px
   ASSERT_EQ(near.size(), 1u);
   EXPECT_EQ(near[0].model, models.pole);
   EXPECT_TRUE(near[0].casts_shadow && near[0].drawn);
 
+  std::vector<DrawItem> coarse = poles({-4.0, -4.0, 2.0});  // ~10.8 px
+  ASSERT_EQ(coarse.size(), 2u);
+  EXPECT_EQ(coarse[0].model, models.pole_coarse);
+  EXPECT_EQ(coarse[1].model, models.pole_twin);
+
   std::vector<DrawItem> middle = poles({-8.0, -8.0, 3.0});  // ~5.5 px
   ASSERT_EQ(middle.size(), 2u);
-  EXPECT_EQ(middle[0].model, models.pole_coarse);
+  EXPECT_EQ(middle[0].model, models.pole_mid);
   EXPECT_TRUE(middle[0].drawn);
   EXPECT_FALSE(middle[0].casts_shadow);
   // Its face (local -y) turned towards the eye, seen from above.
   const glm::dvec3 face = -glm::normalize(glm::dvec3(glm::dmat4(middle[0].transform)[1]));
   EXPECT_NEAR(glm::dot(face, glm::normalize(glm::dvec3(-1.0, -1.0, 0.0))), 1.0, 1e-6);
-  // Its shadow: the bare impostor facing the sun, not drawn by the camera.
-  EXPECT_EQ(middle[1].model, models.pole_far);
+  // Its shadow: the bare twin facing the sun, not drawn by the camera.
+  EXPECT_EQ(middle[1].model, models.pole_twin);
   EXPECT_FALSE(middle[1].drawn);
   EXPECT_TRUE(middle[1].casts_shadow);
   const glm::dvec3 sun = glm::normalize(glm::dvec3(s.light.direction.x, s.light.direction.y, 0.0));
@@ -276,8 +283,11 @@ TEST(LevelOfDetail, FarPolesGetImpostorsThatFaceTheCamera) {
   ASSERT_EQ(far.size(), 2u);
   EXPECT_EQ(far[0].model, models.pole_far);
   EXPECT_TRUE(far[0].drawn);
+  EXPECT_EQ(far[1].model, models.pole_far);  // the far poles' twin is their own impostor
+  EXPECT_TRUE(far[1].casts_shadow);
 
-  models.pole_coarse = models.pole_far = -1;  // a scene's own pole mesh: no level of detail
+  models.pole_coarse = models.pole_far = models.pole_mid = models.pole_twin =
+      -1;  // a scene's own pole mesh: no level of detail
   far = poles({0.0, -60.0, 10.0});
   ASSERT_EQ(far.size(), 1u);
   EXPECT_EQ(far[0].model, models.pole);

@@ -43,10 +43,20 @@ Model makePoleMesh(int segments);
 
 /// The far poles' levels of detail, for a renderer that turns them to face
 /// the camera: the post as quads across its axis (in the x-z plane, facing
-/// -y), and the plate as a polygon on top. `banded`: the gold bands and a
-/// 10-sided plate (14 triangles); else the red post and a hexagonal plate
-/// (6 triangles).
-Model makePoleImpostor(bool banded);
+/// -y), and the plate as a regular polygon of `corners` corners on top, one
+/// at +x, with the unit disc's area (circumradius plateImpostorRadius).
+/// `banded`: the gold bands (6 triangles for the post); else the red post
+/// alone (2). The plate is corners - 2 triangles. std::invalid_argument
+/// below 3 corners.
+Model makePoleImpostor(bool banded, int corners);
+
+/// The circumradius of a regular polygon of `corners` corners with the unit
+/// disc's area: an impostor's plate covers what the disc covers, so a pole
+/// neither brightens nor fades where its level of detail changes. Its
+/// outline lies within radius - 1 outside the circle (at the corners) and
+/// 1 - radius x cos(pi / corners) inside it: 0.25 and 0.11 for 4 corners,
+/// 0.10 and 0.05 for 6, 0.05 and 0.03 for 8 (times the plate's radius).
+float plateImpostorRadius(int corners);
 
 /// A floor tile without seams, the boards' colour: the far floor's level of
 /// detail (where a seam would be under half a pixel wide).

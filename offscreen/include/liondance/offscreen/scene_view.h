@@ -13,8 +13,9 @@
 namespace liondance {
 
 /// Model indices in a FrameRenderer, one per asset. Levels of detail, made
-/// only when the scene uses the shipped mesh (-1: none): `pole_coarse` (the
-/// banded impostor) and `pole_far` (the bare one) for the poles,
+/// only when the scene uses the shipped mesh (-1: none): `pole_coarse` and
+/// `pole_mid` (banded impostors), `pole_far` (the bare one) and `pole_twin`
+/// (bare, casting the shadow of a coarse or mid impostor) for the poles,
 /// `ground_coarse` (the floor tile without seams) for the far floor.
 /// The lion head's moving parts (default_assets.h: the jaw, the eyelids) are
 /// models of their own when its file has them (-1: none; `lion_head` is then
@@ -24,18 +25,29 @@ namespace liondance {
 struct SceneModels {
   int ground = -1, pole = -1, pole_coarse = -1, bone = -1, lion_head = -1, lion_body = -1;
   int lion_jaw = -1, lion_eyelid_left = -1, lion_eyelid_right = -1;
-  int pole_far = -1, ground_coarse = -1;
+  int pole_far = -1, ground_coarse = -1, pole_mid = -1, pole_twin = -1;
 };
 
-/// A pole whose plate projects to a radius below this many pixels is drawn
-/// as the banded impostor (default_assets.h), turned to face the camera: the
-/// post's outline is exact (a cylinder's silhouette is a band of its width),
-/// the 10-sided plate's within radius × (1 - cos(π / 10)) < 0.7 px of the
-/// circle's.
+/// The poles' levels of detail, by the radius in pixels their plate projects
+/// to. Each impostor (default_assets.h) is turned to face the camera: the
+/// post's outline is exact (a cylinder's silhouette is a band of its width)
+/// and the plate a polygon with the disc's area, whose outline stays within
+/// 0.76 px of the circle's in its range (plateImpostorRadius). Triangles
+/// matter: llvmpipe pays per triangle (setup and binning) as much as for a
+/// few pixels, and the field's camera sees 2 000–2 700 poles, most of them
+/// far. Below kCoarsePoleBelowPixels the banded impostor with an 8-cornered
+/// plate (12 triangles; the full mesh has 90–216); below kMidPoleBelowPixels
+/// the same with 6 corners (10); below kFarPoleBelowPixels the bare post
+/// with a 4-cornered plate (4). The impostors cast no shadow: a bare twin
+/// turned to the sun does, with a 6-cornered plate (`pole_twin`, 6
+/// triangles), the far poles' twin being their own impostor.
 constexpr double kCoarsePoleBelowPixels = 14.0;
-/// Below this, the bare impostor: no bands, a hexagonal plate (within
-/// radius × (1 - cos(π / 6)) < 0.4 px).
+constexpr double kMidPoleBelowPixels = 7.5;
 constexpr double kFarPoleBelowPixels = 3.0;
+constexpr int kCoarsePlateCorners = 8;
+constexpr int kMidPlateCorners = 6;
+constexpr int kFarPlateCorners = 4;
+constexpr int kTwinPlateCorners = 6;
 /// Half the side of a floor tile as laid (m): tiles are about 2 m square.
 constexpr double kFloorTileHalf = 1.0;
 /// A floor tile whose nearest point is so far that its seams project under

@@ -119,7 +119,8 @@ CommandRun addRenderCommand(CLI::App& app) {
   sub->add_option("--backend", o->backend, "auto (EGL device, EGL surfaceless, OSMesa), osmesa or egl");
   sub->add_option("--device", o->device,
                   "EGL device index (default: $LIONDANCE_EGL_DEVICE, else the first GPU)");
-  sub->add_option("--png-compression", o->png_compression, "PNG zlib level 0..9 (default 1, fast)");
+  sub->add_option("--png-compression", o->png_compression,
+                  "PNG deflate level 0..9 (default 1, fast; 9 smallest)");
   sub->add_option("--exr-compression", o->exr_compression,
                   "EXR: zip (default, fast level), none, rle or piz");
   sub->add_option("--threads", o->threads, "Encoder threads (default: one per hardware thread)");

@@ -7,7 +7,7 @@ packages=(
   build-essential cmake pkg-config git ca-certificates
   libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri
   libglm-dev libtinygltf-dev libstb-dev nlohmann-json3-dev libcli11-dev
-  libopenimageio-dev openimageio-tools libopenexr-dev libpng-dev time
+  libopenimageio-dev openimageio-tools libopenexr-dev libpng-dev libdeflate-dev time
   python3 python3-glad python3-jsonschema
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev

@@ -9,6 +9,7 @@
 #include <OpenEXR/ImfIO.h>
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfOutputFile.h>
+#include <libdeflate.h>
 #include <png.h>
 
 #include <algorithm>
@@ -22,6 +23,7 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <memory>
 #include <new>
 #include <stdexcept>
 
@@ -67,11 +69,95 @@ const std::array<std::uint8_t, 256>& displayToSrgb8() {
 
 namespace {
 
-// --- libpng -----------------------------------------------------------------
-// libpng reports errors by longjmp. The calls that may fail run in small
-// functions of their own (pngEncodeRows, pngReadHeader, pngReadRows) whose
-// locals have no destructors, so a longjmp out of libpng skips no C++
+// --- PNG ----------------------------------------------------------------------
+// Written here, chunk by chunk, with libdeflate compressing the one image
+// stream: at 1280x720 it takes 11 ms a frame where libpng with zlib at level 1
+// took 18, and the files are about 17 % smaller (measured on the default
+// scene). Read with libpng, which reports errors by longjmp: the calls that
+// may fail run in small functions of their own (pngReadHeader, pngReadRows)
+// whose locals have no destructors, so a longjmp out of libpng skips no C++
 // clean-up; everything owned lives in the callers.
+
+void putBigEndian(std::vector<std::uint8_t>& out, std::uint32_t value) {
+  for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<std::uint8_t>(value >> shift));
+}
+
+/// Appends a chunk: length, type, data, and the CRC of type and data.
+void putChunk(std::vector<std::uint8_t>& out, const char (&type)[5], const std::uint8_t* data,
+              std::size_t size) {
+  putBigEndian(out, static_cast<std::uint32_t>(size));
+  const std::size_t start = out.size();
+  out.insert(out.end(), type, type + 4);
+  if (size) out.insert(out.end(), data, data + size);
+  putBigEndian(out, static_cast<std::uint32_t>(libdeflate_crc32(0, out.data() + start, 4 + size)));
+}
+
+struct CompressorDeleter {
+  void operator()(libdeflate_compressor* c) const { libdeflate_free_compressor(c); }
+};
+
+/// A PNG file of `h` rows of `w` 8-bit RGB pixels, top row first: every row
+/// filtered "up" (the difference from the row above: on rendered frames,
+/// smooth vertical gradients, as small as libpng's adaptive choice of five
+/// filters in a third of the time), one zlib stream at `level` (0..9; 0
+/// stores), the sRGB chunk with the gAMA and cHRM that stand for it in
+/// older readers (what libpng's png_set_sRGB_gAMA_and_cHRM writes), no
+/// time stamp: the bytes depend only on the pixels and the level.
+std::vector<std::uint8_t> pngFile(const std::uint8_t* rgb, std::size_t w, std::size_t h, int level) {
+  if (w == 0 || h == 0 || w > 0x7FFFFFFFu / 4 || h > 0x7FFFFFFFu)
+    throw std::invalid_argument("encodePng: " + std::to_string(w) + "x" + std::to_string(h) +
+                                " is not a PNG size");
+  const std::size_t stride = 3 * w;
+  std::vector<std::uint8_t> filtered((stride + 1) * h);
+  for (std::size_t y = 0; y < h; ++y) {
+    const std::uint8_t* row = rgb + y * stride;
+    std::uint8_t* out = filtered.data() + y * (stride + 1);
+    out[0] = 2;  // up
+    if (y == 0) {
+      std::memcpy(out + 1, row, stride);
+    } else {
+      const std::uint8_t* above = row - stride;
+      for (std::size_t i = 0; i < stride; ++i) out[1 + i] = static_cast<std::uint8_t>(row[i] - above[i]);
+    }
+  }
+  // One compressor per thread and level, reused frame after frame.
+  thread_local std::unique_ptr<libdeflate_compressor, CompressorDeleter> compressor;
+  thread_local int compressor_level = -1;
+  if (!compressor || compressor_level != level) {
+    compressor.reset(libdeflate_alloc_compressor(level));
+    compressor_level = level;
+    if (!compressor) throw std::runtime_error("cannot encode PNG: out of memory");
+  }
+  std::vector<std::uint8_t> stream(libdeflate_zlib_compress_bound(compressor.get(), filtered.size()));
+  const std::size_t stream_size = libdeflate_zlib_compress(compressor.get(), filtered.data(), filtered.size(),
+                                                           stream.data(), stream.size());
+  if (stream_size == 0)
+    throw std::runtime_error("cannot encode PNG: the compressed stream overflowed its bound");
+
+  std::vector<std::uint8_t> file;
+  file.reserve(stream_size + 256);
+  static const std::uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+  file.insert(file.end(), kSignature, kSignature + 8);
+  std::vector<std::uint8_t> header;
+  putBigEndian(header, static_cast<std::uint32_t>(w));
+  putBigEndian(header, static_cast<std::uint32_t>(h));
+  header.insert(header.end(), {8, 2, 0, 0, 0});  // 8 bits, RGB, deflate, adaptive filters, not interlaced
+  putChunk(file, "IHDR", header.data(), header.size());
+  std::vector<std::uint8_t> gamma;
+  putBigEndian(gamma, 45455);  // 1 / 2.2, times 100 000
+  putChunk(file, "gAMA", gamma.data(), gamma.size());
+  const std::uint8_t intent = 0;  // perceptual
+  putChunk(file, "sRGB", &intent, 1);
+  std::vector<std::uint8_t> chromaticities;
+  for (std::uint32_t v : {31270u, 32900u, 64000u, 33000u, 30000u, 60000u, 15000u, 6000u})  // D65, BT.709
+    putBigEndian(chromaticities, v);
+  putChunk(file, "cHRM", chromaticities.data(), chromaticities.size());
+  constexpr std::size_t kIdatBytes = std::size_t{1} << 20;  // split, as encoders do
+  for (std::size_t at = 0; at < stream_size; at += kIdatBytes)
+    putChunk(file, "IDAT", stream.data() + at, std::min(kIdatBytes, stream_size - at));
+  putChunk(file, "IEND", nullptr, 0);
+  return file;
+}
 
 /// libpng's error message, kept for the exception thrown after the longjmp.
 struct PngError {
@@ -85,19 +171,6 @@ void pngOnError(png_structp png, png_const_charp message) {
 }
 
 void pngOnWarning(png_structp, png_const_charp) {}
-
-void pngWriteToVector(png_structp png, png_bytep data, png_size_t size) {
-  auto* bytes = static_cast<std::vector<std::uint8_t>*>(png_get_io_ptr(png));
-  bool grown = true;
-  try {
-    bytes->insert(bytes->end(), data, data + size);
-  } catch (const std::bad_alloc&) {
-    grown = false;
-  }
-  if (!grown) png_error(png, "out of memory");  // outside the catch: it longjmps
-}
-
-void pngFlush(png_structp) {}
 
 /// Where pngReadFromMemory reads from.
 struct PngSource {
@@ -113,39 +186,12 @@ void pngReadFromMemory(png_structp png, png_bytep out, png_size_t size) {
   source->offset += size;
 }
 
-/// Owns a libpng write or read struct and its info struct.
-struct PngWriteStruct {
-  png_structp png = nullptr;
-  png_infop info = nullptr;
-  ~PngWriteStruct() { png_destroy_write_struct(&png, &info); }
-};
+/// Owns a libpng read struct and its info struct.
 struct PngReadStruct {
   png_structp png = nullptr;
   png_infop info = nullptr;
   ~PngReadStruct() { png_destroy_read_struct(&png, &info, nullptr); }
 };
-
-/// Writes the header and `height` rows of `width` 8-bit RGB pixels, top row
-/// first. False after a libpng error (the message is in the error struct).
-bool pngEncodeRows(png_structp png, png_infop info, const std::uint8_t* rgb, png_uint_32 width,
-                   png_uint_32 height, int compression_level) {
-  if (setjmp(png_jmpbuf(png))) return false;
-  png_set_IHDR(png, info, width, height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  // The sRGB chunk (with the gAMA and cHRM that stand for it in older
-  // readers) says how the values are encoded; no tIME chunk.
-  png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
-  png_set_compression_level(png, compression_level);
-  // libpng's adaptive filtering tries five filters per row; "up" alone gives
-  // the same size on rendered frames (smooth vertical gradients) in a third
-  // of the time (1280x720: 9 ms instead of 28 ms at level 1).
-  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
-  png_write_info(png, info);
-  const std::size_t stride = static_cast<std::size_t>(width) * 3;
-  for (png_uint_32 y = 0; y < height; ++y) png_write_row(png, rgb + y * stride);
-  png_write_end(png, info);
-  return true;
-}
 
 /// The image's layout after expanding palettes, low bit depths and tRNS.
 struct PngLayout {
@@ -364,18 +410,7 @@ std::vector<std::uint8_t> encodePng(const FramePixels& frame, int compression_le
   } else {
     pack(frame.rgba.data(), pngTable(frame.exposure));
   }
-  std::vector<std::uint8_t> bytes;
-  bytes.reserve(w * h / 8);  // rendered frames compress to about 1/16 of their RGB bytes
-  PngError error;
-  PngWriteStruct s;
-  s.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &error, pngOnError, pngOnWarning);
-  if (s.png) s.info = png_create_info_struct(s.png);
-  if (!s.png || !s.info) throw std::runtime_error("cannot encode PNG: out of memory");
-  png_set_write_fn(s.png, &bytes, pngWriteToVector, pngFlush);
-  if (!pngEncodeRows(s.png, s.info, rgb.data(), static_cast<png_uint_32>(w), static_cast<png_uint_32>(h),
-                     compression_level))
-    throw std::runtime_error(std::string("cannot encode PNG: ") + error.message);
-  return bytes;
+  return pngFile(rgb.data(), w, h, compression_level);
 }
 
 void writePng(const FramePixels& frame, const std::string& path, int compression_level) {

@@ -146,6 +146,71 @@ TEST(FrameImage, PngIsRgbEightBitWithAnSrgbChunkAndNoTime) {
   EXPECT_EQ(std::find(chunks.begin(), chunks.end(), "tIME"), chunks.end());
 }
 
+/// CRC-32 (ISO 3309, as PNG uses it), bit by bit: independent of the encoder's.
+std::uint32_t crc32Of(const std::uint8_t* data, std::size_t size) {
+  std::uint32_t c = 0xFFFFFFFFu;
+  for (std::size_t i = 0; i < size; ++i) {
+    c ^= data[i];
+    for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xEDB88320u & (0u - (c & 1u)));
+  }
+  return c ^ 0xFFFFFFFFu;
+}
+
+std::uint32_t bigEndian(const std::vector<std::uint8_t>& b, std::size_t at) {
+  return static_cast<std::uint32_t>(b[at]) << 24 | static_cast<std::uint32_t>(b[at + 1]) << 16 |
+         static_cast<std::uint32_t>(b[at + 2]) << 8 | b[at + 3];
+}
+
+TEST(FrameImage, PngChunksAreInOrderWithValidChecksums) {
+  // 1024x1024 of noise, stored (level 0): about 3 MiB of image stream, so
+  // more than one IDAT chunk; and a small frame at the default level.
+  FramePixels noise;
+  noise.width = noise.height = 1024;
+  noise.display.resize(1024 * 1024 * 4);
+  std::uint32_t x = 12345;
+  for (std::uint8_t& v : noise.display) {
+    x = x * 1664525u + 1013904223u;
+    v = static_cast<std::uint8_t>(x >> 24);
+  }
+  for (const auto& [frame, level] : {std::pair<FramePixels, int>{noise, 0}, {madeUpFrame(32, 16), 1}}) {
+    const std::vector<std::uint8_t> png = encodePng(frame, level);
+    ASSERT_GT(png.size(), 8u);
+    EXPECT_EQ(std::vector<std::uint8_t>(png.begin(), png.begin() + 8),
+              (std::vector<std::uint8_t>{0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'}));
+    std::vector<std::string> types;
+    std::size_t at = 8;
+    while (at + 12 <= png.size()) {
+      const std::size_t length = bigEndian(png, at);
+      ASSERT_LE(at + 12 + length, png.size());
+      types.emplace_back(reinterpret_cast<const char*>(&png[at + 4]), 4);
+      EXPECT_EQ(bigEndian(png, at + 8 + length), crc32Of(&png[at + 4], 4 + length)) << types.back();
+      at += 12 + length;
+    }
+    EXPECT_EQ(at, png.size());  // nothing after IEND
+    ASSERT_GE(types.size(), 6u);
+    EXPECT_EQ(std::vector<std::string>(types.begin(), types.begin() + 4),
+              (std::vector<std::string>{"IHDR", "gAMA", "sRGB", "cHRM"}));
+    EXPECT_EQ(types.back(), "IEND");
+    const auto idat = static_cast<std::size_t>(std::count(types.begin(), types.end(), "IDAT"));
+    EXPECT_EQ(idat, types.size() - 5);
+    if (level == 0) {
+      EXPECT_GE(idat, 3u);  // split at 1 MiB
+    }
+    EXPECT_EQ(encodePng(frame, level), png);  // the same bytes again
+  }
+  // And they decode to the pixels (noise: no filter or compression can hide an error).
+  const auto dir = test::scratchDir();
+  writePng(noise, (dir / "noise.png").string(), 0);
+  const ImageData image = readImage((dir / "noise.png").string());
+  ASSERT_EQ(image.width, 1024);
+  for (int y : {0, 1, 511, 1023})
+    for (int xx : {0, 1, 700, 1023})
+      for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(image.at(xx, y, c) * 255.0f,
+                    displayToSrgb8()[noise.display[4 * ((1023 - y) * 1024 + xx) + c]], 1e-3)
+            << xx << "," << y << "," << c;
+}
+
 TEST(FrameImage, ExrBytesDependOnThePixelsAlone) {
   const FramePixels frame = madeUpFrame(40, 24);
   const std::vector<std::uint8_t> a = encodeExr(frame), b = encodeExr(frame);

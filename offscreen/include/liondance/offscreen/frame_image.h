@@ -1,5 +1,5 @@
 #pragma once
-// Frames to files, through libpng and OpenEXR (which no other file
+// Frames to files, through libdeflate, libpng and OpenEXR (which no other file
 // includes): PNG 8-bit sRGB RGB after exposure and a filmic tone map
 // (toneMappedSrgb8), EXR half RGBA (linear) + float Z (camera
 // distance, metres; +infinity where nothing was drawn). A frame is encoded in
@@ -37,8 +37,9 @@ float halfToFloat(std::uint16_t half);
 std::vector<float> cameraDistance(const FramePixels& frame);
 
 /// The PNG file's bytes: 8-bit sRGB RGB, rows top first, the "up" filter,
-/// zlib level `compression_level` 0..9 (1: fast, the default; 6: libpng's
-/// default). Throws std::runtime_error with libpng's message.
+/// one zlib stream from libdeflate at level `compression_level` 0..9 (0:
+/// stored; 1: fast, the default; 9: smallest). std::invalid_argument for a
+/// level outside 0..9, std::runtime_error when memory runs out.
 std::vector<std::uint8_t> encodePng(const FramePixels& frame, int compression_level);
 /// encodePng, then written atomically; std::runtime_error naming `path`.
 void writePng(const FramePixels& frame, const std::string& path, int compression_level);

@@ -31,7 +31,7 @@ struct RenderOptions {
   std::vector<ImageFormat> formats{ImageFormat::kPng};
   std::string output = "out";  ///< directory or pattern (output_paths.h)
   ExrCompression exr_compression = ExrCompression::kZip;
-  int png_compression = 1;  ///< zlib level 0..9; 1 is fast
+  int png_compression = 1;  ///< deflate level 0..9; 1 is fast
   RenderOverrides render;   ///< override the scene's render section (checked like it)
   /// Folders besides the scene's own that may hold the assets its render
   /// section names (render --assets-root DIR, repeatable; confineSceneAssets).

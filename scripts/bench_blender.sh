@@ -18,8 +18,15 @@
 # system over all threads) follows: on a loaded machine wall times measure
 # the load as much as the work.
 #
-#   scripts/bench_blender.sh [LIONDANCE] [FRAMES] [WxH]   (default build/release/cli/liondance 30 1280x720)
+#   scripts/bench_blender.sh [--against OTHER] [LIONDANCE] [FRAMES] [WxH]
+#       (default build/release/cli/liondance 30 1280x720)
 #   BENCH_SCENE=scenes/default.json  BENCH_OUT=build/bench_blender
+#
+# --against OTHER: then the same with another liondance binary (its own
+# export, so Blender renders that build's lion), right after, in OUT/against.
+# Run it with a build of 8f2a421 (the plain look the issue measured at 18.6x)
+# to see what this machine gives the baseline: the host's speed varies, so
+# only runs side by side compare.
 #
 # Blender is not part of setup.sh or CI: if it is missing, this script says
 # how to install it (apt-get install -y --no-install-recommends blender
@@ -27,6 +34,19 @@
 # (llvmpipe through OSMesa/EGL for liondance, surfaceless EGL for Blender).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
+against=
+positional=()
+while (($#)); do
+  case "$1" in
+    --against)
+      (($# >= 2)) || { echo "bench_blender.sh: --against needs a liondance binary" >&2; exit 2; }
+      against=$(realpath "$2")
+      [ -x "$against" ] || { echo "bench_blender.sh: --against: no liondance at $2" >&2; exit 2; }
+      shift 2 ;;
+    *) positional+=("$1"); shift ;;
+  esac
+done
+set -- "${positional[@]+"${positional[@]}"}"
 bin=$(realpath "${1:-$root/build/release/cli/liondance}")
 frames=${2:-30}
 size=${3:-1280x720}
@@ -130,3 +150,9 @@ warm_cpu = b['cpu'][1:] if len(b['cpu']) > 1 else b['cpu']
 print(f"cpu per frame: liondance {ld_cpu * 1000:.1f} ms (end to end / {n}); blender median {statistics.median(warm_cpu) * 1000:.1f} ms; "
       f"ratio {statistics.median(warm_cpu) / ld_cpu:.1f}x")
 PY
+
+if [[ -n $against ]]; then
+  echo
+  echo "== the same with $against, right after"
+  BENCH_SCENE="$scene" BENCH_OUT="$out/against" bash "$0" "$against" "$frames" "$size"
+fi

@@ -96,29 +96,28 @@ struct CompressorDeleter {
   void operator()(libdeflate_compressor* c) const { libdeflate_free_compressor(c); }
 };
 
-/// A PNG file of `h` rows of `w` 8-bit RGB pixels, top row first: every row
-/// filtered "up" (the difference from the row above: on rendered frames,
-/// smooth vertical gradients, as small as libpng's adaptive choice of five
-/// filters in a third of the time), one zlib stream at `level` (0..9; 0
-/// stores), the sRGB chunk with the gAMA and cHRM that stand for it in
-/// older readers (what libpng's png_set_sRGB_gAMA_and_cHRM writes), no
-/// time stamp: the bytes depend only on the pixels and the level.
-std::vector<std::uint8_t> pngFile(const std::uint8_t* rgb, std::size_t w, std::size_t h, int level) {
+/// A PNG file of `h` rows of `w` 8-bit RGB pixels, top row first, each
+/// written by `row(y, out)` into 3 w bytes: every row filtered "up" (the
+/// difference from the row above, zeros above the first: on rendered
+/// frames, smooth vertical gradients, as small as libpng's adaptive choice
+/// of five filters in a third of the time) as it comes, one zlib stream at
+/// `level` (0..9; 0 stores), the sRGB chunk with the gAMA and cHRM that
+/// stand for it in older readers (what libpng's png_set_sRGB_gAMA_and_cHRM
+/// writes), no time stamp: the bytes depend only on the pixels and the level.
+template <typename Row>
+std::vector<std::uint8_t> pngFile(std::size_t w, std::size_t h, int level, const Row& row) {
   if (w == 0 || h == 0 || w > 0x7FFFFFFFu / 4 || h > 0x7FFFFFFFu)
     throw std::invalid_argument("encodePng: " + std::to_string(w) + "x" + std::to_string(h) +
                                 " is not a PNG size");
   const std::size_t stride = 3 * w;
   std::vector<std::uint8_t> filtered((stride + 1) * h);
+  std::vector<std::uint8_t> above(stride, 0), current(stride);
   for (std::size_t y = 0; y < h; ++y) {
-    const std::uint8_t* row = rgb + y * stride;
+    row(y, current.data());
     std::uint8_t* out = filtered.data() + y * (stride + 1);
     out[0] = 2;  // up
-    if (y == 0) {
-      std::memcpy(out + 1, row, stride);
-    } else {
-      const std::uint8_t* above = row - stride;
-      for (std::size_t i = 0; i < stride; ++i) out[1 + i] = static_cast<std::uint8_t>(row[i] - above[i]);
-    }
+    for (std::size_t i = 0; i < stride; ++i) out[1 + i] = static_cast<std::uint8_t>(current[i] - above[i]);
+    std::swap(above, current);
   }
   // One compressor per thread and level, reused frame after frame.
   thread_local std::unique_ptr<libdeflate_compressor, CompressorDeleter> compressor;
@@ -394,23 +393,19 @@ std::vector<std::uint8_t> encodePng(const FramePixels& frame, int compression_le
                                 std::to_string(compression_level));
   const std::size_t w = static_cast<std::size_t>(frame.width), h = static_cast<std::size_t>(frame.height);
   // RGB rows top first from GL's bottom-up RGBA ones, each channel through `code`.
-  std::vector<std::uint8_t> rgb(w * h * 3);
-  const auto pack = [&rgb, w, h](const auto* pixels, const auto& code) {
-    for (std::size_t y = 0; y < h; ++y) {
+  const auto rows = [w, h](const auto* pixels, const auto& code) {
+    return [pixels, &code, w, h](std::size_t y, std::uint8_t* dst) {
       const auto* src = pixels + (h - 1 - y) * w * 4;
-      std::uint8_t* dst = rgb.data() + y * w * 3;
       for (std::size_t x = 0; x < w; ++x)
         for (std::size_t c = 0; c < 3; ++c) dst[3 * x + c] = code[src[4 * x + c]];
-    }
+    };
   };
   if (!frame.display.empty()) {
     if (frame.display.size() != w * h * 4)
       throw std::invalid_argument("encodePng: display is not width x height x 4 bytes");
-    pack(frame.display.data(), displayToSrgb8());
-  } else {
-    pack(frame.rgba.data(), pngTable(frame.exposure));
+    return pngFile(w, h, compression_level, rows(frame.display.data(), displayToSrgb8()));
   }
-  return pngFile(rgb.data(), w, h, compression_level);
+  return pngFile(w, h, compression_level, rows(frame.rgba.data(), pngTable(frame.exposure)));
 }
 
 void writePng(const FramePixels& frame, const std::string& path, int compression_level) {

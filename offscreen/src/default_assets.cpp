@@ -383,9 +383,8 @@ Model makePoleMesh(int segments) {
 
 float plateImpostorRadius(int corners) {
   // A regular n-gon of circumradius R has area (n / 2) R^2 sin(2 pi / n).
-  const double n = corners;
-  return static_cast<float>(
-      std::sqrt(3.14159265358979323846 / (0.5 * n * std::sin(2.0 * 3.14159265358979323846 / n))));
+  const double n = corners, pi = kPi;
+  return static_cast<float>(std::sqrt(pi / (0.5 * n * std::sin(2.0 * pi / n))));
 }
 
 Model makePoleImpostor(bool banded, int corners) {
@@ -393,7 +392,7 @@ Model makePoleImpostor(bool banded, int corners) {
   // to face the camera (or the sun), whose edges' normals point left and
   // right and towards the camera (-y), so the shading goes round as on the
   // post; and the plate as a polygon (a fan from its first corner) on top,
-  // with the disc's area (see kPlateImpostorCorners).
+  // with the disc's area (plateImpostorRadius).
   if (corners < 3) throw std::invalid_argument("makePoleImpostor: a plate needs 3 corners or more");
   MeshPart post;
   post.name = "pole";

@@ -71,12 +71,11 @@ namespace {
 
 // --- PNG ----------------------------------------------------------------------
 // Written here, chunk by chunk, with libdeflate compressing the one image
-// stream: at 1280x720 it takes 11 ms a frame where libpng with zlib at level 1
-// took 18, and the files are about 17 % smaller (measured on the default
-// scene). Read with libpng, which reports errors by longjmp: the calls that
-// may fail run in small functions of their own (pngReadHeader, pngReadRows)
-// whose locals have no destructors, so a longjmp out of libpng skips no C++
-// clean-up; everything owned lives in the callers.
+// stream: at 1280x720 and level 1 it took 18.9 ms a frame where libpng with
+// zlib took 23.4, side by side, and the files are about 14 % smaller
+// (measured on the default scene, offscreen/README.md). Read with libpng, which reports errors by longjmp:
+// the calls that may fail run in small functions of their own (pngReadHeader, pngReadRows) whose locals have
+// no destructors, so a longjmp out of libpng skips no C++ clean-up; everything owned lives in the callers.
 
 void putBigEndian(std::vector<std::uint8_t>& out, std::uint32_t value) {
   for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<std::uint8_t>(value >> shift));

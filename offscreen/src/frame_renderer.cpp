@@ -332,7 +332,7 @@ struct FrameRenderer::Gpu {
   GlProgram sky_program;
   GLint u_display = -1, u_exposure = -1;
   GLint sky_u_inverse_view_projection = -1, sky_u_horizon = -1, sky_u_zenith = -1, sky_u_display = -1,
-        sky_u_exposure = -1, sky_u_drawn = -1;
+        sky_u_exposure = -1;
   GlVertexArray sky_vao;  // no attributes: the sky's triangle comes from gl_VertexID
   // The sun's depth map (GL_DEPTH_COMPONENT24, hardware comparison), made
   // when a frame first asks for its size.
@@ -411,7 +411,11 @@ FrameRenderer::FrameRenderer(GlContext& context, int width, int height, int samp
       (samples > 1 ? "#define LIONDANCE_SAMPLES " + std::to_string(samples) + "\n" : std::string()) +
       kSkyFragmentShader;
   g.sky_program = link(kSkyVertexShader, sky_fragment.c_str());
-  g.sky_u_drawn = glGetUniformLocation(g.sky_program.id(), "u_drawn");
+  if (samples > 1) {  // the samples come from texture unit 0, every frame
+    glUseProgram(g.sky_program.id());
+    glUniform1i(glGetUniformLocation(g.sky_program.id(), "u_drawn"), 0);
+    glUseProgram(0);
+  }
   g.sky_u_inverse_view_projection = glGetUniformLocation(g.sky_program.id(), "u_inverse_view_projection");
   g.sky_u_horizon = glGetUniformLocation(g.sky_program.id(), "u_horizon");
   g.sky_u_zenith = glGetUniformLocation(g.sky_program.id(), "u_zenith");
@@ -883,7 +887,6 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
     glUniform3fv(g.sky_u_zenith, 1, glm::value_ptr(light.zenith));
     glUniform1i(g.sky_u_display, display ? 1 : 0);
     glUniform1f(g.sky_u_exposure, light.exposure);
-    if (samples_ > 1) glUniform1i(g.sky_u_drawn, 0);
     glBindVertexArray(g.sky_vao.id());
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glBindVertexArray(0);

@@ -32,7 +32,12 @@ namespace {
 // smooth; the floor and plates are flat, where it is exact.
 // Two-sided: a surface seen from behind (bones, discs, the cloth's inside)
 // is lit on the side facing the camera.
-const char* const kVertexShader = R"(#version 330 core
+// Compiled in variants (ColorVariant): LIONDANCE_SHADOWED looks up the
+// sun's shadow, LIONDANCE_TEXTURED the base-colour texture. They are not
+// uniform switches because llvmpipe runs both sides of a branch under a
+// mask: `if (u_shadows)` still paid for the four taps where it was false
+// (a quarter of field80's frame, measured), `if (u_textured)` for a fetch.
+const char* const kVertexShader = R"(
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 // Per instance (kInstanceFloats): model to world, its normal matrix, tint.
@@ -51,26 +56,42 @@ uniform vec3 u_ground;
 uniform float u_normal_offset;  // metres, at grazing light
 // centroid: with MSAA a pixel partly covered is shaded inside the triangle,
 // not extrapolated past its edge (thin triangles would overshoot).
+// The base colour is constant over a triangle, so it multiplies the light
+// here: v_fill is base x fill (and the sun's share where nothing shades
+// it), v_sun base x sun. Each input costs llvmpipe set-up per triangle and
+// interpolation per pixel, which for field80's thousands of few-pixel
+// triangles is most of their cost.
 centroid out vec3 v_fill;
+#ifdef LIONDANCE_SHADOWED
 centroid out vec3 v_sun;
 out vec3 v_shadow;
+#endif
+#ifdef LIONDANCE_TEXTURED
 out vec2 v_uv;
-flat out vec4 v_color;
+#endif
 void main() {
+#ifdef LIONDANCE_TEXTURED
   v_uv = a_uv;
+#endif
   vec4 world = i_model * vec4(a_position, 1.0);
   vec3 n = normalize(i_normal_matrix * a_normal);
   if (dot(n, u_eye - world.xyz) < 0.0) n = -n;
-  v_color = u_base_color * i_tint;
-  v_fill = mix(u_ground, u_ambient, 0.5 + 0.5 * n.z);
+  vec3 base = u_base_color.rgb * i_tint.rgb;
+  vec3 fill = base * mix(u_ground, u_ambient, 0.5 + 0.5 * n.z);
   float c = dot(n, u_light_direction);
-  v_sun = u_light_color * max(c, 0.0);
+  vec3 sun = base * (u_light_color * max(c, 0.0));
+#ifndef LIONDANCE_SHADOWED
+  v_fill = fill + sun;
+#else
+  v_fill = fill;
+  v_sun = sun;
   // Normal offset: the depth map is looked up a little off the surface,
   // towards the light side, by up to u_normal_offset where the light grazes
   // it (sin of the angle), nothing where it faces the light.
   vec3 towards = c < 0.0 ? -n : n;
   float grazing = sqrt(max(1.0 - c * c, 0.0));
   v_shadow = (u_shadow_matrix * vec4(world.xyz + towards * (u_normal_offset * grazing), 1.0)).xyz;
+#endif
   gl_Position = u_view_projection * world;
 }
 )";
@@ -91,22 +112,24 @@ void main() {
 // The sun's shadow, percentage-closer: 4 taps at +-0.5 texel, each a
 // hardware bilinear 2x2 comparison, so a 3x3-texel tent filter (one tap
 // costs as much with MSAA here and speckles where the cloth shades itself).
-const char* const kFragmentShader = "#version 330 core\n" LIONDANCE_OUTPUT_GLSL R"(
+const char* const kFragmentShader = LIONDANCE_OUTPUT_GLSL R"(
 centroid in vec3 v_fill;
+#ifdef LIONDANCE_TEXTURED
+in vec2 v_uv;
+uniform sampler2D u_base_texture;
+#endif
+#ifdef LIONDANCE_SHADOWED
 centroid in vec3 v_sun;
 in vec3 v_shadow;
-in vec2 v_uv;
-flat in vec4 v_color;
-uniform bool u_textured;
-uniform sampler2D u_base_texture;
-uniform bool u_shadows;
 uniform sampler2DShadow u_shadow_map;
 uniform float u_shadow_texel;  // 1 / map size
 uniform float u_shadow_fade;   // where the map's edge fade starts (1: none), see kShadowReach
+#endif
 layout(location = 0) out vec4 o_color;
 void main() {
-  vec3 sun = v_sun;
-  if (u_shadows) {
+  vec3 light = v_fill;
+#ifdef LIONDANCE_SHADOWED
+  {
     vec2 d = vec2(0.5 * u_shadow_texel);
     float visible = 0.25 * (texture(u_shadow_map, vec3(v_shadow.xy + vec2(-d.x, -d.y), v_shadow.z)) +
                             texture(u_shadow_map, vec3(v_shadow.xy + vec2(d.x, -d.y), v_shadow.z)) +
@@ -116,11 +139,13 @@ void main() {
       vec2 e = abs(v_shadow.xy - 0.5) * 2.0;
       visible = mix(visible, 1.0, smoothstep(u_shadow_fade, 1.0, max(e.x, e.y)));
     }
-    sun *= visible;
+    light += v_sun * visible;
   }
-  vec3 base = v_color.rgb;
-  if (u_textured) base *= texture(u_base_texture, v_uv).rgb;
-  o_color = vec4(toOutput(base * (v_fill + sun)), 1.0);
+#endif
+#ifdef LIONDANCE_TEXTURED
+  light *= texture(u_base_texture, v_uv).rgb;
+#endif
+  o_color = vec4(toOutput(light), 1.0);
 }
 )";
 
@@ -196,9 +221,10 @@ void checkGl(const char* what) {
   }
 }
 
-GlShader compile(GLenum type, const char* source) {
+GlShader compile(GLenum type, const std::string& source) {
   GlShader shader = GlShader::create(type);
-  glShaderSource(shader.id(), 1, &source, nullptr);
+  const char* text = source.c_str();
+  glShaderSource(shader.id(), 1, &text, nullptr);
   glCompileShader(shader.id());
   GLint ok = 0;
   glGetShaderiv(shader.id(), GL_COMPILE_STATUS, &ok);
@@ -210,7 +236,7 @@ GlShader compile(GLenum type, const char* source) {
   return shader;
 }
 
-GlProgram link(const char* vertex, const char* fragment) {
+GlProgram link(const std::string& vertex, const std::string& fragment) {
   const GlShader vs = compile(GL_VERTEX_SHADER, vertex);
   const GlShader fs = compile(GL_FRAGMENT_SHADER, fragment);
   GlProgram program = GlProgram::create();
@@ -311,6 +337,48 @@ struct GpuPart {
   GLuint texture = 0;  ///< base-colour texture, owned by Gpu::textures; 0: none
 };
 
+/// The colour program's variants (see kVertexShader), a bit each.
+enum ColorVariant : int { kShadowed = 1, kTextured = 2 };
+constexpr int kColorVariants = 4;
+
+/// One variant of the colour program and its uniforms' locations (-1:
+/// not in this variant, which glUniform ignores).
+struct ColorProgram {
+  GlProgram program;
+  GLint u_base_color = -1, u_view_projection = -1, u_eye = -1, u_light_direction = -1, u_light_color = -1,
+        u_ambient = -1, u_ground = -1, u_display = -1, u_exposure = -1;
+  GLint u_shadow_matrix = -1, u_normal_offset = -1, u_shadow_texel = -1, u_shadow_fade = -1;
+};
+
+ColorProgram linkColorProgram(int variant) {
+  std::string defines = "#version 330 core\n";
+  if (variant & kShadowed) defines += "#define LIONDANCE_SHADOWED\n";
+  if (variant & kTextured) defines += "#define LIONDANCE_TEXTURED\n";
+  ColorProgram c;
+  c.program = link(defines + kVertexShader, defines + kFragmentShader);
+  const GLuint id = c.program.id();
+  auto at = [id](const char* name) { return glGetUniformLocation(id, name); };
+  c.u_base_color = at("u_base_color");
+  c.u_view_projection = at("u_view_projection");
+  c.u_eye = at("u_eye");
+  c.u_light_direction = at("u_light_direction");
+  c.u_light_color = at("u_light_color");
+  c.u_ambient = at("u_ambient");
+  c.u_ground = at("u_ground");
+  c.u_display = at("u_display");
+  c.u_exposure = at("u_exposure");
+  c.u_shadow_matrix = at("u_shadow_matrix");
+  c.u_normal_offset = at("u_normal_offset");
+  c.u_shadow_texel = at("u_shadow_texel");
+  c.u_shadow_fade = at("u_shadow_fade");
+  // The samplers' units never change: the shadow map on 0, the base colour on 1.
+  glUseProgram(id);
+  glUniform1i(at("u_shadow_map"), 0);
+  glUniform1i(at("u_base_texture"), 1);
+  glUseProgram(0);
+  return c;
+}
+
 /// A base-colour texture uploaded once, however many parts use it.
 struct GpuTexture {
   std::weak_ptr<const Texture> source;
@@ -322,15 +390,10 @@ struct GpuTexture {
 // Every GL name is owned by one of these members (gl_objects.h): when the
 // constructor or an upload throws part-way, what was created is deleted.
 struct FrameRenderer::Gpu {
-  GlProgram program;
-  GLint u_base_color = -1, u_view_projection = -1, u_light_direction = -1, u_light_color = -1, u_ambient = -1;
-  GLint u_textured = -1, u_base_texture = -1;
-  GLint u_ground = -1, u_shadows = -1, u_shadow_map = -1, u_shadow_texel = -1, u_eye = -1,
-        u_shadow_matrix = -1, u_normal_offset = -1, u_shadow_fade = -1;
+  ColorProgram color[kColorVariants];  // by ColorVariant
   GlProgram depth_program;
   GLint depth_u_view_projection = -1;
   GlProgram sky_program;
-  GLint u_display = -1, u_exposure = -1;
   GLint sky_u_inverse_view_projection = -1, sky_u_horizon = -1, sky_u_zenith = -1, sky_u_display = -1,
         sky_u_exposure = -1;
   GlVertexArray sky_vao;  // no attributes: the sky's triangle comes from gl_VertexID
@@ -339,7 +402,9 @@ struct FrameRenderer::Gpu {
   GlFramebuffer shadow_fbo;
   GlTexture shadow_map;
   int shadow_map_size = 0;
-  InstanceSet camera_items, shadow_items;          // seen by the camera; casting into its view
+  // Seen by the camera, where the sun's map reaches them and where it does
+  // not (drawn without the lookups); casting into the camera's view.
+  InstanceSet camera_items, unshadowed_items, shadow_items;
   std::vector<std::vector<std::size_t>> by_model;  // item indices per model, reused
   std::vector<ColorTarget> targets;                // kDisplay first, then kLinear, as asked for
   std::vector<std::vector<GpuPart>> models;
@@ -387,30 +452,12 @@ FrameRenderer::FrameRenderer(GlContext& context, int width, int height, int samp
                          " allows at most " + std::to_string(max_size) + " per side");
   Gpu& g = *gpu_;
 
-  g.program = link(kVertexShader, kFragmentShader);
-  const GLuint program = g.program.id();
-  g.u_base_color = glGetUniformLocation(program, "u_base_color");
-  g.u_view_projection = glGetUniformLocation(program, "u_view_projection");
-  g.u_light_direction = glGetUniformLocation(program, "u_light_direction");
-  g.u_light_color = glGetUniformLocation(program, "u_light_color");
-  g.u_ambient = glGetUniformLocation(program, "u_ambient");
-  g.u_ground = glGetUniformLocation(program, "u_ground");
-  g.u_shadows = glGetUniformLocation(program, "u_shadows");
-  g.u_shadow_map = glGetUniformLocation(program, "u_shadow_map");
-  g.u_eye = glGetUniformLocation(program, "u_eye");
-  g.u_shadow_texel = glGetUniformLocation(program, "u_shadow_texel");
-  g.u_display = glGetUniformLocation(program, "u_display");
-  g.u_exposure = glGetUniformLocation(program, "u_exposure");
-  g.u_shadow_matrix = glGetUniformLocation(program, "u_shadow_matrix");
-  g.u_normal_offset = glGetUniformLocation(program, "u_normal_offset");
-  g.u_textured = glGetUniformLocation(program, "u_textured");
-  g.u_base_texture = glGetUniformLocation(program, "u_base_texture");
-  g.u_shadow_fade = glGetUniformLocation(program, "u_shadow_fade");
+  for (int variant = 0; variant < kColorVariants; ++variant) g.color[variant] = linkColorProgram(variant);
   const std::string sky_fragment =
       std::string("#version 330 core\n") +
       (samples > 1 ? "#define LIONDANCE_SAMPLES " + std::to_string(samples) + "\n" : std::string()) +
       kSkyFragmentShader;
-  g.sky_program = link(kSkyVertexShader, sky_fragment.c_str());
+  g.sky_program = link(kSkyVertexShader, sky_fragment);
   if (samples > 1) {  // the samples come from texture unit 0, every frame
     glUseProgram(g.sky_program.id());
     glUniform1i(glGetUniformLocation(g.sky_program.id(), "u_drawn"), 0);
@@ -422,7 +469,7 @@ FrameRenderer::FrameRenderer(GlContext& context, int width, int height, int samp
   g.sky_u_display = glGetUniformLocation(g.sky_program.id(), "u_display");
   g.sky_u_exposure = glGetUniformLocation(g.sky_program.id(), "u_exposure");
   g.sky_vao = GlVertexArray::create();
-  g.depth_program = link(kVertexShader, kDepthFragmentShader);
+  g.depth_program = link(std::string("#version 330 core\n") + kVertexShader, kDepthFragmentShader);
   g.depth_u_view_projection = glGetUniformLocation(g.depth_program.id(), "u_view_projection");
 
   auto complete = [](const char* what) {
@@ -470,6 +517,7 @@ FrameRenderer::FrameRenderer(GlContext& context, int width, int height, int samp
   }
   g.camera_items.buffer = GlBuffer::create();
   g.shadow_items.buffer = GlBuffer::create();
+  g.unshadowed_items.buffer = GlBuffer::create();
   checkGl("framebuffer setup");
 }
 
@@ -705,17 +753,22 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
   auto upload = [&g, &scene](InstanceSet& set, const std::vector<std::size_t>& keep) {
     return fillInstances(scene, keep, g.triangles, g.by_model, set);
   };
-  // One instanced draw per part of each model; `colour` sets the part's base colour.
-  auto drawBatches = [&g](const InstanceSet& set, bool colour) {
+  // One instanced draw per part of each model. `variant` < 0: the program
+  // in use draws (depth only); else the colour program of that variant, and
+  // of its textured variant for a textured part, with the part's colour.
+  auto drawBatches = [&g](const InstanceSet& set, int variant) {
     glBindBuffer(GL_ARRAY_BUFFER, set.buffer.id());
     for (const InstanceBatch& batch : set.batches)
       for (const GpuPart& part : g.models[static_cast<std::size_t>(batch.model)]) {
-        if (colour) {
-          glUniform4fv(g.u_base_color, 1, glm::value_ptr(part.base_color));
-          glUniform1i(g.u_textured, part.texture != 0 ? 1 : 0);
-          glActiveTexture(GL_TEXTURE1);
-          glBindTexture(GL_TEXTURE_2D, part.texture);
-          glActiveTexture(GL_TEXTURE0);
+        if (variant >= 0) {
+          const ColorProgram& program = g.color[variant | (part.texture != 0 ? kTextured : 0)];
+          glUseProgram(program.program.id());
+          glUniform4fv(program.u_base_color, 1, glm::value_ptr(part.base_color));
+          if (part.texture != 0) {
+            glActiveTexture(GL_TEXTURE1);
+            glBindTexture(GL_TEXTURE_2D, part.texture);
+            glActiveTexture(GL_TEXTURE0);
+          }
         }
         glBindVertexArray(part.vao.id());
         pointInstances(batch.first);
@@ -724,7 +777,7 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
       }
     glBindVertexArray(0);
   };
-  const std::size_t triangles = upload(g.camera_items, seen);
+  std::vector<std::size_t> unshadowed;  // seen where the sun's map does not reach
 
   // The sun's depth map, an orthographic view along the light fitted to what
   // the camera sees: the light-space box around the seen items' spheres,
@@ -763,6 +816,21 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
       casters.push_back(i);
       hi.z = std::max(hi.z, c.z + r);
     }
+    // What lies beside the map in the light's view (its sphere outside the
+    // map's rectangle, with the filter's and the normal offset's reach) looks
+    // up only its lit border: drawn without the lookups, the same pixels.
+    {
+      const double margin =
+          (2.0 + kShadowNormalOffsetTexels) * std::max(hi.x - lo.x, hi.y - lo.y) / light.shadow_map_size;
+      std::vector<std::size_t> mapped;
+      for (std::size_t i : seen) {
+        const glm::dvec3 c(light_view * glm::dvec4(glm::dvec3(spheres[i]), 1.0));
+        const double r = spheres[i].w + margin;
+        const bool beside = c.x + r < lo.x || c.x - r > hi.x || c.y + r < lo.y || c.y - r > hi.y;
+        (beside ? unshadowed : mapped).push_back(i);
+      }
+      seen.swap(mapped);
+    }
     const double pad = 1e-3 * (hi.z - lo.z) + 1e-3;
     const glm::dmat4 light_projection = glm::ortho(lo.x, hi.x, lo.y, hi.y, -hi.z - pad, -lo.z + pad);
     const glm::mat4 light_view_projection(light_projection * light_view);
@@ -793,6 +861,7 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
       g.shadow_map_size = size;
     }
     upload(g.shadow_items, casters);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
     glBindFramebuffer(GL_FRAMEBUFFER, g.shadow_fbo.id());
     glViewport(0, 0, size, size);
     glEnable(GL_DEPTH_TEST);
@@ -805,13 +874,15 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
     glPolygonOffset(kShadowSlopeFactor, kShadowUnits);
     glUseProgram(g.depth_program.id());
     glUniformMatrix4fv(g.depth_u_view_projection, 1, GL_FALSE, glm::value_ptr(light_view_projection));
-    drawBatches(g.shadow_items, false);
+    drawBatches(g.shadow_items, -1);
     glDisable(GL_POLYGON_OFFSET_FILL);
     // Clip space -> texture coordinates and depth in [0, 1].
     const glm::mat4 bias =
         glm::translate(glm::mat4(1.0f), glm::vec3(0.5f)) * glm::scale(glm::mat4(1.0f), glm::vec3(0.5f));
     shadow_matrix = bias * light_view_projection;
   }
+  const std::size_t triangles = upload(g.camera_items, seen) + upload(g.unshadowed_items, unshadowed);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
 
   out.width = width_;
   out.height = height_;
@@ -840,25 +911,25 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
     glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
     glClearDepth(1.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glUseProgram(g.program.id());
-    glUniformMatrix4fv(g.u_view_projection, 1, GL_FALSE, glm::value_ptr(view_projection));
-    glUniform3fv(g.u_light_direction, 1, glm::value_ptr(light.direction));
-    glUniform3fv(g.u_light_color, 1, glm::value_ptr(light.color));
-    glUniform3fv(g.u_ambient, 1, glm::value_ptr(light.ambient));
-    glUniform3fv(g.u_ground, 1, glm::value_ptr(light.ground));
-    glUniform1i(g.u_shadows, shadows ? 1 : 0);
-    glUniform1i(g.u_shadow_map, 0);
-    glUniform1i(g.u_base_texture, 1);
-    glUniform3fv(g.u_eye, 1, glm::value_ptr(glm::vec3(scene.camera.eye)));
-    glUniform1i(g.u_display, display ? 1 : 0);
-    glUniform1f(g.u_shadow_texel, shadows ? 1.0f / static_cast<float>(light.shadow_map_size) : 0.0f);
-    glUniform1f(g.u_exposure, light.exposure);
-    glUniformMatrix4fv(g.u_shadow_matrix, 1, GL_FALSE, glm::value_ptr(shadow_matrix));
-    glUniform1f(g.u_normal_offset, static_cast<float>(kShadowNormalOffsetTexels) * texel_world);
-    glUniform1f(g.u_shadow_fade, shadow_fade);
+    for (const ColorProgram& c : g.color) {
+      glUseProgram(c.program.id());
+      glUniformMatrix4fv(c.u_view_projection, 1, GL_FALSE, glm::value_ptr(view_projection));
+      glUniform3fv(c.u_light_direction, 1, glm::value_ptr(light.direction));
+      glUniform3fv(c.u_light_color, 1, glm::value_ptr(light.color));
+      glUniform3fv(c.u_ambient, 1, glm::value_ptr(light.ambient));
+      glUniform3fv(c.u_ground, 1, glm::value_ptr(light.ground));
+      glUniform3fv(c.u_eye, 1, glm::value_ptr(glm::vec3(scene.camera.eye)));
+      glUniform1i(c.u_display, display ? 1 : 0);
+      glUniform1f(c.u_exposure, light.exposure);
+      glUniform1f(c.u_shadow_texel, shadows ? 1.0f / static_cast<float>(light.shadow_map_size) : 0.0f);
+      glUniformMatrix4fv(c.u_shadow_matrix, 1, GL_FALSE, glm::value_ptr(shadow_matrix));
+      glUniform1f(c.u_normal_offset, static_cast<float>(kShadowNormalOffsetTexels) * texel_world);
+      glUniform1f(c.u_shadow_fade, shadow_fade);
+    }
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, shadows ? g.shadow_map.id() : 0);
-    drawBatches(g.camera_items, true);
+    drawBatches(g.camera_items, shadows ? kShadowed : 0);
+    drawBatches(g.unshadowed_items, 0);
     glActiveTexture(GL_TEXTURE1);
     glBindTexture(GL_TEXTURE_2D, 0);
     glActiveTexture(GL_TEXTURE0);
@@ -900,7 +971,8 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
       glClear(GL_DEPTH_BUFFER_BIT);
       glUseProgram(g.depth_program.id());
       glUniformMatrix4fv(g.depth_u_view_projection, 1, GL_FALSE, glm::value_ptr(view_projection));
-      drawBatches(g.camera_items, false);
+      drawBatches(g.camera_items, -1);
+      drawBatches(g.unshadowed_items, -1);
       glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     }
     if (timings) {

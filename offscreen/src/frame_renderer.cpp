@@ -36,7 +36,8 @@ namespace {
 // sun's shadow, LIONDANCE_TEXTURED the base-colour texture. They are not
 // uniform switches because llvmpipe runs both sides of a branch under a
 // mask: `if (u_shadows)` still paid for the four taps where it was false
-// (a quarter of field80's frame, measured), `if (u_textured)` for a fetch.
+// (shadows off, 720p: 48.7 ms a frame against 37.2 with the variant,
+// measured), `if (u_textured)` for a fetch.
 const char* const kVertexShader = R"(
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
@@ -58,9 +59,8 @@ uniform float u_normal_offset;  // metres, at grazing light
 // not extrapolated past its edge (thin triangles would overshoot).
 // The base colour is constant over a triangle, so it multiplies the light
 // here: v_fill is base x fill (and the sun's share where nothing shades
-// it), v_sun base x sun. Each input costs llvmpipe set-up per triangle and
-// interpolation per pixel, which for field80's thousands of few-pixel
-// triangles is most of their cost.
+// it), v_sun base x sun: two inputs fewer, and each costs llvmpipe set-up
+// per triangle and interpolation per pixel.
 centroid out vec3 v_fill;
 #ifdef LIONDANCE_SHADOWED
 centroid out vec3 v_sun;

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The look's cost, measured (a benchmark, not a test: it prints numbers and
 # never fails on them):
-#   1. the full look against the plain one (render.light.shadows false: no
-#      sun shadow map; fill, sky and tone map stay) on the default scene at
-#      1280x720, 4x MSAA, PNG: draw ms per frame and end-to-end fps;
+#   1. the full look against itself without shadows (render.light.shadows
+#      false: no sun shadow map and no lookups; fill, sky and tone map stay)
+#      on the default scene at 1280x720, 4x MSAA, PNG: draw ms per frame and
+#      end-to-end fps;
 #   2. scenes/field80.json (6 400 poles) against the default scene, both with
 #      the follow camera at the same size (640x360 unless --size): fps, CPU
 #      seconds and peak RSS (/usr/bin/time -v), and their ratios.
@@ -13,7 +14,8 @@
 # With --against BIN (a liondance binary of another build, e.g. one of
 # 8f2a421, before the look), its 720p draw time is measured in the same
 # alternation and the full look is also given against it: issue 9's "plain
-# look" was that build's (boxes, cylinders, per-pixel Lambert).
+# look" was that build's (boxes, cylinders, per-pixel Lambert), so its
+# "full look at most 1.5x the plain draw time" is the --against ratio.
 #
 #   scripts/bench_look.sh [BUILD] [--runs N] [--frames N] [--size WxH] [--against BIN]
 set -euo pipefail
@@ -59,7 +61,7 @@ col() { awk -v c="$2" '{print $c}' "$work/$1" | median; }
 echo "load before: $(cut -d' ' -f1-3 /proc/loadavg) ($(nproc) cores)"
 for ((i = 0; i < runs; ++i)); do
   render default --size 1280x720 --samples 4 >> "$work/full720"
-  render default --size 1280x720 --samples 4 --set /render/light/shadows=false >> "$work/plain720"
+  render default --size 1280x720 --samples 4 --set /render/light/shadows=false >> "$work/no-shadows720"
   if [[ -n $against ]]; then
     RENDER_BIN=$against render default --size 1280x720 --samples 4 >> "$work/against720"
   fi
@@ -71,10 +73,10 @@ echo
 echo "default scene, 1280x720, 4x MSAA, PNG, $frames frames, medians of $runs"
 echo "| look | draw ms | fps | CPU s | peak RSS MiB |"
 echo "|---|---|---|---|---|"
-for look in full plain; do
+for look in full no-shadows; do
   echo "| $look | $(col ${look}720 2) | $(col ${look}720 1) | $(col ${look}720 3) | $(col ${look}720 4) |"
 done
-awk -v f="$(col full720 2)" -v p="$(col plain720 2)" 'BEGIN {printf "full / plain draw time: %.2fx\n", f / p}'
+awk -v f="$(col full720 2)" -v p="$(col no-shadows720 2)" 'BEGIN {printf "full / no-shadows draw time: %.2fx\n", f / p}'
 if [[ -n $against ]]; then
   echo "| $against | $(col against720 2) | $(col against720 1) | $(col against720 3) | $(col against720 4) |"
   awk -v f="$(col full720 2)" -v p="$(col against720 2)" -v cf="$(col full720 3)" -v cp="$(col against720 3)" \

@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <memory>
+#include <vector>
 
 #include "liondance/offscreen/frame_image.h"
 #include "liondance/offscreen/frame_renderer.h"
@@ -38,32 +40,44 @@ Model texturedQuad(glm::vec4 factor) {
   return Model{{part}};
 }
 
-class TextureOnBackend : public ::testing::TestWithParam<Backend> {};
-
-TEST_P(TextureOnBackend, TexelsAreLinearTimesTheFactorWhereTheUvsPutThem) {
+/// The quad of texturedQuad (factor 0.5, 1, 1; tint 1, 1, 0.5) seen from
+/// z = 3 looking down -z (x right, y up) at 64x64, one sample, linear
+/// output, with `extra` models placed as they are. Returns a pixel reader:
+/// linear RGB at (x, y), rows bottom-up; the quad spans about 6..58.
+std::function<glm::vec3(int, int)> renderQuad(Backend backend, const Lighting& lighting,
+                                              const std::vector<Model>& extra = {}) {
   ContextRequest request;
-  request.backend = GetParam();
+  request.backend = backend;
   std::unique_ptr<GlContext> context = createContext(request);
-  FramePixels pixels;
+  auto pixels = std::make_shared<FramePixels>();
   {
     FrameRenderer renderer(*context, 64, 64, 1);
     FrameScene scene;
-    scene.camera.eye = {0.0, 0.0, 3.0};  // looking down -z, x right, y up
+    scene.camera.eye = {0.0, 0.0, 3.0};
     scene.camera.target = {0.0, 0.0, 0.0};
-    // No sun; a white fill from everywhere: colour = factor × tint × texel.
-    scene.lighting.color = glm::vec3(0.0f);
-    scene.lighting.ambient = scene.lighting.ground = glm::vec3(1.0f);
-    scene.lighting.shadows = false;
+    scene.lighting = lighting;
     scene.items.push_back({renderer.addModel(texturedQuad({0.5f, 1.0f, 1.0f, 1.0f})), glm::mat4(1.0f),
                            glm::vec4(1.0f, 1.0f, 0.5f, 1.0f)});
-    renderer.render(scene, false, pixels);
+    for (const Model& model : extra)
+      scene.items.push_back({renderer.addModel(model), glm::mat4(1.0f), glm::vec4(1.0f)});
+    renderer.render(scene, false, *pixels);
   }
-  // The quad spans about 6..58 of 64 pixels; rows are bottom-up.
-  auto at = [&](int x, int y) {
+  return [pixels](int x, int y) {
     const std::size_t i = 4 * (static_cast<std::size_t>(y) * 64 + static_cast<std::size_t>(x));
-    return glm::vec3(halfToFloat(pixels.rgba[i]), halfToFloat(pixels.rgba[i + 1]),
-                     halfToFloat(pixels.rgba[i + 2]));
+    return glm::vec3(halfToFloat(pixels->rgba[i]), halfToFloat(pixels->rgba[i + 1]),
+                     halfToFloat(pixels->rgba[i + 2]));
   };
+}
+
+class TextureOnBackend : public ::testing::TestWithParam<Backend> {};
+
+TEST_P(TextureOnBackend, TexelsAreLinearTimesTheFactorWhereTheUvsPutThem) {
+  // No sun; a white fill from everywhere: colour = factor × tint × texel.
+  Lighting lighting;
+  lighting.color = glm::vec3(0.0f);
+  lighting.ambient = lighting.ground = glm::vec3(1.0f);
+  lighting.shadows = false;
+  const auto at = renderQuad(GetParam(), lighting);
   const float texel = srgbToLinear(188);  // 0.5029; undecoded it would be 0.737
   const glm::vec3 top_left = at(12, 52), top_right = at(52, 52), bottom_left = at(12, 12),
                   bottom_right = at(52, 12);
@@ -81,36 +95,19 @@ TEST_P(TextureOnBackend, TexelsAreLinearTimesTheFactorWhereTheUvsPutThem) {
 // camera's view shading its right half: the program that looks up the
 // shadows must still multiply the texture in, lit and shaded alike.
 TEST_P(TextureOnBackend, ShadowedAndLitTexelsBothCarryTheTexture) {
-  ContextRequest request;
-  request.backend = GetParam();
-  std::unique_ptr<GlContext> context = createContext(request);
-  FramePixels pixels;
-  {
-    FrameRenderer renderer(*context, 64, 64, 1);
-    FrameScene scene;
-    scene.camera.eye = {0.0, 0.0, 3.0};
-    scene.camera.target = {0.0, 0.0, 0.0};
-    scene.lighting.direction = glm::normalize(glm::vec3(1.0f, 0.0f, 1.0f));  // towards the sun
-    scene.lighting.color = glm::vec3(1.0f);
-    scene.lighting.ambient = scene.lighting.ground = glm::vec3(0.2f);
-    scene.lighting.shadows = true;
-    scene.items.push_back({renderer.addModel(texturedQuad({0.5f, 1.0f, 1.0f, 1.0f})), glm::mat4(1.0f),
-                           glm::vec4(1.0f, 1.0f, 0.5f, 1.0f)});
-    // A board at z = 1.5 over x in [1.4, 3.4]: outside the view (its half
-    // width there is 0.62 m), its shadow along -(1, 0, 1) falls on x in [-0.1, 1.9].
-    MeshPart board;
-    board.name = "board";
-    board.positions = {{1.4f, -2, 1.5f}, {3.4f, -2, 1.5f}, {3.4f, 2, 1.5f}, {1.4f, 2, 1.5f}};
-    board.normals.assign(4, glm::vec3(0, 0, 1));
-    board.indices = {0, 1, 2, 0, 2, 3};
-    scene.items.push_back({renderer.addModel(Model{{board}}), glm::mat4(1.0f), glm::vec4(1.0f)});
-    renderer.render(scene, false, pixels);
-  }
-  auto at = [&](int x, int y) {
-    const std::size_t i = 4 * (static_cast<std::size_t>(y) * 64 + static_cast<std::size_t>(x));
-    return glm::vec3(halfToFloat(pixels.rgba[i]), halfToFloat(pixels.rgba[i + 1]),
-                     halfToFloat(pixels.rgba[i + 2]));
-  };
+  Lighting lighting;
+  lighting.direction = glm::normalize(glm::vec3(1.0f, 0.0f, 1.0f));  // towards the sun
+  lighting.color = glm::vec3(1.0f);
+  lighting.ambient = lighting.ground = glm::vec3(0.2f);
+  lighting.shadows = true;
+  // A board at z = 1.5 over x in [1.4, 3.4]: outside the view (its half
+  // width there is 0.62 m), its shadow along -(1, 0, 1) falls on x in [-0.1, 1.9].
+  MeshPart board;
+  board.name = "board";
+  board.positions = {{1.4f, -2, 1.5f}, {3.4f, -2, 1.5f}, {3.4f, 2, 1.5f}, {1.4f, 2, 1.5f}};
+  board.normals.assign(4, glm::vec3(0, 0, 1));
+  board.indices = {0, 1, 2, 0, 2, 3};
+  const auto at = renderQuad(GetParam(), lighting, {Model{{board}}});
   const float texel = srgbToLinear(188);
   const float lit = 0.2f + std::sqrt(0.5f);  // fill + sun x cos 45°
   const float shaded = 0.2f;                 // fill only

@@ -7,6 +7,8 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <functional>
@@ -157,6 +159,17 @@ double declared(const nlohmann::json& object, const char* key) {
   return it->get<double>();
 }
 
+/// A declared size for a message: a whole number below 2^53 (where a
+/// double holds every integer) as an integer, anything else in %g form
+/// (9e+60): casting 9e60 to an integer type would be undefined.
+std::string declaredText(double value) {
+  if (value >= 0.0 && value < 9007199254740992.0 && value == std::floor(value))
+    return std::to_string(static_cast<long long>(value));
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
+
 /// The checks made on the JSON before tinygltf reads anything it names:
 /// every buffer and image URI confined to the folder, every declared size
 /// under its cap. A document that does not parse is left to tinygltf's error.
@@ -187,8 +200,8 @@ void checkDeclarations(const std::string& json_text, const std::string& file,
     total += std::max(bytes, 0.0);
     if (bytes > static_cast<double>(kMaxGltfBufferBytes) || total > static_cast<double>(kMaxGltfBufferBytes))
       refuse(file, pointer + "/byteLength",
-             "declares " + std::to_string(static_cast<long long>(bytes)) +
-                 " bytes; the buffers together may hold at most " + std::to_string(kMaxGltfBufferBytes));
+             "declares " + declaredText(bytes) + " bytes; the buffers together may hold at most " +
+                 std::to_string(kMaxGltfBufferBytes));
     checkUri(buffer, pointer);
   });
   each("bufferViews", [&](const nlohmann::json& view, const std::string& pointer) {

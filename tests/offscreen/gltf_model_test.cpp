@@ -214,6 +214,11 @@ TEST(GltfModelConfinement, DeclaredSizesAreCappedBeforeAllocating) {
                       replaced(ok, R"({"byteLength": 36, "uri")", R"({"byteLength": 1e15, "uri")"))
                 .find("/buffers/0/byteLength: declares 1000000000000000 bytes"),
             std::string::npos);
+  // Beyond any integer type: named as written, not cast (found by fuzz_model).
+  EXPECT_NE(loadError(dir, "huge.gltf",
+                      replaced(ok, R"({"byteLength": 36, "uri")", R"({"byteLength": 9e60, "uri")"))
+                .find("/buffers/0/byteLength: declares 9e+60 bytes"),
+            std::string::npos);
   EXPECT_NE(loadError(dir, "view.gltf",
                       replaced(ok, R"({"buffer": 0, "byteLength": 36})",
                                R"({"buffer": 0, "byteLength": 4294967296000})"))

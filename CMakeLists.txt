@@ -20,8 +20,12 @@ add_library(liondance_warnings INTERFACE)
 target_compile_options(liondance_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                                                     -Wno-sign-conversion $<$<BOOL:${LIONDANCE_WERROR}>:-Werror>)
 if(LIONDANCE_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
-  add_link_options(-fsanitize=address,undefined)
+  # GCC's `undefined` leaves out float-cast-overflow (clang's, in the fuzz
+  # build, has it): named here so that ctest's replay of the fuzz
+  # regressions catches a double cast to an integer it cannot hold.
+  add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
 endif()
 if(LIONDANCE_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

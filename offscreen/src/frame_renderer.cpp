@@ -861,7 +861,6 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
       g.shadow_map_size = size;
     }
     upload(g.shadow_items, casters);
-    glBindBuffer(GL_ARRAY_BUFFER, 0);
     glBindFramebuffer(GL_FRAMEBUFFER, g.shadow_fbo.id());
     glViewport(0, 0, size, size);
     glEnable(GL_DEPTH_TEST);
@@ -882,7 +881,6 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
     shadow_matrix = bias * light_view_projection;
   }
   const std::size_t triangles = upload(g.camera_items, seen) + upload(g.unshadowed_items, unshadowed);
-  glBindBuffer(GL_ARRAY_BUFFER, 0);
 
   out.width = width_;
   out.height = height_;

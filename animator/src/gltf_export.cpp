@@ -31,11 +31,12 @@ class GlbBuilder {
 
   GlbWriter& writer() { return writer_; }
 
-  int material(const std::string& name, const glm::vec4& color, int texture = -1) {
+  int material(const std::string& name, const glm::vec4& color, bool double_sided, int texture = -1) {
     GlbMaterial m;
     m.name = name;
     m.base_color = {color.r, color.g, color.b, color.a};
     m.base_color_texture = texture;
+    m.double_sided = double_sided;
     return writer_.addMaterial(m);
   }
 
@@ -72,7 +73,8 @@ class GlbBuilder {
         for (const glm::vec2& t : part.uvs) uvs.insert(uvs.end(), {t.x, t.y});
         uv = writer_.addFloats(uvs, 2, count, GlbTarget::kVertices, false);
       }
-      const int m = material(part.name + material_suffix, part.base_color * tint, texture_index);
+      const int m =
+          material(part.name + material_suffix, part.base_color * tint, part.double_sided, texture_index);
       out.push_back(writer_.addMesh(part.name,
                                     writer_.addFloats(positions, 3, count, GlbTarget::kVertices, true),
                                     writer_.addFloats(normals, 3, count, GlbTarget::kVertices, false),
@@ -307,7 +309,8 @@ void exportGlb(const std::string& path, const Scene& scene, const Motion& motion
       const std::array<float, 4> c = lionMaterialColor(m);
       const bool fur = m == LionMaterial::kCloth || m == LionMaterial::kTrousers;
       materials[static_cast<int>(m)] =
-          b.material(lionMaterialName(m), fur ? look.fur : glm::vec4(c[0], c[1], c[2], c[3]));
+          b.material(lionMaterialName(m), fur ? look.fur : glm::vec4(c[0], c[1], c[2], c[3]),
+                     lionMaterialDoubleSided(m));
     }
     const glm::dmat3 up3(up);
     for (const SkinnedMesh& mesh : skin.meshes) {

@@ -52,6 +52,8 @@ const char* lionMaterialName(LionMaterial material) {
   return "";
 }
 
+bool lionMaterialDoubleSided(LionMaterial material) { return material != LionMaterial::kShoes; }
+
 bool isCoveredLegBone(const Bone& bone) {
   return bone.child == kLeftKnee || bone.child == kLeftAnkle || bone.child == kLeftToe ||
          bone.child == kRightKnee || bone.child == kRightAnkle || bone.child == kRightToe;

@@ -108,6 +108,7 @@ int GlbWriter::addMaterial(const GlbMaterial& material) {
   m.pbrMetallicRoughness.metallicFactor = material.metallic;
   m.pbrMetallicRoughness.roughnessFactor = material.roughness;
   m.pbrMetallicRoughness.baseColorTexture.index = material.base_color_texture;
+  m.doubleSided = material.double_sided;
   impl_->model.materials.push_back(m);
   return static_cast<int>(impl_->model.materials.size() - 1);
 }

@@ -125,7 +125,11 @@ Model makeBone() {
                 disc("bone_start", 12, 0.0f, false, {1.0f, 1.0f, 1.0f, 1.0f})}};
 }
 
-Model makeLionBody() { return Model{{cylinderSide("cloth", 24, {0.80f, 0.45f, 0.04f, 1.0f})}}; }
+Model makeLionBody() {
+  MeshPart cloth = cylinderSide("cloth", 24, {0.80f, 0.45f, 0.04f, 1.0f});
+  cloth.double_sided = true;  // a sheet, as the skinned cloth it lends its colour to
+  return Model{{cloth}};
+}
 
 /// A (u, v) grid of `nu` × `nv` cells over a smooth surface: `at(u, v)` gives
 /// the point and its outward normal for u, v in [0, 1]. Each triangle is wound
@@ -231,6 +235,7 @@ MeshPart headPart(const std::string& name, glm::vec4 colour) {
 /// covers the front.
 MeshPart eyelid(const std::string& name, glm::vec3 c) {
   MeshPart lid = headPart(name, {0.95f, 0.68f, 0.08f, 1.0f});
+  lid.double_sided = true;  // a band: its inside shows past the eye's edge
   const float g0 = 55.0f * kPi / 180.0f, g1 = 200.0f * kPi / 180.0f;
   addSurface(lid, 12, 10, [&](float u, float v, glm::vec3& p, glm::vec3& n) {
     const float b = kPi * u, g = g0 + (g1 - g0) * v;  // b: from +x to -x; g: about x from +y
@@ -249,6 +254,7 @@ Model makeLionHead() {
 
   // The domed shell, open at the back where the cloth body starts.
   MeshPart shell = headPart("shell", red);
+  shell.double_sided = true;  // open at the back: its inside shows there
   addEllipsoid(shell, {0.0f, 0.0f, kShellZ}, kShellRadii, 28, 16, -0.15f * kPi, 1.15f * kPi);
   // The muzzle: the upper lip and nose, forward of the shell's lower half.
   addEllipsoid(shell, {0.0f, 0.17f, -0.05f}, {0.21f, 0.14f, 0.08f}, 20, 10);
@@ -260,11 +266,15 @@ Model makeLionHead() {
   const float e = 42.0f * kPi / 180.0f;
   const glm::vec3 forehead_normal(0.0f, std::cos(e), std::sin(e));
   const glm::vec3 forehead(0.0f, kShellRadii.y * std::cos(e), kShellZ + kShellRadii.z * std::sin(e));
+  // Flat discs on a curved dome: their edges stand off it, so their backs
+  // show past the shell's outline from above and behind.
   MeshPart rim = headPart("mirror_rim", gold);
   addDisc(rim, forehead + 0.006f * forehead_normal, forehead_normal, 0.085f, 20);
+  rim.double_sided = true;
   model.parts.push_back(rim);
   MeshPart mirror = headPart("mirror", {0.97f, 0.97f, 1.0f, 1.0f});
   addDisc(mirror, forehead + 0.012f * forehead_normal, forehead_normal, 0.062f, 20);
+  mirror.double_sided = true;
   model.parts.push_back(mirror);
 
   // The single horn at the crown, leaning forward.
@@ -378,6 +388,10 @@ Model makePoleMesh(int segments) {
   rim.base_color = kBandGold;
   addCylinderSide(rim, segments, 1.0f, top, 1.0f);
   MeshPart plate = disc("plate", segments, 1.0f, true, kPlateColour);
+  // Seen from below, the rim's inside and the top's back face show: both
+  // sides drawn. The post's ends are hidden (the floor, the plate), so it
+  // draws front faces only, as the bands.
+  rim.double_sided = plate.double_sided = true;
   return Model{{post, bands, rim, plate}};
 }
 
@@ -420,6 +434,7 @@ Model makePoleImpostor(bool banded, int corners) {
   MeshPart plate;
   plate.name = "plate";
   plate.base_color = kPlateColour;
+  plate.double_sided = true;  // its back face stands for the underside, as the full pole's
   const float radius = plateImpostorRadius(corners);
   for (int i = 0; i < corners; ++i) {
     const float a = 2.0f * kPi * static_cast<float>(i) / static_cast<float>(corners);

@@ -310,6 +310,7 @@ constexpr double kShadowFadePad = 0.125;
 struct InstanceBatch {
   int model;
   std::size_t first, count;
+  bool mirrored;  ///< its transforms turn space inside out: clockwise front faces
 };
 struct InstanceSet {
   GlBuffer buffer;
@@ -334,7 +335,8 @@ struct GpuPart {
   GlBuffer indices;
   GLsizei index_count = 0;
   glm::vec4 base_color{1.0f};
-  GLuint texture = 0;  ///< base-colour texture, owned by Gpu::textures; 0: none
+  GLuint texture = 0;         ///< base-colour texture, owned by Gpu::textures; 0: none
+  bool double_sided = false;  ///< MeshPart::double_sided: else back faces are culled
 };
 
 /// The colour program's variants (see kVertexShader), a bit each.
@@ -405,7 +407,7 @@ struct FrameRenderer::Gpu {
   // Seen by the camera, where the sun's map reaches them and where it does
   // not (drawn without the lookups); casting into the camera's view.
   InstanceSet camera_items, unshadowed_items, shadow_items;
-  std::vector<std::vector<std::size_t>> by_model;  // item indices per model, reused
+  std::vector<std::vector<std::size_t>> by_model;  // item indices per model and handedness, reused
   std::vector<ColorTarget> targets;                // kDisplay first, then kLinear, as asked for
   std::vector<std::vector<GpuPart>> models;
   std::vector<GpuTexture> textures;
@@ -617,6 +619,7 @@ int FrameRenderer::addModel(const Model& model) {
   for (const MeshPart& part : model.parts) {
     GpuPart g;
     g.base_color = part.base_color;
+    g.double_sided = part.double_sided;
     g.index_count = static_cast<GLsizei>(part.indices.size());
     const bool textured = part.base_color_texture && part.uvs.size() == part.positions.size();
     if (textured) g.texture = uploadTexture(gpu_->textures, part.base_color_texture);
@@ -687,8 +690,10 @@ glm::dvec4 itemSphere(const DrawItem& item, const glm::vec4& sphere) {
   return glm::dvec4(centre, 1.0001 * scale * sphere.w + 1e-6);
 }
 
-/// Fills `set` with the items `keep` lists (grouped by model, in the order of
-/// each model's first item) and uploads them; returns the triangles it holds.
+/// Fills `set` with the items `keep` lists (grouped by model, and within it
+/// by handedness, in the order of each group's first item, so the draw order
+/// is the items' wherever no transform mirrors) and uploads them; returns the
+/// triangles it holds.
 std::size_t fillInstances(const FrameScene& scene, const std::vector<std::size_t>& keep,
                           const std::vector<std::size_t>& model_triangles,
                           std::vector<std::vector<std::size_t>>& by_model, InstanceSet& set) {
@@ -696,20 +701,23 @@ std::size_t fillInstances(const FrameScene& scene, const std::vector<std::size_t
   std::vector<InstanceBatch>& batches = set.batches;
   std::vector<float>& data = set.data;
   batches.clear();
-  std::vector<int> order;
+  std::vector<std::size_t> order;  // 2 x model + mirrored
   for (std::size_t i : keep) {
-    const int model = scene.items[i].model;
-    std::vector<std::size_t>& list = by_model[static_cast<std::size_t>(model)];
-    if (list.empty()) order.push_back(model);
+    const DrawItem& item = scene.items[i];
+    const bool mirrored = glm::determinant(glm::mat3(item.transform)) < 0.0f;
+    const std::size_t group = 2 * static_cast<std::size_t>(item.model) + (mirrored ? 1 : 0);
+    std::vector<std::size_t>& list = by_model[group];
+    if (list.empty()) order.push_back(group);
     list.push_back(i);
   }
   data.clear();
   std::size_t triangles = 0, next = 0;
-  for (int model : order) {
-    const std::vector<std::size_t>& list = by_model[static_cast<std::size_t>(model)];
-    batches.push_back({model, next, list.size()});
+  for (std::size_t group : order) {
+    const std::vector<std::size_t>& list = by_model[group];
+    const std::size_t model = group / 2;
+    batches.push_back({static_cast<int>(model), next, list.size(), group % 2 == 1});
     next += list.size();
-    triangles += list.size() * model_triangles[static_cast<std::size_t>(model)];
+    triangles += list.size() * model_triangles[model];
     for (std::size_t i : list) {
       const DrawItem& item = scene.items[i];
       const glm::mat3 normal_matrix = glm::inverseTranspose(glm::mat3(item.transform));
@@ -749,17 +757,25 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
         !sphereOutsideFrustum(view_projection_d, glm::dvec3(spheres[i]), spheres[i].w))
       seen.push_back(i);
   }
-  g.by_model.resize(g.models.size());
+  g.by_model.resize(2 * g.models.size());
   auto upload = [&g, &scene](InstanceSet& set, const std::vector<std::size_t>& keep) {
     return fillInstances(scene, keep, g.triangles, g.by_model, set);
   };
   // One instanced draw per part of each model. `variant` < 0: the program
   // in use draws (depth only); else the colour program of that variant, and
   // of its textured variant for a textured part, with the part's colour.
-  auto drawBatches = [&g](const InstanceSet& set, int variant) {
+  // With `cull`, a part that is not double-sided draws its front faces only
+  // (counter-clockwise, clockwise for a mirrored batch); the sun's map draws
+  // both, as it always did (its bias is tuned for them).
+  auto drawBatches = [&g](const InstanceSet& set, int variant, bool cull) {
     glBindBuffer(GL_ARRAY_BUFFER, set.buffer.id());
-    for (const InstanceBatch& batch : set.batches)
+    for (const InstanceBatch& batch : set.batches) {
+      glFrontFace(batch.mirrored ? GL_CW : GL_CCW);
       for (const GpuPart& part : g.models[static_cast<std::size_t>(batch.model)]) {
+        if (cull && !part.double_sided)
+          glEnable(GL_CULL_FACE);
+        else
+          glDisable(GL_CULL_FACE);
         if (variant >= 0) {
           const ColorProgram& program = g.color[variant | (part.texture != 0 ? kTextured : 0)];
           glUseProgram(program.program.id());
@@ -775,7 +791,10 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
         glDrawElementsInstanced(GL_TRIANGLES, part.index_count, GL_UNSIGNED_INT, nullptr,
                                 static_cast<GLsizei>(batch.count));
       }
+    }
     glBindVertexArray(0);
+    glDisable(GL_CULL_FACE);
+    glFrontFace(GL_CCW);
   };
   std::vector<std::size_t> unshadowed;  // seen where the sun's map does not reach
 
@@ -873,7 +892,7 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
     glPolygonOffset(kShadowSlopeFactor, kShadowUnits);
     glUseProgram(g.depth_program.id());
     glUniformMatrix4fv(g.depth_u_view_projection, 1, GL_FALSE, glm::value_ptr(light_view_projection));
-    drawBatches(g.shadow_items, -1);
+    drawBatches(g.shadow_items, -1, false);
     glDisable(GL_POLYGON_OFFSET_FILL);
     // Clip space -> texture coordinates and depth in [0, 1].
     const glm::mat4 bias =
@@ -904,7 +923,7 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
     glViewport(0, 0, width_, height_);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
-    glDisable(GL_CULL_FACE);  // bones and discs are seen from both sides
+    glCullFace(GL_BACK);  // per part in drawBatches (MeshPart::double_sided)
     // Alpha 0 where nothing is drawn: the sky goes there after the resolve.
     glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
     glClearDepth(1.0);
@@ -926,8 +945,8 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
     }
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, shadows ? g.shadow_map.id() : 0);
-    drawBatches(g.camera_items, shadows ? kShadowed : 0);
-    drawBatches(g.unshadowed_items, 0);
+    drawBatches(g.camera_items, shadows ? kShadowed : 0, true);
+    drawBatches(g.unshadowed_items, 0, true);
     glActiveTexture(GL_TEXTURE1);
     glBindTexture(GL_TEXTURE_2D, 0);
     glActiveTexture(GL_TEXTURE0);
@@ -969,8 +988,8 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
       glClear(GL_DEPTH_BUFFER_BIT);
       glUseProgram(g.depth_program.id());
       glUniformMatrix4fv(g.depth_u_view_projection, 1, GL_FALSE, glm::value_ptr(view_projection));
-      drawBatches(g.camera_items, -1);
-      drawBatches(g.unshadowed_items, -1);
+      drawBatches(g.camera_items, -1, true);
+      drawBatches(g.unshadowed_items, -1, true);
       glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     }
     if (timings) {

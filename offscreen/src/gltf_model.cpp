@@ -384,8 +384,9 @@ class Reader {
         if (i >= part.positions.size()) fail(pointer + "/indices", "index out of range");
       if (primitive.material >= 0 && static_cast<std::size_t>(primitive.material) < model_.materials.size()) {
         const std::string material_pointer = "/materials/" + std::to_string(primitive.material);
-        const tinygltf::PbrMetallicRoughness& pbr =
-            model_.materials[static_cast<std::size_t>(primitive.material)].pbrMetallicRoughness;
+        const tinygltf::Material& material = model_.materials[static_cast<std::size_t>(primitive.material)];
+        part.double_sided = material.doubleSided;
+        const tinygltf::PbrMetallicRoughness& pbr = material.pbrMetallicRoughness;
         const std::vector<double>& c = pbr.baseColorFactor;
         if (c.size() == 4)
           part.base_color = glm::vec4(static_cast<float>(c[0]), static_cast<float>(c[1]),
@@ -421,6 +422,7 @@ class Reader {
         flat.name = part.name;
         flat.base_color = part.base_color;
         flat.base_color_texture = part.base_color_texture;
+        flat.double_sided = part.double_sided;
         for (std::size_t t = 0; t + 2 < part.indices.size(); t += 3) {
           const glm::vec3 a = part.positions[part.indices[t]], b = part.positions[part.indices[t + 1]],
                           c = part.positions[part.indices[t + 2]];
@@ -565,6 +567,7 @@ void saveModel(const std::string& path, const Model& model) {
     GlbMaterial material;
     material.name = part.name;
     material.base_color = {part.base_color.r, part.base_color.g, part.base_color.b, part.base_color.a};
+    material.double_sided = part.double_sided;
     GlbNode node;
     node.name = part.name;
     node.mesh = writer.addMesh(part.name, p, n, i, writer.addMaterial(material));

@@ -165,6 +165,7 @@ SceneModels loadSceneModels(FrameRenderer& renderer, const AssetSettings& assets
     part.base_color = mesh.material == LionMaterial::kCloth || mesh.material == LionMaterial::kTrousers
                           ? fur
                           : glm::vec4(c[0], c[1], c[2], c[3]);
+    part.double_sided = lionMaterialDoubleSided(mesh.material);
     lion.parts.push_back(part);
   }
   m.lion_body = renderer.addModel(lion);

@@ -232,19 +232,25 @@ TEST_F(Exported, HeadCarriesEveryPartOfTheHeadMesh) {
   for (const MeshPart& part : look.head.parts) want += part.triangleCount();
   ASSERT_GT(want, 1000u);
   EXPECT_EQ(subtreeTriangles(model, head), want);
-  // Each part's material is its base colour.
+  // Each part's material is its base colour, one- or double-sided as the
+  // renderer draws it (the open shell both, the closed eyes front only).
+  int double_sided = 0;
   for (const MeshPart& part : look.head.parts) {
     const int n = node(part.name);
     ASSERT_GE(n, 0) << part.name;
     const tinygltf::Mesh& mesh =
         model.meshes.at(static_cast<std::size_t>(model.nodes[static_cast<std::size_t>(n)].mesh));
-    const std::vector<double>& c =
-        model.materials.at(static_cast<std::size_t>(mesh.primitives.at(0).material))
-            .pbrMetallicRoughness.baseColorFactor;
+    const tinygltf::Material& material =
+        model.materials.at(static_cast<std::size_t>(mesh.primitives.at(0).material));
+    const std::vector<double>& c = material.pbrMetallicRoughness.baseColorFactor;
     ASSERT_EQ(c.size(), 4u);
     for (int k = 0; k < 4; ++k)
       EXPECT_NEAR(c[static_cast<std::size_t>(k)], part.base_color[k], 1e-6) << part.name;
+    EXPECT_EQ(material.doubleSided, part.double_sided) << part.name;
+    double_sided += part.double_sided ? 1 : 0;
   }
+  EXPECT_GT(double_sided, 0);
+  EXPECT_LT(double_sided, static_cast<int>(look.head.parts.size()));
 }
 
 // The jaw and the eyelids turn on hinge nodes: at every frame, the node chain
@@ -426,6 +432,13 @@ TEST_F(Exported, FurColourAndTexturesComeThrough) {
     }
     EXPECT_TRUE(found) << lionMaterialName(m);
   }
+  // The open sheets and tubes are double-sided, the closed shoes not.
+  for (LionMaterial m :
+       {LionMaterial::kCloth, LionMaterial::kFringe, LionMaterial::kTrousers, LionMaterial::kShoes})
+    for (const tinygltf::Material& material : model.materials) {
+      if (material.name != lionMaterialName(m)) continue;
+      EXPECT_EQ(material.doubleSided, m != LionMaterial::kShoes) << material.name;
+    }
   EXPECT_EQ(model.images.size(), 1u);
   const Model back = loadModel(path);
   const MeshPart* read = nullptr;

@@ -39,6 +39,35 @@ TEST(DefaultAssets, EachLoadsWithNormalsAndColours) {
   }
 }
 
+// The renderer draws only the front faces of a part that is not
+// double-sided: each of its triangles must wind counter-clockwise seen from
+// the side its vertex normals point to (outwards), or culling would drop what
+// should show. Open parts are double-sided and may wind either way.
+TEST(DefaultAssets, OneSidedPartsWindTheirFrontFacesOutwards) {
+  std::vector<std::pair<std::string, Model>> models;
+  for (const DefaultAsset& asset : defaultAssets()) models.emplace_back(asset.file, asset.make());
+  for (bool banded : {false, true})
+    for (int corners : {4, 6, 8}) models.emplace_back("impostor", makePoleImpostor(banded, corners));
+  models.emplace_back("coarse ground", makeGroundCoarse());
+  int one_sided = 0, two_sided = 0;
+  for (const auto& [what, model] : models)
+    for (const MeshPart& part : model.parts) {
+      ++(part.double_sided ? two_sided : one_sided);
+      if (part.double_sided) continue;
+      int against = 0;
+      for (std::size_t t = 0; t + 2 < part.indices.size(); t += 3) {
+        const std::uint32_t a = part.indices[t], b = part.indices[t + 1], c = part.indices[t + 2];
+        const glm::vec3 face =
+            glm::cross(part.positions[b] - part.positions[a], part.positions[c] - part.positions[a]);
+        if (glm::dot(face, part.normals[a] + part.normals[b] + part.normals[c]) <= 0.0f) ++against;
+      }
+      EXPECT_EQ(against, 0) << what << " part " << part.name << ": " << against << " of "
+                            << part.triangleCount() << " triangles face inwards";
+    }
+  EXPECT_GT(one_sided, 0);
+  EXPECT_GT(two_sided, 0);
+}
+
 TEST(DefaultAssets, PoleIsAPaintedPostUnderAPlateOfRadiusOne) {
   const Model pole = defaultAssets()[1].make();
   ASSERT_EQ(defaultAssets()[1].file, "pole.glb");

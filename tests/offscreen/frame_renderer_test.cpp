@@ -303,6 +303,54 @@ TEST_P(RendererOnBackend, SkyGradientFromHorizonToZenith) {
   }
 }
 
+/// A 2x2 quad at z = 0 wound counter-clockwise seen from +z (its normals'
+/// side), white, `double_sided` as given.
+Model quadFacingUp(bool double_sided) {
+  MeshPart part;
+  part.name = "quad";
+  part.positions = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
+  part.normals.assign(4, glm::vec3(0, 0, 1));
+  part.indices = {0, 1, 2, 0, 2, 3};
+  part.double_sided = double_sided;
+  return Model{{part}};
+}
+
+/// The centre pixel's linear colour of `model` placed by `transform`, seen
+/// from `eye` (on the z axis) at 32x32, lit by a white fill alone, with a
+/// black sky: black where nothing is drawn.
+glm::vec3 centreOf(Backend backend, const Model& model, const glm::mat4& transform, double eye) {
+  ContextRequest request;
+  request.backend = backend;
+  std::unique_ptr<GlContext> context = createContext(request);
+  FramePixels pixels;
+  FrameRenderer renderer(*context, 32, 32, 4);
+  FrameScene scene;
+  scene.camera.eye = {0.0, 0.0, eye};
+  scene.camera.target = {0.0, 0.0, 0.0};
+  scene.lighting.color = glm::vec3(0.0f);
+  scene.lighting.ambient = scene.lighting.ground = glm::vec3(1.0f);
+  scene.lighting.background = scene.lighting.zenith = glm::vec3(0.0f);
+  scene.lighting.shadows = false;
+  scene.items.push_back({renderer.addModel(model), transform, glm::vec4(1.0f)});
+  renderer.render(scene, false, pixels);
+  const std::size_t i = 4 * (16 * 32 + 16);
+  return {halfToFloat(pixels.rgba[i]), halfToFloat(pixels.rgba[i + 1]), halfToFloat(pixels.rgba[i + 2])};
+}
+
+// A part that is not double-sided draws its front faces only (glTF's
+// default), so a closed mesh does not shade its hidden back half; a
+// double-sided one shows from behind too; a mirroring transform (negative
+// determinant) turns the winding round, and its front faces still draw.
+TEST_P(RendererOnBackend, OneSidedPartsCullTheirBackFaces) {
+  const glm::mat4 none(1.0f);
+  EXPECT_GT(centreOf(GetParam(), quadFacingUp(false), none, 3.0).g, 0.9f) << "front, one-sided";
+  EXPECT_LT(centreOf(GetParam(), quadFacingUp(false), none, -3.0).g, 0.01f) << "back, one-sided";
+  EXPECT_GT(centreOf(GetParam(), quadFacingUp(true), none, -3.0).g, 0.9f) << "back, double-sided";
+  const glm::mat4 mirror = glm::scale(glm::mat4(1.0f), glm::vec3(-1.0f, 1.0f, 1.0f));
+  EXPECT_GT(centreOf(GetParam(), quadFacingUp(false), mirror, 3.0).g, 0.9f) << "front, mirrored";
+  EXPECT_LT(centreOf(GetParam(), quadFacingUp(false), mirror, -3.0).g, 0.01f) << "back, mirrored";
+}
+
 INSTANTIATE_TEST_SUITE_P(Offscreen, RendererOnBackend, ::testing::ValuesIn(test::cpuBackends()),
                          test::backendName);
 

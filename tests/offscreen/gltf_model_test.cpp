@@ -56,6 +56,18 @@ TEST(GltfModel, AppliesNodeTransformsAndMaterials) {
   ASSERT_EQ(part.normals.size(), 3u);  // flat normals from the winding
   EXPECT_EQ(part.normals[0], glm::vec3(0.0f, 0.0f, 1.0f));
   EXPECT_EQ(part.triangleCount(), 1u);
+  EXPECT_FALSE(part.double_sided);  // glTF's default: back faces culled
+}
+
+TEST(GltfModel, ReadsDoubleSidedFromTheMaterial) {
+  const auto dir = test::scratchDir();
+  std::string text = kTriangleGltf;
+  const std::string pbr = "\"materials\": [{\"pbrMetallicRoughness\"";
+  ASSERT_NE(text.find(pbr), std::string::npos);
+  text.replace(text.find(pbr), pbr.size(),
+               "\"materials\": [{\"doubleSided\": true, \"pbrMetallicRoughness\"");
+  std::ofstream(dir / "two_sided.gltf") << text;
+  EXPECT_TRUE(loadModel((dir / "two_sided.gltf").string()).parts.at(0).double_sided);
 }
 
 TEST(GltfModel, SavesAndLoadsBack) {
@@ -76,7 +88,11 @@ TEST(GltfModel, SavesAndLoadsBack) {
   EXPECT_EQ(back.parts[0].normals, part.normals);
   EXPECT_EQ(back.parts[0].indices, part.indices);
   EXPECT_EQ(back.parts[0].base_color, part.base_color);
+  EXPECT_FALSE(back.parts[0].double_sided);
   EXPECT_TRUE(test::leftoverTemporaries(dir).empty());
+  model.parts[0].double_sided = true;
+  saveModel(path, model);
+  EXPECT_TRUE(loadModel(path).parts.at(0).double_sided);
 }
 
 // The triangle again, textured: TEXCOORD_0 (0,0) (1,0) (0,1) and a 2x1 PNG,

@@ -55,6 +55,10 @@ enum class LionMaterial { kCloth, kFringe, kTrousers, kShoes };
 /// the trousers from the scene's body material instead).
 std::array<float, 4> lionMaterialColor(LionMaterial material);
 const char* lionMaterialName(LionMaterial material);
+/// Whether its meshes are seen from both sides (glTF doubleSided): the cloth
+/// and the fringe are open sheets, and the trousers are tubes whose inside
+/// shows at the cuff; the shoes are closed, so only their front faces draw.
+bool lionMaterialDoubleSided(LionMaterial material);
 
 /// One mesh in its bind pose, bound to joints of a LionSkin.
 struct SkinnedMesh {

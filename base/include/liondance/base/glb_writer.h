@@ -22,6 +22,7 @@ struct GlbMaterial {
   double metallic = 0.0;
   double roughness = 0.8;
   int base_color_texture = -1;  ///< a texture (addTexture) multiplied with base_color; -1: none
+  bool double_sided = false;    ///< doubleSided (false: back faces culled)
 };
 
 struct GlbNode {

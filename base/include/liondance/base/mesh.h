@@ -36,6 +36,10 @@ struct MeshPart {
   /// of one file that use the same image share it.
   std::shared_ptr<const Texture> base_color_texture;
   std::vector<glm::vec2> uvs;  ///< TEXCOORD_0, one per position when textured, else empty
+  /// glTF material doubleSided: false (glTF's default) draws front faces
+  /// only, for closed surfaces, whose back faces are never seen; true for an
+  /// open one seen from both sides (a disc, a cloth).
+  bool double_sided = false;
 
   std::size_t triangleCount() const { return indices.size() / 3; }
 };

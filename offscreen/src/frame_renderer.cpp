@@ -770,7 +770,7 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
   auto drawBatches = [&g](const InstanceSet& set, int variant, bool cull) {
     glBindBuffer(GL_ARRAY_BUFFER, set.buffer.id());
     for (const InstanceBatch& batch : set.batches) {
-      glFrontFace(batch.mirrored ? GL_CW : GL_CCW);
+      if (cull) glFrontFace(batch.mirrored ? GL_CW : GL_CCW);
       for (const GpuPart& part : g.models[static_cast<std::size_t>(batch.model)]) {
         if (cull && !part.double_sided)
           glEnable(GL_CULL_FACE);
@@ -923,7 +923,6 @@ void FrameRenderer::render(const FrameScene& scene, bool with_depth, FramePixels
     glViewport(0, 0, width_, height_);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
-    glCullFace(GL_BACK);  // per part in drawBatches (MeshPart::double_sided)
     // Alpha 0 where nothing is drawn: the sky goes there after the resolve.
     glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
     glClearDepth(1.0);

@@ -415,14 +415,11 @@ class Reader {
         for (std::size_t i = 0; i + 2 < n.size(); i += 3)
           part.normals.emplace_back(glm::normalize(normal_matrix * glm::dvec3(n[i], n[i + 1], n[i + 2])));
       } else {
-        // Flat normals: one vertex per triangle corner.
+        // Flat normals: one vertex per triangle corner. Only the geometry is
+        // rebuilt; the material's fields stay on `part`.
         count(vertices_, part.indices.size() - std::min(part.indices.size(), part.positions.size()),
               caps_.vertices, "vertices", pointer + "/attributes");
         MeshPart flat;
-        flat.name = part.name;
-        flat.base_color = part.base_color;
-        flat.base_color_texture = part.base_color_texture;
-        flat.double_sided = part.double_sided;
         for (std::size_t t = 0; t + 2 < part.indices.size(); t += 3) {
           const glm::vec3 a = part.positions[part.indices[t]], b = part.positions[part.indices[t + 1]],
                           c = part.positions[part.indices[t + 2]];
@@ -434,7 +431,10 @@ class Reader {
             if (!part.uvs.empty()) flat.uvs.push_back(part.uvs[part.indices[t + k]]);
           }
         }
-        part = std::move(flat);
+        part.positions = std::move(flat.positions);
+        part.normals = std::move(flat.normals);
+        part.indices = std::move(flat.indices);
+        part.uvs = std::move(flat.uvs);
       }
       if (glm::determinant(glm::dmat3(transform)) < 0.0)  // mirrored: keep front faces counter-clockwise
         for (std::size_t t = 0; t + 2 < part.indices.size(); t += 3)

@@ -3,15 +3,34 @@
 # default scene (scenes/default.json): plan, animate, render. Outputs go to
 # out/: plan.json, plan.svg, motion.json, lion.glb, frames/frame_0000.png ...
 # and the clip out/demo.mp4 (with a GIF preview, out/demo.gif).
+#   scripts/demo.sh [SCENE]
+#   scripts/demo.sh --configure-only    configure build/release and stop (no
+#                                       install, no build: tests/scripts checks it)
+# LIONDANCE=BIN runs the job with that program instead, installing and
+# building nothing (tests/scripts runs it so on a tiny scene from a clean copy).
+# Run from anywhere; out/ and build/ are the repository's.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 
-bash scripts/setup.sh
-cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release -DLIONDANCE_BUILD_TESTS=OFF
-cmake --build build/release -j "$(nproc)" --target liondance
-bin=build/release/cli/liondance
+configure_only=0
+if [ "${1:-}" = --configure-only ]; then
+  configure_only=1
+  shift
+fi
 scene=${1:-scenes/default.json}
+if [ -n "${LIONDANCE:-}" ] && ((!configure_only)); then
+  bin=$(realpath "$LIONDANCE")
+else
+  ((configure_only)) || bash scripts/setup.sh
+  # Every option the demo relies on is set, whatever a cache scripts/test.sh
+  # left in build/release holds; the tests are not needed to run the demo.
+  cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release -DLIONDANCE_SANITIZE=OFF -DLIONDANCE_FUZZ=OFF \
+    -DLIONDANCE_BUILD_TESTS=OFF -DLIONDANCE_BUILD_BENCHMARKS=OFF
+  ((configure_only)) && exit 0
+  cmake --build build/release -j "$(nproc)" --target liondance
+  bin=build/release/cli/liondance
+fi
 mkdir -p out/frames
 "$bin" plan "$scene"
 "$bin" plan "$scene" -o out/plan.json --svg out/plan.svg

@@ -11,7 +11,15 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
-seconds=${1:?usage: scripts/fuzz.sh SECONDS [TARGET...]}
+usage() {
+  echo "usage: scripts/fuzz.sh SECONDS [TARGET...]   (targets: scene plan motion model frame_spec)" >&2
+  exit 2
+}
+case "${1:-}" in
+"" | -h | --help) usage ;;
+esac
+[[ $1 =~ ^[0-9]+$ ]] || usage
+seconds=$1
 shift
 targets=("$@")
 ((${#targets[@]})) || targets=(scene plan motion model frame_spec)
@@ -20,6 +28,8 @@ cc=${FUZZ_CC:-clang}
 cxx=${FUZZ_CXX:-clang++}
 command -v "$cxx" >/dev/null || { echo "fuzz.sh: $cxx not found (apt-get install clang libclang-rt-14-dev)" >&2; exit 2; }
 
+# The logs sit beside build/fuzz, in build/, which a fresh clone does not have yet.
+mkdir -p "$(dirname "$build")"
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER="$cc" -DCMAKE_CXX_COMPILER="$cxx" \

@@ -1,7 +1,18 @@
 #!/usr/bin/env bash
 # Installs every Debian 12 package liondance needs to build, test and render.
 # Idempotent: packages already present are left as they are.
+#   scripts/setup.sh [--check]   --check: list the missing packages and exit 1
+#                                if any is missing, installing nothing
 set -euo pipefail
+check=0
+case "${1:-}" in
+"") ;;
+--check) check=1 ;;
+*)
+  echo "usage: scripts/setup.sh [--check]" >&2
+  exit 2
+  ;;
+esac
 
 packages=(
   build-essential cmake pkg-config git ca-certificates
@@ -23,6 +34,11 @@ missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+if ((check)); then
+  ((${#missing[@]} == 0)) || { echo "setup: missing: ${missing[*]}" >&2; exit 1; }
+  echo "setup: all ${#packages[@]} packages are installed"
+  exit 0
+fi
 if ((${#missing[@]})); then
   export DEBIAN_FRONTEND=noninteractive
   sudo_cmd=()

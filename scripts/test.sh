@@ -3,7 +3,7 @@
 # release build, once more under AddressSanitizer + UndefinedBehaviorSanitizer.
 # Warnings are errors in both. Run from anywhere; builds under build/.
 #   scripts/test.sh [--configure-only]
-# With CI=true it also fuzzes each reader for 20 s (scripts/fuzz.sh).
+# With CI=true it also fuzzes each reader for 20 s (scripts/dev/fuzz.sh).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
@@ -47,14 +47,14 @@ bash scripts/setup-node.sh
 echo "== release build and tests"
 run_suite build/release "${release_options[@]}"
 echo "== the demo clip, compared with the golden frames"
-bash scripts/ci_demo.sh build/release/cli/liondance build/ci-artifacts
+bash .ci/demo.sh build/release/cli/liondance build/ci-artifacts
 echo "== sanitizer build and tests (ASan + UBSan)"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 LSAN_OPTIONS=suppressions=$root/tests/lsan.supp UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   run_suite build/sanitize "${sanitize_options[@]}"
 if [ "${CI:-}" = true ]; then
-  # A bounded fuzzing run of every reader (scripts/fuzz.sh: 20 s per target,
-  # about 3 min with its build); longer runs are for people: bash scripts/fuzz.sh 600.
+  # A bounded fuzzing run of every reader (scripts/dev/fuzz.sh: 20 s per target,
+  # about 3 min with its build); longer runs are for people: bash scripts/dev/fuzz.sh 600.
   echo "== fuzzing the readers (libFuzzer, ASan + UBSan), 20 s per target"
-  bash scripts/fuzz.sh 20
+  bash scripts/dev/fuzz.sh 20
 fi
 echo "== done: the demo clip and any golden-frame diffs are in $root/build/ci-artifacts"

@@ -1,4 +1,4 @@
-# Fuzzing the readers (scripts/fuzz.sh builds with -DLIONDANCE_FUZZ=ON in its
+# Fuzzing the readers (scripts/dev/fuzz.sh builds with -DLIONDANCE_FUZZ=ON in its
 # own tree, clang only): one libFuzzer target per reader (readers.h), and in
 # the ordinary test build a replay of every crash the fuzzers found
 # (regressions/TARGET/*) through the same readers.

@@ -6,7 +6,7 @@
 # reviewed frames as the new references: scripts/accept_golden.sh.
 #   golden_test.sh LIONDANCE OUT [FRAMES]
 # FRAMES: a folder already holding a render of the default scene at the
-# golden settings (scripts/ci_demo.sh passes the demo's); its golden frames
+# golden settings (.ci/demo.sh passes the demo's); its golden frames
 # are compared instead of rendering them again.
 set -uo pipefail
 bin=$1

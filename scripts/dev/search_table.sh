@@ -4,13 +4,13 @@
 # jumps, turns, expansions and milliseconds (the best of RUNS runs of the
 # search itself, stats.seconds with --timings; the rest is deterministic).
 #
-#   scripts/search_table.sh [LIONDANCE] [RUNS]
+#   scripts/dev/search_table.sh [LIONDANCE] [RUNS]
 #
 # LIONDANCE defaults to build/release/cli/liondance, RUNS to 3. Re-run it
 # whenever the planning rules or the scenes change, and paste its output
 # over the table under "Which search" in README.md.
 set -euo pipefail
-root=$(cd "$(dirname "$0")/.." && pwd)
+root=$(cd "$(dirname "$0")/../.." && pwd)
 liondance=$(realpath "${1:-$root/build/release/cli/liondance}")
 runs=${2:-3}
 [ -x "$liondance" ] || {

@@ -13,7 +13,7 @@
 #                          plan and for a one-frame render (which also opens
 #                          the GL back end's libraries at run time)
 #
-#   scripts/bench_ab.sh OLD_LIONDANCE NEW_LIONDANCE [RUNS]
+#   scripts/dev/bench_ab.sh OLD_LIONDANCE NEW_LIONDANCE [RUNS]
 #
 # Wall and RSS come from /usr/bin/time -v; fps is the program's own summary
 # line (frames / render time, planning and animation excluded). Environment:
@@ -26,7 +26,7 @@ old=$(realpath "${1:?usage: bench_ab.sh OLD NEW [RUNS]}")
 # shellcheck disable=SC2034
 new=$(realpath "${2:?usage: bench_ab.sh OLD NEW [RUNS]}")
 runs=${3:-3}
-root=$(cd "$(dirname "$0")/.." && pwd)
+root=$(cd "$(dirname "$0")/../.." && pwd)
 scene=${BENCH_SCENE:-$root/scenes/default.json}
 plan_scene=${BENCH_PLAN_SCENE:-$root/scenes/competition21.json}
 read -r -a render_args <<<"${BENCH_RENDER_ARGS:-}"

@@ -18,7 +18,7 @@
 # system over all threads) follows: on a loaded machine wall times measure
 # the load as much as the work.
 #
-#   scripts/bench_blender.sh [--against OTHER] [LIONDANCE] [FRAMES] [WxH]
+#   scripts/dev/bench_blender.sh [--against OTHER] [LIONDANCE] [FRAMES] [WxH]
 #       (default build/release/cli/liondance 30 1280x720)
 #   BENCH_SCENE=scenes/default.json  BENCH_OUT=build/bench_blender
 #
@@ -33,7 +33,7 @@
 # python3-numpy; about 300 MB) and exits 2. Both run on the CPU here
 # (llvmpipe through OSMesa/EGL for liondance, surfaceless EGL for Blender).
 set -euo pipefail
-root=$(cd "$(dirname "$0")/.." && pwd)
+root=$(cd "$(dirname "$0")/../.." && pwd)
 against=
 positional=()
 while (($#)); do

@@ -1,18 +1,18 @@
 #!/usr/bin/env bash
 # Fuzzes the readers with libFuzzer under ASan + UBSan: builds tests/fuzz
 # (clang, -DLIONDANCE_FUZZ=ON) in build/fuzz, seeds each target's corpus
-# (scripts/fuzz_corpus.sh), runs each target for SECONDS, prints one line per
+# (scripts/dev/fuzz_corpus.sh), runs each target for SECONDS, prints one line per
 # target (runs, crashes) and exits 1 on any crash, leaving the input under
 # build/fuzz/artifacts/TARGET/. A crash becomes a regression test: fix the
 # reader, copy the input to tests/fuzz/regressions/TARGET/ (ctest replays it:
 # fuzz.Regressions).
-#   scripts/fuzz.sh SECONDS [TARGET...]   (targets: scene plan motion model frame_spec)
+#   scripts/dev/fuzz.sh SECONDS [TARGET...]   (targets: scene plan motion model frame_spec)
 # The corpora in build/fuzz/corpus/ grow from run to run.
 set -euo pipefail
-root=$(cd "$(dirname "$0")/.." && pwd)
+root=$(cd "$(dirname "$0")/../.." && pwd)
 cd "$root"
 usage() {
-  echo "usage: scripts/fuzz.sh SECONDS [TARGET...]   (targets: scene plan motion model frame_spec)" >&2
+  echo "usage: scripts/dev/fuzz.sh SECONDS [TARGET...]   (targets: scene plan motion model frame_spec)" >&2
   exit 2
 }
 case "${1:-}" in
@@ -38,7 +38,7 @@ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER="$cc
 cmake --build "$build" -j "$(nproc)" --target "${targets[@]/#/fuzz_}" >"$build.build.log" 2>&1 ||
   { tail -50 "$build.build.log"; exit 3; }
 
-bash scripts/fuzz_corpus.sh "$build/seeds" "${targets[@]}"
+bash scripts/dev/fuzz_corpus.sh "$build/seeds" "${targets[@]}"
 
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}

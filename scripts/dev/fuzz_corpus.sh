@@ -4,12 +4,12 @@
 # motions the program writes) plus the few committed seeds in
 # tests/fuzz/seeds/, and writes a libFuzzer dictionary OUT/TARGET.dict of the
 # JSON keys and names the seeds use.
-#   scripts/fuzz_corpus.sh OUT [TARGET...]
+#   scripts/dev/fuzz_corpus.sh OUT [TARGET...]
 # Plans and motions are written with $LIONDANCE, else build/release/cli/liondance,
 # when one is there (scripts/test.sh builds it first); without one the
 # committed seeds stand in.
 set -euo pipefail
-root=$(cd "$(dirname "$0")/.." && pwd)
+root=$(cd "$(dirname "$0")/../.." && pwd)
 out=$1
 shift
 targets=("$@")

@@ -3,16 +3,18 @@
 # 320x180 while its resident memory (VmRSS of /proc/PID/status) is sampled
 # every EVERY seconds into OUTDIR/rss.csv; the summary says whether memory
 # stayed flat. A benchmark, not a test: CI does not run it.
-#   scripts/soak.sh [FRAMES] [OUTDIR] [EVERY]
-# Defaults: 10000 build/soak 5. LIONDANCE (default build/release/cli/liondance)
+#   scripts/dev/soak.sh [FRAMES] [OUTDIR] [EVERY]
+# Defaults: 10000 build/soak 5 (the repository's build/, wherever it runs
+# from). LIONDANCE (default build/release/cli/liondance)
 # is the program. The frames go to OUTDIR/frames (about 30 KB each) and are
 # removed at the end unless KEEP_FRAMES=1. Stopping the script (Ctrl-C,
 # SIGTERM) stops the render the same way; the summary covers what was drawn.
 set -euo pipefail
+root=$(cd "$(dirname "$0")/../.." && pwd)
 frames=${1:-10000}
-out=${2:-build/soak}
+out=${2:-$root/build/soak}
 every=${3:-5}
-bin=${LIONDANCE:-build/release/cli/liondance}
+bin=${LIONDANCE:-$root/build/release/cli/liondance}
 [ -x "$bin" ] || { echo "soak: no program at $bin (build it, or set LIONDANCE)" >&2; exit 2; }
 mkdir -p "$out"
 rm -rf "$out/frames"

@@ -4,14 +4,26 @@
 # .glb by content (its JSON chunk and its binary chunk, whatever the writer's
 # layout). A refactor must pass this unchanged.
 #
-#   scripts/regress.sh OLD_LIONDANCE NEW_LIONDANCE [WORKDIR]
+#   scripts/dev/regress.sh [--step N] OLD_LIONDANCE NEW_LIONDANCE [WORKDIR]
 #
-# Frames: every 15th frame of each scene at 320x180, 4x MSAA, OSMesa, PNG and
-# EXR. Exit 0 when everything matches; 1 with the differing files listed.
+# Frames: every Nth frame (--step, default 10: frames 0, 10, 20 ...) of each
+# scene at 320x180, 4x MSAA, OSMesa, PNG and EXR. Exit 0 when everything
+# matches; 1 with the differing files listed; 2 usage.
 set -euo pipefail
+usage() {
+  echo "usage: scripts/dev/regress.sh [--step N] OLD_LIONDANCE NEW_LIONDANCE [WORKDIR]" >&2
+  exit 2
+}
+step=10
+if [ "${1:-}" = --step ]; then
+  [ $# -ge 2 ] && [[ $2 =~ ^[1-9][0-9]*$ ]] || usage
+  step=$2
+  shift 2
+fi
+[ $# -ge 2 ] && [ $# -le 3 ] || usage
 old=$(realpath "$1")
 new=$(realpath "$2")
-root=$(cd "$(dirname "$0")/.." && pwd)
+root=$(cd "$(dirname "$0")/../.." && pwd)
 work=${3:-$(mktemp -d)}
 mkdir -p "$work"
 
@@ -50,17 +62,13 @@ run_build() {  # BIN OUTDIR
       rm "$out/$name.glb"
       local last
       last=$(python3 -c "import json,sys; print(len(json.load(open(sys.argv[1]))['frames'])-1)" "$out/$name.motion.json")
-      local frames=()
-      for ((f = 0; f <= last; f += 15)); do frames+=("$f"); done
-      for f in "${frames[@]}"; do
-        "$bin" render "$scene" --motion "$out/$name.motion.json" -o "$out/${name}_####.png" --format both \
-          --size 320x180 --samples 4 --backend osmesa --frames "$f" >/dev/null 2>&1
-      done
+      "$bin" render "$scene" --motion "$out/$name.motion.json" -o "$out/${name}_####.png" --format both \
+        --size 320x180 --samples 4 --backend osmesa --frames "0-${last}x$step" >/dev/null 2>&1
     fi
   done
 }
 
-echo "== old: $old"
+echo "== old: $old (frames every $step)"
 run_build "$old" "$work/old"
 echo "== new: $new"
 run_build "$new" "$work/new"

@@ -3,7 +3,7 @@
 # its frames compared with the golden references (tests/golden: failing on a
 # real difference, with heat maps), the MP4, its GIF preview and any diff
 # images kept in ARTIFACTS, whose path is printed at the end.
-#   scripts/ci_demo.sh LIONDANCE ARTIFACTS
+#   .ci/demo.sh LIONDANCE ARTIFACTS   (scripts/test.sh runs it after the release suite)
 # The golden settings: 4x MSAA on OSMesa (llvmpipe), as tests/golden/render_frames.sh.
 set -euo pipefail
 bin=$(realpath "$1")

@@ -17,9 +17,10 @@
 # look" was that build's (boxes, cylinders, per-pixel Lambert), so its
 # "full look at most 1.5x the plain draw time" is the --against ratio.
 #
-#   scripts/bench_look.sh [BUILD] [--runs N] [--frames N] [--size WxH] [--against BIN]
+#   scripts/dev/bench_look.sh [BUILD] [--runs N] [--frames N] [--size WxH] [--against BIN]
 set -euo pipefail
-build=build/release
+root=$(cd "$(dirname "$0")/../.." && pwd)
+build=$root/build/release
 runs=3
 frames=30
 size=640x360
@@ -35,7 +36,6 @@ while (($#)); do
 done
 bin="$build/cli/liondance"
 [[ -x $bin ]] || { echo "bench_look: no $bin (build the liondance target)" >&2; exit 2; }
-root=$(cd "$(dirname "$0")/.." && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 

@@ -1,6 +1,9 @@
 # Tests mirror the code: one folder per stage, plus the command-line program.
 include(GoogleTest)
 set(LIONDANCE_SCENES_DIR "${PROJECT_SOURCE_DIR}/scenes")
+# The reference images (tests/reference: offscreen's and the golden frames) and
+# their one set of thresholds, read from its manifest for the checks below.
+include(reference/thresholds.cmake)
 
 add_subdirectory(base)
 add_subdirectory(planner)
@@ -17,3 +20,6 @@ endif()
 find_program(LIONDANCE_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 add_test(NAME layout.stages_include_only_contracts COMMAND ${LIONDANCE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_layout.py
                                                            ${PROJECT_SOURCE_DIR})
+
+# The reference images: the manifest and the folders agree.
+add_subdirectory(reference)

@@ -353,12 +353,12 @@ set_tests_properties(${compare_tests} cli.compare_helper_direct cli.compare_flow
 set_tests_properties(cli.compare_installed PROPERTIES TIMEOUT 120)
 
 # Golden frames: the default scene planned, animated and rendered (frames 0,
-# 60, 120 at 320x180, OSMesa) against tests/golden/reference through
-# `liondance compare`; thresholds explained in golden_test.sh. A failing run
-# leaves actual frames and heat maps in ${out}/golden; scripts/accept_golden.sh
-# accepts reviewed frames.
+# 60, 120 at 320x180, OSMesa) against tests/reference/golden through
+# `liondance compare`; thresholds in tests/reference/manifest.json, explained in
+# golden_test.sh. A failing run leaves actual frames and heat maps in
+# ${out}/golden; tests/reference/accept.sh golden accepts reviewed frames.
 add_test(NAME golden.default_scene_frames
-         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/golden/golden_test.sh ${bin} ${out}/golden)
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/reference/golden_test.sh ${bin} ${out}/golden)
 # Sweeps: `liondance batch` (many variants in one process), scripts/sweep
 # (variants under GNU parallel, summary.csv, contact.png) and the same sweep
 # as a Slurm job array on a one-node cluster the test starts and stops.

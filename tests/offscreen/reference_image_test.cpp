@@ -1,13 +1,16 @@
 // Regression images: the tiny scene (still), the made-up sliding lion and three shots of the demo
 // (scenes/default.json as the program plans and animates it, through the side, front and top camera
-// presets at 640x360) against reviewed references in tests/offscreen/reference. A failing run writes the
-// actual image and a diff (|actual - reference|, x8) under the build tree's offscreen_reference_failures/. To
-// accept reviewed images as the new references, run accept_references.sh.
+// presets at 640x360) against the reviewed reference set "offscreen" (tests/reference/offscreen, listed
+// in tests/reference/manifest.json, whose thresholds every reference check shares). A failing run writes
+// the actual image and a diff (|actual - reference|, x8) under the build tree's
+// offscreen_reference_failures/. To accept reviewed images as the new references, run
+// tests/reference/accept.sh offscreen.
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -24,13 +27,14 @@ const std::filesystem::path kReferenceDir = LIONDANCE_OFFSCREEN_REFERENCE_DIR;
 const std::filesystem::path kFailureDir = LIONDANCE_OFFSCREEN_FAILURE_DIR;
 
 // The same llvmpipe gives identical pixels (OSMesa and EGL included); the
-// thresholds leave room for another Mesa/LLVM release moving edge pixels:
-// at most 0.5 % of channel values may differ by more than 8/255, and the mean
-// absolute difference must stay under 0.5/255. A lighting, camera or
-// geometry change moves far more than that.
-constexpr double kLargeDifference = 8.0 / 255.0;
-constexpr double kMaxLargeFraction = 0.005;
-constexpr double kMaxMeanDifference = 0.5 / 255.0;
+// thresholds (tests/reference/manifest.json's, as the golden frames' check
+// reads them) leave room for another Mesa/LLVM release moving edge pixels: at
+// most 0.5 % of the pixels may have a channel differing by more than 8/255,
+// and the mean absolute difference over all channel values must stay under
+// 0.5/255. A lighting, camera or geometry change moves far more than that.
+constexpr double kLargeDifference = LIONDANCE_REFERENCE_LARGE_DIFFERENCE / 255.0;
+constexpr double kMaxLargeFraction = LIONDANCE_REFERENCE_MAX_LARGE_PERCENT / 100.0;
+constexpr double kMaxMeanDifference = LIONDANCE_REFERENCE_MAX_MEAN_DIFFERENCE / 255.0;
 
 void compareWithReference(const std::filesystem::path& actual_path, const std::string& name) {
   const std::filesystem::path reference_path = kReferenceDir / name;
@@ -41,14 +45,15 @@ void compareWithReference(const std::filesystem::path& actual_path, const std::s
     GTEST_SKIP() << "accepted " << reference_path;
   }
   ASSERT_TRUE(std::filesystem::exists(reference_path))
-      << reference_path << " is missing: run accept_references.sh";
+      << reference_path << " is missing: run tests/reference/accept.sh offscreen";
   const ImageData actual = readImage(actual_path.string());
   const ImageData reference = readImage(reference_path.string());
   ASSERT_EQ(actual.width, reference.width);
   ASSERT_EQ(actual.height, reference.height);
   ASSERT_EQ(actual.channels.size(), reference.channels.size());
   double sum = 0.0;
-  std::size_t large = 0;
+  std::size_t large = 0;  // pixels with a channel over kLargeDifference
+  std::size_t counted_pixel = SIZE_MAX;
   FramePixels diff;
   diff.width = actual.width;
   diff.height = actual.height;
@@ -58,9 +63,12 @@ void compareWithReference(const std::filesystem::path& actual_path, const std::s
   for (std::size_t i = 0; i < actual.pixels.size(); ++i) {
     const double d = std::abs(static_cast<double>(actual.pixels[i]) - reference.pixels[i]);
     sum += d;
-    if (d > kLargeDifference) ++large;
     // Diff image rows bottom-up, as FramePixels keeps them; 0x3C00 = 1.0.
     const std::size_t pixel = i / channels, c = i % channels;
+    if (d > kLargeDifference && counted_pixel != pixel) {
+      ++large;
+      counted_pixel = pixel;
+    }
     const std::size_t x = pixel % static_cast<std::size_t>(actual.width),
                       y = static_cast<std::size_t>(actual.height) - 1 -
                           pixel / static_cast<std::size_t>(actual.width);
@@ -79,7 +87,8 @@ void compareWithReference(const std::filesystem::path& actual_path, const std::s
     }
   }
   const double mean = sum / static_cast<double>(actual.pixels.size());
-  const double large_fraction = static_cast<double>(large) / static_cast<double>(actual.pixels.size());
+  const double large_fraction =
+      static_cast<double>(large) / static_cast<double>(actual.pixels.size() / channels);
   const bool ok = mean <= kMaxMeanDifference && large_fraction <= kMaxLargeFraction;
   if (!ok) {
     std::filesystem::create_directories(kFailureDir);
@@ -123,7 +132,7 @@ TEST(Reference, SlidingLionLastFrame) {
 // The demo through the framing presets: frames picked where the lion is mid-move
 // and its head, cloth and both dancers' legs show (the look of the whole
 // pipeline: plans, motion, meshes, light). A change to the planner, animator
-// or look moves these on purpose; re-accept them with accept_references.sh.
+// or look moves these on purpose; re-accept them with tests/reference/accept.sh offscreen.
 struct DemoShot {
   CameraMode camera;
   int frame;

@@ -11,14 +11,15 @@
 # Run from anywhere; out/ and build/ are the repository's.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-cd "$root"
 
 configure_only=0
 if [ "${1:-}" = --configure-only ]; then
   configure_only=1
   shift
 fi
-scene=${1:-scenes/default.json}
+# SCENE is relative to where the script was started; the default, to the repository.
+scene=$(realpath "${1:-$root/scenes/default.json}")
+cd "$root"
 if [ -n "${LIONDANCE:-}" ] && ((!configure_only)); then
   bin=$(realpath "$LIONDANCE")
 else

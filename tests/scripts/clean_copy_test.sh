@@ -8,9 +8,9 @@
 #   scripts/demo.sh --configure-only, then scripts/test.sh --configure-only, then both again:
 #                                   in either order build/release ends with the tests in it
 #                                   (ctest -N finds them) and build/sanitize with ASan
-#   LIONDANCE=BIN scripts/demo.sh tests/cli/data/tiny.json
+#   LIONDANCE=BIN ../scripts/demo.sh cli/data/tiny.json, run from tests/
 #                                   the demo's whole job on a tiny scene, out/demo.mp4 included
-#   scripts/clip                    three frames to an MP4
+#   scripts/clip                    three frames to an MP4 in a folder not there yet
 #   scripts/sweep, scripts/slurm/sweep.sbatch, scripts/slurm/submit
 #                                   a two-variant plan-only sweep; the job array's one task run
 #                                   as Slurm would; submit with sbatch stubbed (no cluster)
@@ -130,15 +130,15 @@ fi
 
 # The demo's job with the built program, on a tiny scene.
 if command -v ffmpeg >/dev/null; then
-  if run demo_tiny 0 env LIONDANCE="$bin" bash scripts/demo.sh tests/cli/data/tiny.json; then
+  if run demo_tiny 0 env LIONDANCE="$bin" bash -c "cd tests && bash ../scripts/demo.sh cli/data/tiny.json"; then
     for f in out/plan.json out/plan.svg out/motion.json out/lion.glb out/frames/frame_0000.png out/demo.mp4 out/demo.gif; do
       [ -s "$f" ] || fail "demo: $f is missing or empty"
     done
   fi
   mkdir -p "$work/three"
   cp out/frames/frame_000[0-2].png "$work/three/"
-  run clip 0 bash scripts/clip "$work/three" "$work/three.mp4" --fps 10 --no-gif &&
-    { [ -s "$work/three.mp4" ] || fail "clip: no $work/three.mp4"; }
+  run clip 0 bash scripts/clip "$work/three" "$work/clips/three.mp4" --fps 10 --no-gif &&
+    { [ -s "$work/clips/three.mp4" ] || fail "clip: no $work/clips/three.mp4"; }
   run clip_usage 2 bash scripts/clip
 else
   skip "demo.sh with LIONDANCE, clip: no ffmpeg (bash scripts/setup.sh installs it)"

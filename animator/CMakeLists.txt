@@ -21,3 +21,8 @@ target_include_directories(liondance_animator PUBLIC $<BUILD_INTERFACE:${CMAKE_C
                                                      $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(liondance_animator PUBLIC liondance::planner liondance::base glm::glm nlohmann_json::nlohmann_json
                                          PRIVATE liondance::gltf liondance_warnings)
+# The animator's private headers (animator/src) for its tests, benchmarks and
+# tools only: no stage and no command links this (tests/check_layout.py).
+add_library(liondance_animator_internal INTERFACE)
+target_include_directories(liondance_animator_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(liondance_animator_internal INTERFACE liondance_animator)

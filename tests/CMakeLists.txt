@@ -12,7 +12,8 @@ if(LIONDANCE_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 
-# The layout's rule: each stage includes only base/ and the earlier stages' contracts.
+# The layout's rule: each stage includes only base/ and the earlier stages' include/ folders;
+# only tests/ and tools/ reach a stage's src/; include/ holds exactly what others use.
 find_program(LIONDANCE_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 add_test(NAME layout.stages_include_only_contracts COMMAND ${LIONDANCE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_layout.py
                                                            ${PROJECT_SOURCE_DIR})

@@ -7,9 +7,9 @@
 #include <string>
 
 #include "liondance/animator/animator.h"
-#include "liondance/animator/poser.h"
-#include "liondance/animator/rig.h"
-#include "liondance/animator/timeline.h"
+#include "poser.h"
+#include "rig.h"
+#include "timeline.h"
 
 namespace liondance {
 

@@ -2,6 +2,8 @@
 // lion's head over the head dancer's shoulders, the tail dancer's head, upper
 // back and hips to the tail, sagging within each span.
 
+#include "cloth.h"
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -9,7 +11,6 @@
 #include <glm/geometric.hpp>
 
 #include "curves.h"
-#include "liondance/animator/poser.h"
 
 namespace liondance {
 

@@ -2,11 +2,12 @@
 // blinks, snaps its mouth, and its eyes flash as it turns). Deterministic
 // functions of the timeline and the time, so any frame can be sampled alone.
 
+#include "expression.h"
+
 #include <cmath>
 #include <cstdint>
 
 #include "curves.h"
-#include "liondance/animator/poser.h"
 
 namespace liondance {
 

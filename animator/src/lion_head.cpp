@@ -1,10 +1,11 @@
 // The lion's head: where the head dancer holds it, where it looks, how it
 // bobs with the steps, nods after a landing and sways.
 
+#include "lion_head.h"
+
 #include <cmath>
 
 #include "curves.h"
-#include "posing.h"
 
 namespace liondance {
 

@@ -10,8 +10,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/mat3x3.hpp>
 
+#include "body_dimensions.h"
 #include "curves.h"
-#include "liondance/animator/body_dimensions.h"
 
 namespace liondance {
 

@@ -3,7 +3,7 @@
 // dancer's hands, the tail dancer bent forward to the head dancer's waist,
 // and the cloth body over both.
 
-#include "liondance/animator/poser.h"
+#include "poser.h"
 
 #include <algorithm>
 #include <array>
@@ -11,10 +11,12 @@
 
 #include <glm/geometric.hpp>
 
+#include "cloth.h"
 #include "curves.h"
-#include "liondance/animator/two_bone_ik.h"
+#include "expression.h"
+#include "lion_head.h"
 #include "liondance/planner/geometry.h"
-#include "posing.h"
+#include "two_bone_ik.h"
 
 namespace liondance {
 

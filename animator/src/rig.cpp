@@ -1,15 +1,15 @@
 // Resolving the bodies (stage 1): proportions for the scene's leg length,
 // then the legs fitted to every frame of the plan's timeline.
 
-#include "liondance/animator/rig.h"
+#include "rig.h"
 
 #include <algorithm>
 
 #include <glm/geometric.hpp>
 
 #include "curves.h"
-#include "liondance/animator/poser.h"
-#include "liondance/animator/timeline.h"
+#include "poser.h"
+#include "timeline.h"
 
 namespace liondance {
 

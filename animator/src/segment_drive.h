@@ -3,7 +3,7 @@
 // the timeline's builder also uses, to check a swing or a flight against the
 // poles before the segment is placed in time.
 
-#include "liondance/animator/timeline.h"
+#include "timeline.h"
 
 namespace liondance {
 

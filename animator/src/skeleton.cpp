@@ -1,4 +1,4 @@
-#include "liondance/animator/skeleton.h"
+#include "skeleton.h"
 
 #include <cmath>
 

@@ -2,7 +2,7 @@
 // end, each a whole number of frames, with every swing and flight planned to
 // clear the poles.
 
-#include "liondance/animator/timeline.h"
+#include "timeline.h"
 
 #include <algorithm>
 #include <array>

@@ -1,4 +1,4 @@
-#include "liondance/animator/two_bone_ik.h"
+#include "two_bone_ik.h"
 
 #include <algorithm>
 #include <cmath>

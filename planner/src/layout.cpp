@@ -1,4 +1,4 @@
-#include "liondance/planner/layout.h"
+#include "layout.h"
 
 #include <algorithm>
 #include <cmath>

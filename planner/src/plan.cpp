@@ -4,8 +4,8 @@
 #include "liondance/base/format_version.h"
 #include "liondance/base/json.h"
 #include "liondance/base/version.h"
-#include "liondance/planner/moves.h"
 #include "liondance/planner/scene.h"
+#include "moves.h"
 
 namespace liondance {
 

@@ -1,4 +1,4 @@
-#include "liondance/planner/pole_graph.h"
+#include "pole_graph.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "liondance/planner/rules.h"
+#include "rules.h"
 
 #include <cmath>
 #include <cstdio>

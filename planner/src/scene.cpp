@@ -2,10 +2,10 @@
 
 #include <cmath>
 
+#include "layout.h"
 #include "liondance/base/json.h"
 #include "liondance/planner/geometry.h"
-#include "liondance/planner/layout.h"
-#include "liondance/planner/rules.h"
+#include "rules.h"
 
 namespace liondance {
 namespace {

@@ -7,7 +7,7 @@
 #include <optional>
 
 #include "liondance/planner/plan.h"
-#include "liondance/planner/rules.h"
+#include "rules.h"
 
 namespace liondance {
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <utility>
 
-#include "liondance/planner/pole_graph.h"
-#include "liondance/planner/potential_field.h"
+#include "pole_graph.h"
+#include "potential_field.h"
 
 namespace liondance {
 namespace {

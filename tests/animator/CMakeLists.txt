@@ -15,7 +15,7 @@ add_executable(liondance_animator_tests
   lion_skin_test.cpp
   lion_parts_test.cpp)
 # The export's tests read the shipped meshes (scenes/assets) with the renderer's loader.
-target_link_libraries(liondance_animator_tests PRIVATE liondance_animator liondance_offscreen liondance::gltf GTest::gtest_main liondance_warnings)
+target_link_libraries(liondance_animator_tests PRIVATE liondance_animator_internal liondance_planner_internal liondance_offscreen liondance::gltf GTest::gtest_main liondance_warnings)
 target_compile_definitions(liondance_animator_tests PRIVATE LIONDANCE_SCENES_DIR="${LIONDANCE_SCENES_DIR}")
 gtest_discover_tests(liondance_animator_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 

@@ -1,15 +1,15 @@
-// The lion's expression (poser.h: expressionAt): jaw and eyelids in range,
+// The lion's expression (expression.h: expressionAt): jaw and eyelids in range,
 // blinks, a jaw that gapes in flight and snaps shut on the landing, and opens
 // into a turn; a pure function of the timeline and the time.
 
 #include <gtest/gtest.h>
 
+#include "expression.h"
 #include "liondance/animator/animator.h"
-#include "liondance/animator/poser.h"
-#include "liondance/animator/rig.h"
-#include "liondance/animator/timeline.h"
 #include "liondance/planner/search.h"
+#include "rig.h"
 #include "test_scenes.h"
+#include "timeline.h"
 
 namespace liondance {
 namespace {

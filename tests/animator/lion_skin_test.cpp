@@ -15,8 +15,8 @@
 #include <glm/geometric.hpp>
 
 #include "../shipped_scenes.h"
+#include "body_dimensions.h"
 #include "liondance/animator/animator.h"
-#include "liondance/animator/body_dimensions.h"
 #include "liondance/planner/scene.h"
 #include "liondance/planner/search.h"
 #include "test_scenes.h"

@@ -11,9 +11,9 @@
 #include <glm/geometric.hpp>
 
 #include "liondance/animator/animator.h"
-#include "liondance/animator/skeleton.h"
 #include "liondance/planner/geometry.h"
 #include "liondance/planner/plan.h"
+#include "skeleton.h"
 
 namespace liondance::test {
 

@@ -1,7 +1,8 @@
 // Stage 3, the poser: frame i sampled on its own is animate()'s frame i, and
 // what it builds (lion's head, hands, cloth) follows the rig's dimensions.
 
-#include "liondance/animator/poser.h"
+#include "poser.h"
+#include "cloth.h"
 
 #include <cmath>
 
@@ -9,10 +10,10 @@
 #include <glm/geometric.hpp>
 
 #include "liondance/animator/animator.h"
-#include "liondance/animator/rig.h"
-#include "liondance/animator/timeline.h"
 #include "motion_checks.h"
+#include "rig.h"
 #include "test_scenes.h"
+#include "timeline.h"
 
 namespace liondance {
 namespace {

@@ -1,7 +1,7 @@
 // Stage 1, the rig: proportions for R, automatic or given legs, and the tail
 // dancer's arms fitted to the plan.
 
-#include "liondance/animator/rig.h"
+#include "rig.h"
 
 #include <algorithm>
 
@@ -9,11 +9,11 @@
 #include <glm/geometric.hpp>
 
 #include "liondance/animator/animator.h"
-#include "liondance/animator/timeline.h"
 #include "liondance/base/input_error.h"
-#include "liondance/planner/rules.h"
 #include "motion_checks.h"
+#include "rules.h"
 #include "test_scenes.h"
+#include "timeline.h"
 
 namespace liondance {
 namespace {

@@ -1,7 +1,7 @@
 // Stage 2, the timeline: the plan as timed segments, and what each segment
 // says about the dancers' pelvises and feet.
 
-#include "liondance/animator/timeline.h"
+#include "timeline.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,9 +10,9 @@
 #include <glm/geometric.hpp>
 
 #include "liondance/animator/animator.h"
-#include "liondance/animator/rig.h"
 #include "liondance/base/input_error.h"
 #include "liondance/planner/geometry.h"
+#include "rig.h"
 #include "test_scenes.h"
 
 namespace liondance {

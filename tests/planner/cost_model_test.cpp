@@ -1,4 +1,4 @@
-#include "liondance/planner/cost_model.h"
+#include "cost_model.h"
 
 #include <gtest/gtest.h>
 

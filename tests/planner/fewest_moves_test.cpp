@@ -1,4 +1,4 @@
-#include "liondance/planner/fewest_moves.h"
+#include "fewest_moves.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "liondance/planner/moves.h"
+#include "moves.h"
 
 #include <gtest/gtest.h>
 

@@ -1,12 +1,12 @@
-#include "liondance/planner/pole_graph.h"
+#include "pole_graph.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdint>
 
+#include "layout.h"
 #include "liondance/base/json.h"
-#include "liondance/planner/layout.h"
 
 namespace liondance {
 namespace {

@@ -1,4 +1,4 @@
-#include "liondance/planner/potential_field.h"
+#include "potential_field.h"
 
 #include <gtest/gtest.h>
 

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <fstream>
 
+#include "layout.h"
 #include "liondance/base/json.h"
 #include "liondance/planner/geometry.h"
-#include "liondance/planner/layout.h"
 #include "test_scenes.h"
 
 namespace liondance {

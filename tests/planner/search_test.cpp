@@ -2,10 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include "best_first_search.h"
 #include "independent_checker.h"
 #include "liondance/base/json.h"
-#include "liondance/planner/rules.h"
 #include "liondance/planner/scene.h"
+#include "rules.h"
 #include "test_scenes.h"
 
 namespace liondance {

@@ -5,4 +5,4 @@ target_include_directories(liondance_animator_bench PRIVATE ${CMAKE_CURRENT_SOUR
 
 # The coupled pair per scene (issue 12's table): tail arm, facing difference, hands. Not a test.
 add_executable(liondance_coupling_table coupling_table.cpp)
-target_link_libraries(liondance_coupling_table PRIVATE liondance_animator liondance_warnings)
+target_link_libraries(liondance_coupling_table PRIVATE liondance_animator_internal liondance_warnings)

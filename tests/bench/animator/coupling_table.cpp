@@ -12,11 +12,11 @@
 #include <glm/geometric.hpp>
 
 #include "liondance/animator/animator.h"
-#include "liondance/animator/rig.h"
-#include "liondance/animator/skeleton.h"
 #include "liondance/planner/geometry.h"
 #include "liondance/planner/scene.h"
 #include "liondance/planner/search.h"
+#include "rig.h"
+#include "skeleton.h"
 
 using namespace liondance;
 

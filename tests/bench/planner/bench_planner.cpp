@@ -37,10 +37,10 @@ void operator delete(void* p) noexcept {
 }
 void operator delete(void* p, std::size_t) noexcept { operator delete(p); }
 
-#include "liondance/planner/layout.h"
-#include "liondance/planner/pole_graph.h"
+#include "layout.h"
 #include "liondance/planner/scene.h"
 #include "liondance/planner/search.h"
+#include "pole_graph.h"
 
 namespace liondance {
 namespace {

@@ -1,29 +1,16 @@
 #pragma once
-// Best-first search over configurations (SPEC §6, Fig. 4.4). It sees the
-// problem only through a ConfigurationChecker, a MoveGenerator and a
-// CostModel, so each can be tested alone and another search can reuse them.
+// The planner's entry point: a scene in, a plan out. The searches themselves
+// (best-first, SPEC §6, and fewest-moves A*) and the pole graph, rules, moves
+// and cost model they run on are private to the planner.
 
-#include <cstdint>
-
-#include "liondance/planner/cost_model.h"
-#include "liondance/planner/moves.h"
 #include "liondance/planner/plan.h"
-#include "liondance/planner/rules.h"
+#include "liondance/planner/scene.h"
 
 namespace liondance {
 
-struct SearchLimits {
-  std::uint64_t max_expansions = 2'000'000;
-};
-
-/// Searches from `start` to `goal`. Ties in cost are broken by insertion
-/// order, so the same inputs always give the same plan.
-Plan bestFirstSearch(const ConfigurationChecker& checker, const MoveGenerator& moves, const CostModel& cost,
-                     const Configuration& start, const Configuration& goal, const SearchLimits& limits);
-
 /// Plans a whole scene: builds the pole graph, the potential fields and the
 /// cost model from the scene's settings and runs the search it names
-/// (`planner.search`: bestFirstSearch, or fewestMovesSearch of fewest_moves.h).
+/// (`planner.search`: best-first, or fewest-moves).
 Plan planScene(const Scene& scene);
 
 }  // namespace liondance

@@ -5,6 +5,8 @@
 // degrees; ratios have no unit. Directions are in the frame of what they are
 // attached to (x right, y forward, z up).
 
+#include <initializer_list>
+
 namespace liondance {
 
 /// m: the leg length R for which every default length of the skeleton, the

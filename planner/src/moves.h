@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "liondance/planner/plan.h"
-#include "liondance/planner/pole_graph.h"
-#include "liondance/planner/rules.h"
+#include "pole_graph.h"
+#include "rules.h"
 
 namespace liondance {
 

@@ -7,11 +7,11 @@
 // scene's leg length R.
 // Metres.
 
+#include "body_dimensions.h"
 #include "liondance/animator/animator.h"
-#include "liondance/animator/body_dimensions.h"
-#include "liondance/animator/skeleton.h"
 #include "liondance/planner/plan.h"
 #include "liondance/planner/scene.h"
+#include "skeleton.h"
 
 namespace liondance {
 

@@ -6,8 +6,8 @@
 #include <limits>
 #include <vector>
 
-#include "liondance/planner/pole_graph.h"
 #include "liondance/planner/scene.h"
+#include "pole_graph.h"
 
 namespace liondance {
 

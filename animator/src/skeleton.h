@@ -7,7 +7,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "liondance/animator/body_dimensions.h"
+#include "body_dimensions.h"
 #include "liondance/animator/motion.h"
 #include "liondance/planner/scene.h"
 

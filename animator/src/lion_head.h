@@ -1,10 +1,12 @@
 #pragma once
-// The parts of posing a frame shared between the poser's files (private to
-// the library).
+// The lion's head: how the head dancer works it, where it is held and where
+// the hands grip it (lion_head.cpp; the poser's part for the head).
 
 #include <glm/gtc/quaternion.hpp>
 
-#include "liondance/animator/poser.h"
+#include "liondance/animator/motion.h"
+#include "rig.h"
+#include "timeline.h"
 
 namespace liondance {
 

@@ -7,11 +7,11 @@
 #include <cstdint>
 #include <vector>
 
-#include "liondance/planner/cost_model.h"
-#include "liondance/planner/moves.h"
+#include "cost_model.h"
 #include "liondance/planner/plan.h"
-#include "liondance/planner/pole_graph.h"
-#include "liondance/planner/rules.h"
+#include "moves.h"
+#include "pole_graph.h"
+#include "rules.h"
 
 namespace liondance {
 

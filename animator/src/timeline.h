@@ -10,9 +10,9 @@
 #include <glm/vec3.hpp>
 
 #include "liondance/animator/animator.h"
-#include "liondance/animator/rig.h"
 #include "liondance/planner/plan.h"
 #include "liondance/planner/scene.h"
+#include "rig.h"
 
 namespace liondance {
 

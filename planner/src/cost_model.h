@@ -6,8 +6,8 @@
 #include <glm/vec2.hpp>
 
 #include "liondance/planner/configuration.h"
-#include "liondance/planner/potential_field.h"
 #include "liondance/planner/scene.h"
+#include "potential_field.h"
 
 namespace liondance {
 

@@ -8,6 +8,7 @@
 #include <cstdint>
 
 #include "curves.h"
+#include "liondance/base/split_mix64.h"
 
 namespace liondance {
 
@@ -22,11 +23,7 @@ double pulse(double x, double half_width) {
 /// Deterministic 0..1 from an integer (splitmix64), so blinks are irregular
 /// but the same on every run and every machine.
 double jitter(std::uint64_t k) {
-  std::uint64_t z = k + 0x9E3779B97F4A7C15ull;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  z ^= z >> 31;
-  return static_cast<double>(z >> 11) * (1.0 / 9007199254740992.0);
+  return static_cast<double>(SplitMix64{k}.next() >> 11) * (1.0 / 9007199254740992.0);
 }
 
 /// The head dancer's take-off and landing in a jump segment (s).

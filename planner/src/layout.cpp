@@ -8,24 +8,10 @@
 #include <vector>
 
 #include "liondance/base/json.h"
+#include "liondance/base/split_mix64.h"
 
 namespace liondance {
 namespace {
-
-// splitmix64: a tiny, fully specified generator, so a seed gives the same
-// poles on every platform (std:: distributions are implementation-defined).
-struct SplitMix64 {
-  std::uint64_t state;
-  std::uint64_t next() {
-    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  double uniform(double lo, double hi) {
-    return lo + (hi - lo) * static_cast<double>(next() >> 11) * (1.0 / 9007199254740992.0);
-  }
-};
 
 // "height": a number, or [from, to] ramped along the generator's order.
 struct HeightRamp {

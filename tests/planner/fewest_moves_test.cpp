@@ -12,6 +12,7 @@
 #include "independent_checker.h"
 #include "liondance/base/input_error.h"
 #include "liondance/base/json.h"
+#include "liondance/base/split_mix64.h"
 #include "liondance/planner/scene.h"
 #include "liondance/planner/search.h"
 #include "test_scenes.h"
@@ -130,18 +131,9 @@ class IndependentBfs {
   std::vector<char> legal_;
 };
 
-// splitmix64: a portable seeded stream (the standard distributions are not).
-struct Random {
-  std::uint64_t state;
-  std::uint64_t next() {
-    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  double uniform(double lo, double hi) {
-    return lo + (hi - lo) * static_cast<double>(next() >> 11) * 0x1p-53;
-  }
+// The layouts' own generator (base), plus a draw below n.
+struct Random : SplitMix64 {
+  explicit Random(std::uint64_t seed) : SplitMix64{seed} {}
   int below(int n) { return static_cast<int>(next() % static_cast<std::uint64_t>(n)); }
 };
 

@@ -13,7 +13,12 @@ add_executable(liondance_animator_tests
   scenes_test.cpp
   gltf_export_test.cpp
   lion_skin_test.cpp
-  lion_parts_test.cpp)
+  lion_parts_test.cpp
+  motion_test.cpp
+  skeleton_test.cpp
+  segment_drive_test.cpp
+  cloth_test.cpp
+  lion_head_test.cpp)
 # The export's tests read the shipped meshes (scenes/assets) with the renderer's loader.
 target_link_libraries(liondance_animator_tests PRIVATE liondance_animator_internal liondance_planner_internal liondance_offscreen liondance::gltf GTest::gtest_main liondance_warnings)
 target_compile_definitions(liondance_animator_tests PRIVATE LIONDANCE_SCENES_DIR="${LIONDANCE_SCENES_DIR}")

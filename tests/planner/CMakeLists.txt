@@ -8,7 +8,10 @@ add_executable(planner_tests
   moves_test.cpp
   search_test.cpp
   fewest_moves_test.cpp
-  plan_test.cpp)
+  plan_test.cpp
+  geometry_test.cpp
+  layout_test.cpp
+  svg_test.cpp)
 target_link_libraries(planner_tests PRIVATE liondance_planner_internal GTest::gtest_main liondance_warnings)
 target_compile_definitions(planner_tests PRIVATE LIONDANCE_SCENES_DIR="${LIONDANCE_SCENES_DIR}")
 gtest_discover_tests(planner_tests DISCOVERY_TIMEOUT 60)

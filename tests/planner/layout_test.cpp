@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -174,6 +175,94 @@ TEST(Layout, BadEntriesNameTheirField) {
   EXPECT_THROW(expand(R"({"generator": "line", "count": 3, "colour": "red"})"), InputError);
   EXPECT_THROW(expand(R"({"generator": "grid", "spacing": [0.5, 0]})"), InputError);
   EXPECT_THROW(expand(R"({"x": 0, "y": 0})"), InputError);
+}
+
+// Moved from scene_test.cpp.
+
+TEST(Layout, GridIsRowMajor) {
+  std::vector<Pole> poles;
+  expandPoleEntry(
+      nlohmann::json::parse(R"({"generator": "grid", "rows": 2, "columns": 3, "spacing": [0.5, 0.7],
+                                            "origin": [1, 2], "height": 1.3})"),
+      "g.json", "/poles/0", poles);
+  ASSERT_EQ(poles.size(), 6u);
+  EXPECT_DOUBLE_EQ(poles[4].x, 1.5);
+  EXPECT_DOUBLE_EQ(poles[4].y, 2.7);
+  EXPECT_DOUBLE_EQ(poles[4].height, 1.3);
+}
+
+TEST(Layout, LineRampsHeight) {
+  std::vector<Pole> poles;
+  expandPoleEntry(nlohmann::json::parse(R"({"generator": "line", "from": [0, 0], "to": [0, 3], "count": 4,
+                                            "height": [1.0, 2.5]})"),
+                  "l.json", "/poles/0", poles);
+  ASSERT_EQ(poles.size(), 4u);
+  EXPECT_DOUBLE_EQ(poles[1].y, 1.0);
+  EXPECT_DOUBLE_EQ(poles[1].height, 1.5);
+  EXPECT_DOUBLE_EQ(poles[3].height, 2.5);
+}
+
+TEST(Layout, ArcPlacesPolesOnTheCircle) {
+  std::vector<Pole> poles;
+  expandPoleEntry(nlohmann::json::parse(R"({"generator": "arc", "center": [1, 1], "arc_radius": 2,
+                                            "start_deg": 0, "end_deg": 180, "count": 3})"),
+                  "a.json", "/poles/0", poles);
+  ASSERT_EQ(poles.size(), 3u);
+  EXPECT_NEAR(poles[1].x, 1.0, 1e-12);
+  EXPECT_NEAR(poles[1].y, 3.0, 1e-12);
+  EXPECT_NEAR(poles[2].x, -1.0, 1e-12);
+}
+
+TEST(Layout, RandomFieldIsSeededAndKeepsItsGap) {
+  const auto entry = nlohmann::json::parse(R"({"generator": "random", "seed": 42, "count": 60,
+                                               "area": [0, 0, 6, 6], "min_gap": 0.5, "height": [1.2, 2.0]})");
+  std::vector<Pole> a, b, c;
+  expandPoleEntry(entry, "r.json", "/poles/0", a);
+  expandPoleEntry(entry, "r.json", "/poles/0", b);
+  auto other = entry;
+  other["seed"] = 43;
+  expandPoleEntry(other, "r.json", "/poles/0", c);
+  ASSERT_EQ(a.size(), 60u);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].x, b[i].x);
+    EXPECT_GE(a[i].height, 1.2);
+    EXPECT_LE(a[i].height, 2.0);
+    for (std::size_t j = 0; j < i; ++j) EXPECT_GE(std::hypot(a[i].x - a[j].x, a[i].y - a[j].y), 0.5);
+  }
+  EXPECT_NE(a[0].x, c[0].x);
+}
+
+TEST(Layout, RandomFieldThatCannotFitSaysSo) {
+  std::vector<Pole> poles;
+  try {
+    expandPoleEntry(nlohmann::json::parse(R"({"generator": "random", "count": 100, "area": [0, 0, 1, 1],
+                                              "min_gap": 0.5})"),
+                    "r.json", "/poles/0", poles);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.pointer(), "/poles/0/count");
+  }
+}
+
+TEST(Layout, Competition21MatchesTheStandard) {
+  const std::vector<Pole> poles = competition21Layout();
+  ASSERT_EQ(poles.size(), 21u);
+  double lowest = 1e9, highest = 0, min_gap = 1e9, max_gap = 0;
+  for (std::size_t i = 0; i < poles.size(); ++i) {
+    lowest = std::min(lowest, poles[i].height);
+    highest = std::max(highest, poles[i].height);
+    EXPECT_EQ(poles[i].radius, 0.15);  // 0.30 m plates
+    double nearest = 1e9;
+    for (std::size_t j = 0; j < poles.size(); ++j)
+      if (i != j) nearest = std::min(nearest, std::hypot(poles[i].x - poles[j].x, poles[i].y - poles[j].y));
+    min_gap = std::min(min_gap, nearest);
+    max_gap = std::max(max_gap, nearest);
+  }
+  EXPECT_DOUBLE_EQ(lowest, 1.2);
+  EXPECT_DOUBLE_EQ(highest, 2.5);
+  EXPECT_GE(min_gap, 0.38);
+  EXPECT_LE(max_gap, 1.8 + 1e-9);
+  EXPECT_GE(max_gap, 1.7);
 }
 
 }  // namespace

@@ -42,6 +42,12 @@ add_library(liondance_offscreen
 add_library(liondance::offscreen ALIAS liondance_offscreen)
 target_include_directories(liondance_offscreen PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                       $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# The contract is include/liondance/offscreen (what cli and later stages use);
+# the renderer's own headers live beside their sources in src/. Tests,
+# benchmarks and tools reach them through this target, which no stage links.
+add_library(liondance_offscreen_internal INTERFACE)
+target_include_directories(liondance_offscreen_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(liondance_offscreen_internal INTERFACE liondance_offscreen)
 target_link_libraries(liondance_offscreen
   PUBLIC liondance_planner glm::glm
   PRIVATE liondance_glad PNG::PNG PkgConfig::LIBDEFLATE OpenEXR::OpenEXR Threads::Threads ${CMAKE_DL_LIBS} liondance_warnings)
@@ -51,4 +57,4 @@ target_link_libraries(liondance_offscreen PUBLIC liondance::animator PRIVATE lio
 
 # Writes the default assets under scenes/assets, byte for byte reproducibly.
 add_executable(liondance_assets tools/make_assets.cpp)
-target_link_libraries(liondance_assets PRIVATE liondance_offscreen liondance_warnings)
+target_link_libraries(liondance_assets PRIVATE liondance_offscreen_internal liondance_warnings)

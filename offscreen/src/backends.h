@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "liondance/offscreen/context.h"
+#include "context.h"
 
 namespace liondance::detail {
 

@@ -1,4 +1,4 @@
-#include "liondance/offscreen/context.h"
+#include "context.h"
 
 #include <glad/gl.h>
 

@@ -1,4 +1,4 @@
-#include "liondance/offscreen/default_assets.h"
+#include "default_assets.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "liondance/offscreen/encode_queue.h"
+#include "encode_queue.h"
 
 #include <algorithm>
 #include <utility>

@@ -1,4 +1,4 @@
-#include "liondance/offscreen/frame_image.h"
+#include "frame_image.h"
 
 #include <Imath/ImathBox.h>
 #include <Imath/half.h>

@@ -1,4 +1,4 @@
-#include "liondance/offscreen/frame_renderer.h"
+#include "frame_renderer.h"
 
 #include <glad/gl.h>
 

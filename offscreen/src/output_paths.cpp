@@ -1,4 +1,4 @@
-#include "liondance/offscreen/output_paths.h"
+#include "output_paths.h"
 
 #include <array>
 #include <cstdio>

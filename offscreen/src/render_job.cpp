@@ -10,15 +10,17 @@
 #include <thread>
 #include <vector>
 
+#include "context.h"
+#include "encode_queue.h"
+#include "frame_image.h"
+#include "frame_renderer.h"
 #include "liondance/base/atomic_file.h"
 #include "liondance/base/format_version.h"
 #include "liondance/base/input_error.h"
 #include "liondance/base/json.h"
 #include "liondance/base/version.h"
-#include "liondance/offscreen/encode_queue.h"
-#include "liondance/offscreen/frame_image.h"
-#include "liondance/offscreen/frame_renderer.h"
 #include "liondance/offscreen/scene_view.h"
+#include "output_paths.h"
 
 namespace liondance {
 

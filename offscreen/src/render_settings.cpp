@@ -11,9 +11,9 @@
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 
+#include "default_assets.h"
 #include "liondance/base/confined_path.h"
 #include "liondance/base/json.h"
-#include "liondance/offscreen/default_assets.h"
 
 namespace liondance {
 

@@ -8,9 +8,10 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "default_assets.h"
+#include "frame_renderer.h"
 #include "liondance/animator/lion_parts.h"
 #include "liondance/animator/lion_skin.h"
-#include "liondance/offscreen/default_assets.h"
 #include "liondance/offscreen/model.h"
 
 namespace liondance {

@@ -6,7 +6,7 @@
 #include <exception>
 #include <filesystem>
 
-#include "liondance/offscreen/default_assets.h"
+#include "default_assets.h"
 
 int main(int argc, char** argv) {
   if (argc != 2) {

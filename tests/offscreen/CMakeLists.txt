@@ -8,7 +8,7 @@
 # Images are tiny (160x90) so the suites stay cheap on 2 cores and under ASan.
 add_library(liondance_offscreen_test_support STATIC test_support.cpp)
 target_link_libraries(liondance_offscreen_test_support
-  PUBLIC liondance_offscreen GTest::gtest
+  PUBLIC liondance_offscreen_internal GTest::gtest
   PRIVATE liondance_warnings)
 target_compile_definitions(liondance_offscreen_test_support PRIVATE LIONDANCE_SCENES_DIR="${LIONDANCE_SCENES_DIR}")
 
@@ -44,10 +44,9 @@ add_executable(liondance_offscreen_gltests
 add_dependencies(liondance_offscreen_gltests liondance liondance_assets)
 
 foreach(suite liondance_offscreen_tests liondance_offscreen_gltests)
-  # gl_objects.h is private to the library; its tests include it directly,
-  # with the GL loader it calls through.
-  target_include_directories(${suite} PRIVATE ${PROJECT_SOURCE_DIR}/offscreen/src)
-  target_link_libraries(${suite} PRIVATE liondance_offscreen_test_support liondance_glad GTest::gtest_main
+  # The private headers (offscreen/src) come with liondance_offscreen_internal;
+  # gl_objects.h's tests call GL through the loader directly.
+  target_link_libraries(${suite} PRIVATE liondance_offscreen_internal liondance_offscreen_test_support liondance_glad GTest::gtest_main
                                          liondance_warnings)
   target_compile_definitions(${suite} PRIVATE ${offscreen_test_definitions})
   # Each test runs in its own process (llvmpipe starts its threads per

@@ -1,7 +1,7 @@
 // Back ends: each CPU back end starts and reports llvmpipe; auto's choice;
 // errors name the API's failure; the GPU path runs only where a GPU exists.
 
-#include "liondance/offscreen/context.h"
+#include "context.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // The shipped meshes under scenes/assets are exactly what the tool writes.
 
-#include "liondance/offscreen/default_assets.h"
+#include "default_assets.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // The encode queue: bounded memory, every job runs, errors stop the sequence.
 
-#include "liondance/offscreen/encode_queue.h"
+#include "encode_queue.h"
 
 #include <gtest/gtest.h>
 

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "liondance/offscreen/frame_image.h"
+#include "frame_image.h"
 #include "liondance/offscreen/render_settings.h"
 #include "liondance/offscreen/scene_view.h"
 #include "test_support.h"

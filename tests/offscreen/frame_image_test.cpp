@@ -2,7 +2,7 @@
 // identical bytes, reading back; on made-up frames, no GL context (frames
 // from the renderer: frame_image_gltest.cpp).
 
-#include "liondance/offscreen/frame_image.h"
+#include "frame_image.h"
 
 #include <sys/mount.h>
 

@@ -2,7 +2,7 @@
 // with the colours the lighting model gives, depth matches geometry, MSAA
 // resolves.
 
-#include "liondance/offscreen/frame_renderer.h"
+#include "frame_renderer.h"
 
 #include <gtest/gtest.h>
 
@@ -12,8 +12,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "frame_image.h"
 #include "liondance/base/input_error.h"
-#include "liondance/offscreen/frame_image.h"
 #include "liondance/offscreen/render_settings.h"
 #include "liondance/offscreen/scene_view.h"
 #include "test_support.h"

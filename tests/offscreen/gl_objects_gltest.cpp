@@ -9,8 +9,8 @@
 #include <string>
 #include <utility>
 
+#include "frame_renderer.h"
 #include "liondance/base/input_error.h"
-#include "liondance/offscreen/frame_renderer.h"
 #include "liondance/offscreen/render_settings.h"
 #include "liondance/offscreen/scene_view.h"
 #include "test_support.h"

@@ -8,8 +8,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "liondance/offscreen/default_assets.h"
-#include "liondance/offscreen/frame_image.h"
+#include "default_assets.h"
+#include "frame_image.h"
 #include "liondance/offscreen/render_settings.h"
 #include "liondance/offscreen/scene_view.h"
 #include "test_support.h"

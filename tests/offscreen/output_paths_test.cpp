@@ -1,6 +1,6 @@
 // Output naming: directories, Blender-style patterns, formats.
 
-#include "liondance/offscreen/output_paths.h"
+#include "output_paths.h"
 
 #include <gtest/gtest.h>
 

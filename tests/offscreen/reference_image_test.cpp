@@ -13,7 +13,7 @@
 #include <cstring>
 #include <filesystem>
 
-#include "liondance/offscreen/frame_image.h"
+#include "frame_image.h"
 #include "liondance/offscreen/render_job.h"
 #include "test_support.h"
 

@@ -7,10 +7,10 @@
 
 #include <filesystem>
 
+#include "default_assets.h"
+#include "frame_image.h"
 #include "liondance/animator/animator.h"
 #include "liondance/base/input_error.h"
-#include "liondance/offscreen/default_assets.h"
-#include "liondance/offscreen/frame_image.h"
 #include "liondance/planner/search.h"
 #include "test_support.h"
 

@@ -13,9 +13,10 @@
 #include <filesystem>
 
 #include "../shipped_scenes.h"
+#include "default_assets.h"
+#include "frame_renderer.h"
 #include "liondance/animator/animator.h"
 #include "liondance/base/input_error.h"
-#include "liondance/offscreen/default_assets.h"
 #include "liondance/offscreen/model.h"
 #include "liondance/planner/search.h"
 #include "test_support.h"

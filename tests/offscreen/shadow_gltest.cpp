@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "liondance/offscreen/frame_image.h"
+#include "frame_image.h"
 #include "liondance/offscreen/render_job.h"
 #include "liondance/offscreen/scene_view.h"
 #include "test_support.h"

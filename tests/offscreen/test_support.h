@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "context.h"
 #include "liondance/animator/motion.h"
-#include "liondance/offscreen/context.h"
 #include "liondance/planner/scene.h"
 
 namespace liondance::test {

@@ -9,8 +9,8 @@
 #include <memory>
 #include <vector>
 
-#include "liondance/offscreen/frame_image.h"
-#include "liondance/offscreen/frame_renderer.h"
+#include "frame_image.h"
+#include "frame_renderer.h"
 #include "test_support.h"
 
 namespace liondance {

@@ -24,9 +24,9 @@
 #include <thread>
 #include <vector>
 
+#include "frame_image.h"
+#include "frame_renderer.h"
 #include "liondance/animator/animator.h"
-#include "liondance/offscreen/frame_image.h"
-#include "liondance/offscreen/frame_renderer.h"
 #include "liondance/offscreen/render_job.h"
 #include "liondance/offscreen/render_settings.h"
 #include "liondance/offscreen/scene_view.h"

@@ -10,9 +10,7 @@
 
 #include "liondance/animator/motion.h"
 #include "liondance/base/frame_spec.h"
-#include "liondance/offscreen/context.h"
-#include "liondance/offscreen/frame_image.h"
-#include "liondance/offscreen/output_paths.h"
+#include "liondance/offscreen/render_choices.h"
 #include "liondance/offscreen/render_settings.h"
 #include "liondance/planner/scene.h"
 

@@ -5,12 +5,20 @@
 
 #include <vector>
 
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
 #include "liondance/animator/motion.h"
-#include "liondance/offscreen/frame_renderer.h"
 #include "liondance/offscreen/render_settings.h"
 #include "liondance/planner/scene.h"
 
 namespace liondance {
+
+// The renderer's types (frame_renderer.h, private to offscreen/src).
+struct Camera;
+struct FrameScene;
+class FrameRenderer;
 
 /// Model indices in a FrameRenderer, one per asset. Levels of detail, made
 /// only when the scene uses the shipped mesh (-1: none): `pole_coarse` and

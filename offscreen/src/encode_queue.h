@@ -13,7 +13,7 @@
 #include <thread>
 #include <vector>
 
-#include "liondance/offscreen/frame_renderer.h"
+#include "frame_renderer.h"
 
 namespace liondance {
 

@@ -12,7 +12,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
-#include "liondance/offscreen/context.h"
+#include "context.h"
 #include "liondance/offscreen/model.h"
 
 namespace liondance {

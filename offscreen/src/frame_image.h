@@ -13,8 +13,9 @@
 #include <string>
 #include <vector>
 
+#include "frame_renderer.h"
 #include "liondance/base/enum_names.h"
-#include "liondance/offscreen/frame_renderer.h"
+#include "liondance/offscreen/render_choices.h"  // ExrCompression
 
 namespace liondance {
 
@@ -43,13 +44,6 @@ std::vector<float> cameraDistance(const FramePixels& frame);
 std::vector<std::uint8_t> encodePng(const FramePixels& frame, int compression_level);
 /// encodePng, then written atomically; std::runtime_error naming `path`.
 void writePng(const FramePixels& frame, const std::string& path, int compression_level);
-/// EXR compression: "zip" (level 1, fast; the default), "none", "rle",
-/// "piz" (smaller, slower). All lossless.
-enum class ExrCompression { kZip, kNone, kRle, kPiz };
-/// Parses the names above; InputError naming `option` otherwise.
-/// "zip", "none", "rle", "piz".
-extern const std::array<EnumName<ExrCompression>, 4> kExrCompressionNames;
-ExrCompression parseExrCompression(const std::string& text, const std::string& option);
 /// The EXR file's bytes (scan lines, increasing y). Needs `frame.depth`.
 std::vector<std::uint8_t> encodeExr(const FramePixels& frame,
                                     ExrCompression compression = ExrCompression::kZip);

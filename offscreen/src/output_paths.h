@@ -7,12 +7,9 @@
 #include <string>
 #include <vector>
 
-namespace liondance {
+#include "liondance/offscreen/render_choices.h"  // ImageFormat, parseFormats, extension
 
-enum class ImageFormat { kPng, kExr };
-/// "png" | "exr" | "both" -> the formats to write; InputError otherwise.
-std::vector<ImageFormat> parseFormats(const std::string& text, const std::string& option);
-const char* extension(ImageFormat format);  ///< ".png", ".exr"
+namespace liondance {
 
 class OutputNaming {
  public:

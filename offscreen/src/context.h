@@ -2,33 +2,16 @@
 // A headless OpenGL 3.3 core context behind one small interface, with one
 // class per back end (OSMesa; EGL on a device or surfaceless). The back end's
 // library is opened at run time and GL entry points are resolved through it,
-// so one binary runs wherever either back end exists.
+// so one binary runs wherever either back end exists. Backend and
+// ContextRequest are public (render_choices.h): a render job names them.
 
-#include <array>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "liondance/base/enum_names.h"
+#include "liondance/offscreen/render_choices.h"
 
 namespace liondance {
-
-enum class Backend { kAuto, kOsmesa, kEgl };
-/// "auto", "osmesa", "egl".
-/// "auto", "osmesa", "egl".
-extern const std::array<EnumName<Backend>, 3> kBackendNames;
-const char* toString(Backend backend);
-/// Parses "auto" | "osmesa" | "egl"; throws InputError naming `option` otherwise.
-Backend parseBackend(const std::string& text, const std::string& option);
-
-/// Which context to create.
-struct ContextRequest {
-  Backend backend = Backend::kAuto;
-  /// EGL device index (EGL_EXT_device_enumeration order); -1 means "not
-  /// chosen": the environment variable LIONDANCE_EGL_DEVICE, else the first
-  /// hardware device. Setting it restricts the EGL back end to that device.
-  int device = -1;
-};
 
 class GlContext {
  public:

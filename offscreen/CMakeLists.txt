@@ -26,6 +26,18 @@ add_library(liondance_glad STATIC ${glad_dir}/src/gl.c)
 target_include_directories(liondance_glad SYSTEM PUBLIC ${glad_dir}/include)
 set_target_properties(liondance_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+# The shaders are offscreen/shaders/*.glsl, embedded as string literals into
+# a generated source (cmake/embed_shaders.cmake), rebuilt when one changes.
+file(GLOB liondance_shader_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.glsl)
+set(liondance_shader_sources ${CMAKE_CURRENT_BINARY_DIR}/shaders/shader_sources.cpp)
+add_custom_command(
+  OUTPUT ${liondance_shader_sources}
+  COMMAND ${CMAKE_COMMAND} -DSHADER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/shaders -DOUTPUT=${liondance_shader_sources}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_shaders.cmake
+  DEPENDS ${liondance_shader_files} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_shaders.cmake
+  COMMENT "Embedding the offscreen shaders"
+  VERBATIM)
+
 add_library(liondance_offscreen
   src/context.cpp
   src/context_osmesa.cpp
@@ -34,6 +46,9 @@ add_library(liondance_offscreen
   src/default_assets.cpp
   src/render_settings.cpp
   src/frame_renderer.cpp
+  src/render_passes.cpp
+  src/shaders.cpp
+  ${liondance_shader_sources}
   src/frame_image.cpp
   src/output_paths.cpp
   src/encode_queue.cpp
@@ -48,6 +63,8 @@ target_include_directories(liondance_offscreen PUBLIC $<BUILD_INTERFACE:${CMAKE_
 add_library(liondance_offscreen_internal INTERFACE)
 target_include_directories(liondance_offscreen_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(liondance_offscreen_internal INTERFACE liondance_offscreen)
+# The generated source includes shaders.h.
+target_include_directories(liondance_offscreen PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(liondance_offscreen
   PUBLIC liondance_planner glm::glm
   PRIVATE liondance_glad PNG::PNG PkgConfig::LIBDEFLATE OpenEXR::OpenEXR Threads::Threads ${CMAKE_DL_LIBS} liondance_warnings)

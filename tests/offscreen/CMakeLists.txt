@@ -40,6 +40,7 @@ add_executable(liondance_offscreen_gltests
   reference_image_test.cpp
   shadow_gltest.cpp
   lion_head_gltest.cpp
+  shaders_gltest.cpp
   texture_gltest.cpp)
 add_dependencies(liondance_offscreen_gltests liondance liondance_assets)
 

@@ -7,7 +7,7 @@
 // whose samples all fail (its source, lp_state_fs.c), and shades partly
 // covered edge pixels too: at 720p with 4x MSAA the fragment shader costs
 // 45 ms a frame against 23 with one sample (measured), so per-pixel normals
-// and a 4-tap filter cost more than the rest of the frame (offscreen/README.md). The
+// and a 4-tap filter cost more than the rest of the frame (offscreen/PERFORMANCE.md). The
 // meshes are tessellated finely enough that the interpolated lighting is
 // smooth; the floor and plates are flat, where it is exact.
 // Two-sided: a surface seen from behind (bones, discs, the cloth's inside)

@@ -94,7 +94,7 @@ struct FrameTimings {
 /// nearest sRGB code). On llvmpipe with 4x MSAA this is a quarter of the
 /// frame's CPU cost less than RGBA16F: half the bytes per sample, and 8-bit
 /// unorm has llvmpipe's fast paths, where GL_SRGB8_ALPHA8 costs more than it
-/// saves (measured, offscreen/README.md). The square root is the cheap
+/// saves (measured, offscreen/PERFORMANCE.md). The square root is the cheap
 /// perceptual encoding (one instruction; sRGB's power costs a tenth of the
 /// frame): 8 bits of it are within one code of sRGB's everywhere. The two
 /// outputs differ where samples of one pixel differ (edges): kDisplay

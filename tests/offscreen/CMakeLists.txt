@@ -27,6 +27,7 @@ add_executable(liondance_offscreen_tests
   output_paths_test.cpp
   encode_queue_test.cpp
   gl_objects_test.cpp
+  render_passes_test.cpp
   scene_view_test.cpp)
 # The default assets are found in <build>/share/liondance/assets (staged by the program's target).
 add_dependencies(liondance_offscreen_tests liondance_assets liondance_stage_assets)

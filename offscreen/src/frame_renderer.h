@@ -2,7 +2,8 @@
 // One GL 3.3 core code path for every back end: draws the sun's shadow map,
 // then a list of placed meshes and the sky behind them into a multisampled
 // framebuffer (linear RGBA16F + 32-bit float depth), resolves colour and
-// depth, and reads both back.
+// depth, and reads both back. The steps are passes (render_passes.h), the
+// shaders offscreen/shaders/*.glsl (shaders.h).
 
 #include <cstdint>
 #include <memory>

@@ -26,6 +26,18 @@ add_library(liondance_glad STATIC ${glad_dir}/src/gl.c)
 target_include_directories(liondance_glad SYSTEM PUBLIC ${glad_dir}/include)
 set_target_properties(liondance_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+# The shaders are offscreen/shaders/*.glsl, embedded as string literals into
+# a generated source (cmake/embed_shaders.cmake), rebuilt when one changes.
+file(GLOB liondance_shader_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.glsl)
+set(liondance_shader_sources ${CMAKE_CURRENT_BINARY_DIR}/shaders/shader_sources.cpp)
+add_custom_command(
+  OUTPUT ${liondance_shader_sources}
+  COMMAND ${CMAKE_COMMAND} -DSHADER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/shaders -DOUTPUT=${liondance_shader_sources}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_shaders.cmake
+  DEPENDS ${liondance_shader_files} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_shaders.cmake
+  COMMENT "Embedding the offscreen shaders"
+  VERBATIM)
+
 add_library(liondance_offscreen
   src/context.cpp
   src/context_osmesa.cpp
@@ -34,6 +46,9 @@ add_library(liondance_offscreen
   src/default_assets.cpp
   src/render_settings.cpp
   src/frame_renderer.cpp
+  src/render_passes.cpp
+  src/shaders.cpp
+  ${liondance_shader_sources}
   src/frame_image.cpp
   src/output_paths.cpp
   src/encode_queue.cpp
@@ -42,6 +57,14 @@ add_library(liondance_offscreen
 add_library(liondance::offscreen ALIAS liondance_offscreen)
 target_include_directories(liondance_offscreen PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                       $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# The contract is include/liondance/offscreen (what cli and later stages use);
+# the renderer's own headers live beside their sources in src/. Tests,
+# benchmarks and tools reach them through this target, which no stage links.
+add_library(liondance_offscreen_internal INTERFACE)
+target_include_directories(liondance_offscreen_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(liondance_offscreen_internal INTERFACE liondance_offscreen)
+# The generated source includes shaders.h.
+target_include_directories(liondance_offscreen PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(liondance_offscreen
   PUBLIC liondance_planner glm::glm
   PRIVATE liondance_glad PNG::PNG PkgConfig::LIBDEFLATE OpenEXR::OpenEXR Threads::Threads ${CMAKE_DL_LIBS} liondance_warnings)
@@ -51,4 +74,4 @@ target_link_libraries(liondance_offscreen PUBLIC liondance::animator PRIVATE lio
 
 # Writes the default assets under scenes/assets, byte for byte reproducibly.
 add_executable(liondance_assets tools/make_assets.cpp)
-target_link_libraries(liondance_assets PRIVATE liondance_offscreen liondance_warnings)
+target_link_libraries(liondance_assets PRIVATE liondance_offscreen_internal liondance_warnings)

@@ -2,7 +2,8 @@
 // One GL 3.3 core code path for every back end: draws the sun's shadow map,
 // then a list of placed meshes and the sky behind them into a multisampled
 // framebuffer (linear RGBA16F + 32-bit float depth), resolves colour and
-// depth, and reads both back.
+// depth, and reads both back. The steps are passes (render_passes.h), the
+// shaders offscreen/shaders/*.glsl (shaders.h).
 
 #include <cstdint>
 #include <memory>
@@ -12,7 +13,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
-#include "liondance/offscreen/context.h"
+#include "context.h"
 #include "liondance/offscreen/model.h"
 
 namespace liondance {
@@ -94,7 +95,7 @@ struct FrameTimings {
 /// nearest sRGB code). On llvmpipe with 4x MSAA this is a quarter of the
 /// frame's CPU cost less than RGBA16F: half the bytes per sample, and 8-bit
 /// unorm has llvmpipe's fast paths, where GL_SRGB8_ALPHA8 costs more than it
-/// saves (measured, offscreen/README.md). The square root is the cheap
+/// saves (measured, offscreen/PERFORMANCE.md). The square root is the cheap
 /// perceptual encoding (one instruction; sRGB's power costs a tenth of the
 /// frame): 8 bits of it are within one code of sRGB's everywhere. The two
 /// outputs differ where samples of one pixel differ (edges): kDisplay

@@ -26,14 +26,6 @@ order = [s for s in ['base', 'farm', 'planner', 'animator', 'offscreen'] if (roo
 tool_folders = {'tests', 'tools'}
 sources = ('.h', '.hpp', '.c', '.cpp', '.in')
 
-# TEMPORARY, for the lead to delete after merging h-render (which moves
-# offscreen's private headers to offscreen/src): the violations of the current
-# offscreen layout, allowed until then. An entry that no longer matches is
-# reported as stale (without failing) so that it is easy to see it can go.
-temporarily_allowed = {
-    'offscreen/include/liondance/offscreen/default_assets.h: included by no other folder: private, it belongs in offscreen/src/',
-    'offscreen/include/liondance/offscreen/encode_queue.h: included by no other folder: private, it belongs in offscreen/src/',
-}
 
 include_re = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)
 stage_include_re = re.compile(r'^liondance/([a-z_0-9]+)/(.+)$')
@@ -135,13 +127,7 @@ for stage in order:
         rel = next(p for p in public_dir(stage).glob('*') if header_name(p) == h).relative_to(root).as_posix()
         bad.append(f'{rel}: included by no other folder: private, it belongs in {stage}/src/')
 
-allowed = [line for line in bad if line in temporarily_allowed]
-bad = [line for line in bad if line not in temporarily_allowed]
 for line in bad:
     print(line)
-for line in allowed:
-    print(f'allowed for now (temporary, offscreen headers moving on h-render): {line}')
-for line in sorted(temporarily_allowed - set(allowed)):
-    print(f'stale temporary allow-list entry, delete it from tests/check_layout.py: {line}')
 print(f'check_layout: stages {", ".join(order)}; {checked} files, {len(bad)} violation(s)')
 sys.exit(1 if bad or checked == 0 else 0)

@@ -1,6 +1,7 @@
 #include "liondance/planner/scene.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include "layout.h"
 #include "liondance/base/json.h"
@@ -17,11 +18,17 @@ std::string stem(const std::string& path) {
   return dot == std::string::npos || dot == 0 ? base : base.substr(0, dot);
 }
 
-std::string fixed(double v) {
+// `v` with `decimals` decimals, or (decimals < 0) as %g writes it to 10 digits.
+std::string printed(double v, int decimals) {
   char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.3f", v);
+  if (decimals < 0)
+    std::snprintf(buffer, sizeof buffer, "%.10g", v);
+  else
+    std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
   return buffer;
 }
+
+std::string fixed(double v) { return printed(v, 3); }
 
 void readDancer(ObjectReader& r, DancerLimits& d) {
   d = DancerLimits::scaledDefaults(r.positive("leg_length", d.leg_length));
@@ -43,21 +50,24 @@ void readDancer(ObjectReader& r, DancerLimits& d) {
   d.waist_grip_height = r.number("waist_grip_height", d.waist_grip_height, -10.0, 10.0);
   d.waist_grip_behind = r.number("waist_grip_behind", d.waist_grip_behind, -10.0, 10.0);
   d.max_facing_difference_deg = r.number("max_facing_difference_deg", d.max_facing_difference_deg, 0.0, 90.0);
-  // Rule 5's coarse bound may not ask for more than the body reaches.
+  // Rule 5's coarse bound may not ask for more than the body reaches. A max
+  // within kReachTolerance of the largest reach passes, so the reach written
+  // to four decimals, rounded either way (the README's 1.2283 m), is accepted.
+  constexpr double kReachTolerance = 1e-4;  // m
   const double largest = largestReach(d);
   const auto body = r.range("body_distance", {d.body_distance_min, largest}, 0.0);
-  if (body[1] > largest + 1e-9) {
-    const double torso = largest - (d.arm_length > 0.5 * std::abs(d.shoulder_width - d.waist_grip_width)
-                                        ? std::sqrt(d.arm_length * d.arm_length -
-                                                    0.25 * std::pow(d.shoulder_width - d.waist_grip_width, 2))
-                                        : 0.0);
-    const double arm_needed = std::hypot(body[1] - torso, 0.5 * (d.shoulder_width - d.waist_grip_width));
+  if (body[1] > largest + kReachTolerance) {
+    const double across = 0.5 * std::abs(d.shoulder_width - d.waist_grip_width);
+    const double torso =
+        largest - (d.arm_length > across ? std::sqrt(d.arm_length * d.arm_length - across * across) : 0.0);
+    // Rounded up to the 0.1 mm printed, so that the advice followed passes.
+    const double arm_needed = std::ceil(std::hypot(body[1] - torso, across) * 1e4) / 1e4;
     throw InputError(
         r.file(), childPointer(r.pointerTo("body_distance"), 1),
-        "body_distance max (" + fixed(body[1]) +
+        "body_distance max (" + printed(body[1], -1) +
             ") is more than the tail dancer's largest reach, pelvis to pelvis in the best case (" +
-            fixed(largest) + " with arm_length " + fixed(d.arm_length) + "); dancer.arm_length " +
-            fixed(arm_needed) + " would allow it");
+            printed(largest, 7) + " with arm_length " + printed(d.arm_length, -1) +
+            ", 0.0001 allowed over it); dancer.arm_length " + printed(arm_needed, 4) + " would allow it");
   }
   d.body_distance_min = body[0];
   d.body_distance_max = body[1];

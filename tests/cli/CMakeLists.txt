@@ -31,11 +31,11 @@ cli_test(plan_unknown_key 2 "unknown_key.json: /dancer/leg_lenght: unknown key \
 cli_test(plan_illegal_start 2 "illegal_start.json: /start: the start configuration is illegal: rule 2 \\(tail behind head\\)"
          --absent ${out}/illegal.plan.json -- ${bin} plan ${data}/illegal_start.json -o ${out}/illegal.plan.json)
 cli_test(plan_body_distance_beyond_reach 2
-         "default.json: /dancer/body_distance/1: body_distance max \\(1.600\\) is more than the tail dancer's largest reach.*\\(1.228 with arm_length 0.670\\). dancer.arm_length 1.041 would allow it"
+         "default.json: /dancer/body_distance/1: body_distance max \\(1.6\\) is more than the tail dancer's largest reach.*\\(1.2282929 with arm_length 0.67, 0.0001 allowed over it\\). dancer.arm_length 1.0408 would allow it"
          --absent ${out}/reach.plan.json
          -- ${bin} plan ${scenes}/default.json --set /dancer/body_distance=[0.6,1.6] -o ${out}/reach.plan.json)
 cli_test(plan_body_distance_with_longer_arms 0 "status: found"
-         -- ${bin} plan ${scenes}/default.json --set /dancer/body_distance=[0.6,1.6] --set /dancer/arm_length=1.041)
+         -- ${bin} plan ${scenes}/default.json --set /dancer/body_distance=[0.6,1.6] --set /dancer/arm_length=1.0408)
 cli_test(scene_valid 0 "valid scene \"default\" with 21 poles" -- ${bin} scene ${scenes}/default.json)
 cli_test(scene_resolved 0 "\"jump_policy\": \"when_needed\"" -- ${bin} scene --resolved ${scenes}/default.json)
 cli_test(scene_bad 2 "unknown_key.json: /dancer/leg_lenght" -- ${bin} scene ${data}/unknown_key.json)

@@ -13,5 +13,6 @@ add_executable(planner_tests
   layout_test.cpp
   svg_test.cpp)
 target_link_libraries(planner_tests PRIVATE liondance_planner_internal GTest::gtest_main liondance_warnings)
-target_compile_definitions(planner_tests PRIVATE LIONDANCE_SCENES_DIR="${LIONDANCE_SCENES_DIR}")
+target_compile_definitions(planner_tests PRIVATE LIONDANCE_SCENES_DIR="${LIONDANCE_SCENES_DIR}"
+                                                 LIONDANCE_README="${PROJECT_SOURCE_DIR}/README.md")
 gtest_discover_tests(planner_tests DISCOVERY_TIMEOUT 60)

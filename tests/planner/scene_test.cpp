@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <sstream>
 
 #include "liondance/base/json.h"
 #include "liondance/planner/geometry.h"
@@ -86,9 +87,9 @@ std::vector<BadInput> badInputs() {
       {"body distance beyond the reach", edit([](auto& j) {
          j["dancer"] = {{"body_distance", {0.6, 1.6}}};
        }),
-       "bad.json: /dancer/body_distance/1: body_distance max (1.600) is more than the tail dancer's largest "
-       "reach, pelvis to pelvis in the best case (1.228 with arm_length 0.670); dancer.arm_length 1.041 "
-       "would allow it"});
+       "bad.json: /dancer/body_distance/1: body_distance max (1.6) is more than the tail dancer's largest "
+       "reach, pelvis to pelvis in the best case (1.2282929 with arm_length 0.67, 0.0001 allowed over it); "
+       "dancer.arm_length 1.0408 would allow it"});
   cases.push_back({"facing limit beyond rule 2c", edit([](auto& j) {
                      j["dancer"] = {{"max_facing_difference_deg", 95}};
                    }),
@@ -158,6 +159,49 @@ INSTANTIATE_TEST_SUITE_P(All, SceneBadInput, ::testing::ValuesIn(badInputs()), [
   for (char c : std::string(param_info.param.what)) name += std::isalnum(c) ? c : '_';
   return name;
 });
+
+// The README's example scene files, as it prints them: its ```json blocks
+// that have poles (read from README.md, so the test follows the page).
+std::vector<nlohmann::json> readmeScenes() {
+  std::ifstream in(LIONDANCE_README);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string page = text.str();
+  const std::string open = "```json\n";
+  std::vector<nlohmann::json> scenes;
+  for (std::size_t at = page.find(open); at != std::string::npos; at = page.find(open, at)) {
+    at += open.size();
+    const std::size_t end = page.find("```", at);
+    const auto block = nlohmann::json::parse(page.substr(at, end - at), nullptr, false);
+    if (block.is_object() && block.contains("poles")) scenes.push_back(block);
+    at = end;
+  }
+  return scenes;
+}
+
+TEST(Scene, TheReadmeExamplesLoad) {
+  const auto scenes = readmeScenes();
+  ASSERT_FALSE(scenes.empty()) << LIONDANCE_README;
+  for (const auto& scene : scenes) EXPECT_EQ(errorOf(scene.dump()), "") << scene.dump();
+}
+
+// A body_distance max beyond the reach is refused with the arm_length that
+// would allow it; that arm_length, written as printed, is then accepted.
+TEST(Scene, TheReachAdviceFollowedPasses) {
+  for (nlohmann::json scene : readmeScenes())
+    for (double max : {1.2284, 1.3, 1.6, 2.0}) {
+      scene["dancer"]["body_distance"] = {0.6, max};
+      scene["dancer"].erase("arm_length");
+      const std::string error = errorOf(scene.dump());
+      const std::string advice = "dancer.arm_length ";
+      const std::size_t at = error.find(advice);
+      ASSERT_NE(at, std::string::npos) << error;
+      const std::string arm =
+          error.substr(at + advice.size(), error.find(' ', at + advice.size()) - at - advice.size());
+      scene["dancer"]["arm_length"] = nlohmann::json::parse(arm);
+      EXPECT_EQ(errorOf(scene.dump()), "") << "max " << max << ", arm_length " << arm;
+    }
+}
 
 TEST(Scene, IllegalGoalIsReported) {
   nlohmann::json j = minimal();

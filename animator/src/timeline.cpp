@@ -80,6 +80,10 @@ class TimelineBuilder {
   }
 
  private:
+  glm::dvec2 feetFacing(const Configuration& q, int dancer) const {
+    return stanceOf(scene_, q[footOf(dancer, 0)], q[footOf(dancer, 1)]).facing;
+  }
+
   Rest restOf(const Configuration& q, int dancer) const {
     const DancerStance s = stanceOf(scene_, q[footOf(dancer, 0)], q[footOf(dancer, 1)]);
     return {s.pelvis, yawOf(s.facing)};
@@ -156,6 +160,15 @@ class TimelineBuilder {
     const Configuration& q2 = plan.configurations[k + 1];
     const Configuration q1 = move.via;
     const Configuration* ends[3] = {&q0, &q1, &q2};
+    // In the via each dancer's body (pelvis, torso, the foot just landed)
+    // faces midway between his facings before and after the walk, not along
+    // his feet line: the planner's midStepFacing, with which it checked the
+    // reach and the facing limit there.
+    Rest via_rest[2];
+    for (int dancer = 0; dancer < 2; ++dancer) {
+      via_rest[dancer] = restOf(q1, dancer);
+      via_rest[dancer].yaw = yawOf(midStepFacing(feetFacing(q0, dancer), feetFacing(q2, dancer)));
+    }
     double seconds[2];
     for (int phase = 0; phase < 2; ++phase) {
       double longest = 0.0;
@@ -186,11 +199,14 @@ class TimelineBuilder {
       beginFeet(seg);
       for (int foot = 0; foot < 4; ++foot)
         if (seg.from[foot] != seg.to[foot]) {
-          seg.foot_yaw_to[foot] = restOf(seg.to, foot / 2).yaw;
+          seg.foot_yaw_to[foot] = phase == 0 ? via_rest[foot / 2].yaw : restOf(seg.to, foot / 2).yaw;
           planSwing(seg, foot);
         }
       endFeet(seg);
       push(seg, seconds[phase]);
+      Segment& pushed = timeline_.segments.back();
+      for (int dancer = 0; dancer < 2; ++dancer)
+        (phase == 0 ? pushed.rest_to : pushed.rest_from)[dancer] = via_rest[dancer];
     }
   }
 

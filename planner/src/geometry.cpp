@@ -122,4 +122,12 @@ double facingDifferenceDeg(const DancerStance& head, const DancerStance& tail) {
   return std::acos(std::clamp(dot, -1.0, 1.0)) * 180.0 / M_PI;
 }
 
+glm::dvec2 midStepFacing(const glm::dvec2& before, const glm::dvec2& after) {
+  if (before == glm::dvec2(0.0)) return after;
+  if (after == glm::dvec2(0.0)) return before;
+  const double half = 0.5 * signedAngle(before, after);
+  const double c = std::cos(half), s = std::sin(half);
+  return {before.x * c - before.y * s, before.x * s + before.y * c};
+}
+
 }  // namespace liondance

@@ -58,7 +58,9 @@ void MoveGenerator::walks(const Configuration& from, WalkOrder order, std::vecto
       Configuration via = from;
       via[phase1[0]] = a;
       via[phase1[1]] = b;
-      if (!checker_.isLegal(via)) continue;
+      // The via's body facings depend on where the walk ends: its rules
+      // from the body are checked with each destination below.
+      if (!checker_.viaShapeLegal(via)) continue;
       options(phase2[0], via[kPartner[phase2[0]]], second_a);
       options(phase2[1], via[kPartner[phase2[1]]], second_b);
       for (PoleIndex c : second_a)
@@ -66,7 +68,9 @@ void MoveGenerator::walks(const Configuration& from, WalkOrder order, std::vecto
           Configuration to = via;
           to[phase2[0]] = c;
           to[phase2[1]] = d;
-          if (to == from || !walksForward(scene_, from, to) || !checker_.isLegal(to)) continue;
+          if (to == from || !walksForward(scene_, from, to) || !checker_.isLegal(to) ||
+              !checker_.viaBodyLegal(from, via, to))
+            continue;
           Successor s;
           s.to = to;
           s.move.type = MoveType::kWalk;
@@ -151,7 +155,7 @@ bool MoveGenerator::isLegalMove(const Configuration& from, const Move& move, con
     }
     return true;
   }
-  if (move.order == WalkOrder::kNone || !checker_.isLegal(move.via)) return false;
+  if (move.order == WalkOrder::kNone || checker_.checkVia(from, move.via, to) != Rule::kNone) return false;
   const bool hl_first = move.order == WalkOrder::kHeadLeftTailRightFirst;
   for (std::size_t f = 0; f < 4; ++f) {
     const bool in_phase1 =

@@ -1,8 +1,10 @@
 #pragma once
 // Moves between configurations (SPEC §4): walks in both phase orders and
 // jumps, each checked against rules 1–5 at every configuration it passes
-// through and rule 6 over the whole move; labelled a turn when the head's
-// facing changes by more than the scene's threshold.
+// through (a walk's via with the dancers' mid-step body facings for the
+// extensions from the body: ConfigurationChecker::checkVia) and rule 6 over
+// the whole move; labelled a turn when the head's facing changes by more
+// than the scene's threshold.
 
 #include <vector>
 

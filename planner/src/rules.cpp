@@ -1,5 +1,6 @@
 #include "rules.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -29,9 +30,8 @@ bool segmentsIntersect(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec
 
 glm::dvec2 xy(const glm::dvec3& v) { return {v.x, v.y}; }
 
-// Rule 2's three parts and the facing limit beyond the chapter; 0 when all
-// hold, else 'a', 'b', 'c' or 'f' (the facings differ by more than the limit).
-char tailBehindHead(const DancerStance& head, const DancerStance& tail, const DancerLimits& d) {
+// Rule 2's three parts; 0 when all hold, else 'a', 'b' or 'c'.
+char tailBehindHead(const DancerStance& head, const DancerStance& tail) {
   if (segmentsIntersect(xy(head.left), xy(head.right), xy(tail.left), xy(tail.right))) return 'a';
   const glm::dvec2 a = xy(head.left - head.right);
   const glm::dvec2 a_turned(a.y, -a.x);
@@ -39,15 +39,56 @@ char tailBehindHead(const DancerStance& head, const DancerStance& tail, const Da
   if (!(a_turned.x * c.x + a_turned.y * c.y > 0.0)) return 'b';
   const glm::dvec2 b = xy(tail.left - tail.right);
   if (!(a.x * b.x + a.y * b.y > 0.0)) return 'c';
-  if (facingDifferenceDeg(head, tail) > d.max_facing_difference_deg) return 'f';
   return 0;
 }
 
+// The facings the two extensions from the body use: the feet lines' in a
+// configuration stood on, midStepFacing in a walk's via.
+struct BodyFacings {
+  glm::dvec2 head, tail;
+};
+
+BodyFacings feetLineFacings(const DancerStance& head, const DancerStance& tail) {
+  return {head.facing, tail.facing};
+}
+
+double facingDifferenceDeg(const BodyFacings& f) {
+  const double dot = f.head.x * f.tail.x + f.head.y * f.tail.y;
+  return std::acos(std::clamp(dot, -1.0, 1.0)) * 180.0 / M_PI;
+}
+
 // Rule 5 from the body: how close the tail dancer's farther shoulder comes
-// to its grip on the head dancer's waist, both standing at rest (eq. 4.10).
-TailReach restReach(const DancerStance& head, const DancerStance& tail, const DancerLimits& d) {
-  const auto grips = waistGrips(d, head.pelvis, head.facing);
-  return closestReach(d, tail.pelvis, towardGrips(tail.pelvis, grips, tail.facing), grips);
+// to its grip on the head dancer's waist, both standing at rest (eq. 4.10),
+// their bodies facing `f`.
+TailReach restReach(const DancerStance& head, const DancerStance& tail, const BodyFacings& f,
+                    const DancerLimits& d) {
+  const auto grips = waistGrips(d, head.pelvis, f.head);
+  return closestReach(d, tail.pelvis, towardGrips(tail.pelvis, grips, f.tail), grips);
+}
+
+// Rules 1–5 in the chapter's order, with the facing limit after rule 2 and
+// the reach after rule 5's coarse bound, both with the body facing `body`
+// (both skipped when it is null); kNone when all hold.
+Rule configurationRules(const Configuration& q, const DancerStance& head, const DancerStance& tail,
+                        const BodyFacings* body, const DancerLimits& d) {
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j)
+      if (q[static_cast<std::size_t>(i)] == q[static_cast<std::size_t>(j)]) return Rule::kDistinctPoles;
+  if (tailBehindHead(head, tail)) return Rule::kTailBehindHead;
+  if (body && facingDifferenceDeg(*body) > d.max_facing_difference_deg) return Rule::kTailBehindHead;
+  for (const DancerStance* s : {&head, &tail})
+    if (s->spacing < d.foot_spacing_min || s->spacing > d.foot_spacing_max) return Rule::kFootSpacing;
+  for (const DancerStance* s : {&head, &tail})
+    if (std::abs(s->left.z - s->right.z) > d.max_height_difference) return Rule::kLevelFeet;
+  const double distance = glm::length(head.pelvis - tail.pelvis);
+  if (distance < d.body_distance_min || distance > d.body_distance_max) return Rule::kCoupling;
+  if (body && restReach(head, tail, *body, d).distance > d.arm_length) return Rule::kCoupling;
+  return Rule::kNone;
+}
+
+BodyFacings viaFacings(const Scene& scene, const Configuration& from, const Configuration& to) {
+  return {midStepFacing(headStance(scene, from).facing, headStance(scene, to).facing),
+          midStepFacing(tailStance(scene, from).facing, tailStance(scene, to).facing)};
 }
 
 std::string format(const char* pattern, double a, double b = 0, double c = 0) {
@@ -92,20 +133,29 @@ bool ConfigurationChecker::dancerFeetLegal(PoleIndex left, PoleIndex right) cons
 }
 
 Rule ConfigurationChecker::check(const Configuration& q) const {
-  for (int i = 0; i < 4; ++i)
-    for (int j = i + 1; j < 4; ++j)
-      if (q[static_cast<std::size_t>(i)] == q[static_cast<std::size_t>(j)]) return Rule::kDistinctPoles;
   const DancerStance head = headStance(scene_, q), tail = tailStance(scene_, q);
-  const DancerLimits& d = scene_.dancer;
-  if (tailBehindHead(head, tail, d)) return Rule::kTailBehindHead;
-  for (const DancerStance* s : {&head, &tail})
-    if (s->spacing < d.foot_spacing_min || s->spacing > d.foot_spacing_max) return Rule::kFootSpacing;
-  for (const DancerStance* s : {&head, &tail})
-    if (std::abs(s->left.z - s->right.z) > d.max_height_difference) return Rule::kLevelFeet;
-  const double body = glm::length(head.pelvis - tail.pelvis);
-  if (body < d.body_distance_min || body > d.body_distance_max) return Rule::kCoupling;
-  if (restReach(head, tail, d).distance > d.arm_length) return Rule::kCoupling;
-  return Rule::kNone;
+  const BodyFacings facings = feetLineFacings(head, tail);
+  return configurationRules(q, head, tail, &facings, scene_.dancer);
+}
+
+Rule ConfigurationChecker::checkVia(const Configuration& from, const Configuration& via,
+                                    const Configuration& to) const {
+  const DancerStance head = headStance(scene_, via), tail = tailStance(scene_, via);
+  const BodyFacings facings = viaFacings(scene_, from, to);
+  return configurationRules(via, head, tail, &facings, scene_.dancer);
+}
+
+bool ConfigurationChecker::viaShapeLegal(const Configuration& via) const {
+  return configurationRules(via, headStance(scene_, via), tailStance(scene_, via), nullptr, scene_.dancer) ==
+         Rule::kNone;
+}
+
+bool ConfigurationChecker::viaBodyLegal(const Configuration& from, const Configuration& via,
+                                        const Configuration& to) const {
+  const DancerStance head = headStance(scene_, via), tail = tailStance(scene_, via);
+  const BodyFacings facings = viaFacings(scene_, from, to);
+  if (facingDifferenceDeg(facings) > scene_.dancer.max_facing_difference_deg) return false;
+  return restReach(head, tail, facings, scene_.dancer).distance <= scene_.dancer.arm_length;
 }
 
 std::string ConfigurationChecker::explain(const Configuration& q) const {
@@ -125,14 +175,14 @@ std::string ConfigurationChecker::explain(const Configuration& q) const {
     }
     case Rule::kTailBehindHead: {
       const DancerStance head = headStance(scene_, q), tail = tailStance(scene_, q);
-      const char part = tailBehindHead(head, tail, d);
+      const char part = tailBehindHead(head, tail);
       if (part == 'a') return prefix + "(a) the head dancer's and the tail dancer's feet lines cross";
       if (part == 'b') return prefix + "(b) the tail dancer is not behind the head dancer (eq. 4.1)";
       if (part == 'c') return prefix + "(c) the tail dancer does not face the head dancer's way (eq. 4.2)";
       return prefix + format(
                           "(c, beyond the chapter) the dancers' facings differ by %.1f degrees, more than "
                           "max_facing_difference_deg %.1f",
-                          facingDifferenceDeg(head, tail), d.max_facing_difference_deg);
+                          facingDifferenceDeg(feetLineFacings(head, tail)), d.max_facing_difference_deg);
     }
     case Rule::kFootSpacing:
       for (int k = 0; k < 2; ++k) {
@@ -159,7 +209,7 @@ std::string ConfigurationChecker::explain(const Configuration& q) const {
       if (body < d.body_distance_min || body > d.body_distance_max)
         return prefix + format("the dancers' pelves are %.3f m apart, outside body_distance [%.3f, %.3f]",
                                body, d.body_distance_min, d.body_distance_max);
-      const TailReach reach = restReach(head, tail, d);
+      const TailReach reach = restReach(head, tail, feetLineFacings(head, tail), d);
       return prefix +
              format(
                  "the tail dancer's hands do not reach the head dancer's waist: leaning %.0f degrees "

@@ -32,6 +32,19 @@ class ConfigurationChecker {
   Rule check(const Configuration& q) const;
   bool isLegal(const Configuration& q) const { return check(q) == Rule::kNone; }
 
+  /// The first rule that a walk's `via` (between its phases, SPEC §4) from
+  /// `from` to `to` breaks. As check(via), except that for the two
+  /// extensions from the body, the facing limit and the reach (rule 5), each
+  /// dancer's body faces midStepFacing of his feet-line facings in `from`
+  /// and `to`; rule 2c keeps the feet-line facings.
+  Rule checkVia(const Configuration& from, const Configuration& via, const Configuration& to) const;
+  /// checkVia's rules that do not depend on where the walk ends: all but the
+  /// facing limit and the reach. Move generation prunes with it.
+  bool viaShapeLegal(const Configuration& via) const;
+  /// The rest of checkVia, for a `via` that is viaShapeLegal: the facing
+  /// limit and the reach with the body facings.
+  bool viaBodyLegal(const Configuration& from, const Configuration& via, const Configuration& to) const;
+
   /// Rules 1, 3 and 4 for one dancer's two feet alone: a necessary condition
   /// that move generation uses to prune before checking whole configurations.
   bool dancerFeetLegal(PoleIndex left, PoleIndex right) const;

@@ -140,22 +140,31 @@ inline double framesFacingDifferenceDeg(const Motion& m) {
 }
 
 /// Degrees: the largest angle between the head's and the tail's facings over
-/// the plan's configurations and every walk's configuration between phases,
-/// each facing its feet's left-to-right turned by −90° (SPEC §2).
+/// the plan's configurations, each facing its feet's left-to-right turned by
+/// −90° (SPEC §2), and every walk's configuration between phases, where each
+/// dancer's body faces midway (the short way) between his facings before and
+/// after the walk (the README's mid-step facing, computed here as their sum).
 inline double largestFacingDifferenceDeg(const Scene& scene, const Plan& plan) {
-  auto facing = [&](PoleIndex l, PoleIndex r) {
-    const Pole& a = scene.poles[static_cast<std::size_t>(l)];
-    const Pole& b = scene.poles[static_cast<std::size_t>(r)];
+  auto facing = [&](const Configuration& q, int dancer) {
+    const Pole& a = scene.poles[static_cast<std::size_t>(q[2 * dancer])];
+    const Pole& b = scene.poles[static_cast<std::size_t>(q[2 * dancer + 1])];
     return glm::normalize(glm::dvec2(a.y - b.y, -(a.x - b.x)));
   };
+  auto midway = [](const glm::dvec2& u, const glm::dvec2& v) {
+    const glm::dvec2 sum = u + v;
+    return glm::length(sum) < 1e-12 ? glm::dvec2(-u.y, u.x) : glm::normalize(sum);
+  };
   double worst = 0.0;
-  auto measure = [&](const Configuration& q) {
-    const double c = glm::dot(facing(q[kHeadLeft], q[kHeadRight]), facing(q[kTailLeft], q[kTailRight]));
+  auto measure = [&](const glm::dvec2& head, const glm::dvec2& tail) {
+    const double c = glm::dot(head, tail);
     worst = std::max(worst, std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / 3.14159265358979323846);
   };
-  for (const Configuration& q : plan.configurations) measure(q);
-  for (const Move& move : plan.moves)
-    if (move.type == MoveType::kWalk) measure(move.via);
+  for (const Configuration& q : plan.configurations) measure(facing(q, 0), facing(q, 1));
+  for (std::size_t k = 0; k < plan.moves.size(); ++k)
+    if (plan.moves[k].type == MoveType::kWalk) {
+      const Configuration &a = plan.configurations[k], &b = plan.configurations[k + 1];
+      measure(midway(facing(a, 0), facing(b, 0)), midway(facing(a, 1), facing(b, 1)));
+    }
   return worst;
 }
 

@@ -47,13 +47,20 @@ class IndependentBfs {
         if (i == j || d2 <= jump * jump) jump_[i].push_back(j);
       }
     legal_.assign(static_cast<std::size_t>(n_ * n_ * n_ * n_), 0);
-    for (int k = 0; k < n_ * n_ * n_ * n_; ++k) legal_[k] = checker_.configuration(decode(k)).empty();
+    shape_.assign(static_cast<std::size_t>(n_ * n_ * n_ * n_), 0);
+    for (int k = 0; k < n_ * n_ * n_ * n_; ++k) {
+      legal_[k] = checker_.configuration(decode(k)).empty();
+      shape_[k] = checker_.configuration(decode(k), nullptr, false).empty();
+    }
   }
 
   using Q = std::array<int, 4>;
   int encode(const Q& q) const { return ((q[0] * n_ + q[1]) * n_ + q[2]) * n_ + q[3]; }
   Q decode(int k) const { return {k / (n_ * n_ * n_), k / (n_ * n_) % n_, k / n_ % n_, k % n_}; }
   bool legal(const Q& q) const { return legal_[static_cast<std::size_t>(encode(q))] != 0; }
+  // Legal but for the facing limit and the reach, which a via takes with
+  // its bodies' facings (the checker's via()).
+  bool shapeLegal(const Q& q) const { return shape_[static_cast<std::size_t>(encode(q))] != 0; }
   std::vector<Q> legalConfigurations() const {
     std::vector<Q> out;
     for (int k = 0; k < n_ * n_ * n_ * n_; ++k)
@@ -76,7 +83,8 @@ class IndependentBfs {
   std::vector<Q> successors(const Q& a) const {
     std::vector<Q> out;
     // Walks: phase 1 moves feet {0, 3} (HL+TR) or {1, 2} (HR+TL), phase 2 the
-    // other two; the configuration between the phases must be legal too.
+    // other two; the configuration between the phases must be legal too,
+    // with the bodies' mid-step facings.
     const int orders[2][4] = {{0, 3, 1, 2}, {1, 2, 0, 3}};
     for (const auto& o : orders)
       for (int p : step_[a[o[0]]])
@@ -84,13 +92,13 @@ class IndependentBfs {
           Q via = a;
           via[o[0]] = p;
           via[o[1]] = q;
-          if (!legal(via)) continue;
+          if (!shapeLegal(via)) continue;
           for (int r : step_[a[o[2]]])
             for (int s : step_[a[o[3]]]) {
               Q b = via;
               b[o[2]] = r;
               b[o[3]] = s;
-              if (b != a && legal(b) && forward(a, b)) out.push_back(b);
+              if (b != a && legal(b) && forward(a, b) && checker_.via(a, via, b).empty()) out.push_back(b);
             }
         }
     if (!jumps_ || (when_needed_ && !out.empty())) return out;
@@ -128,7 +136,7 @@ class IndependentBfs {
   int n_ = 0;
   bool jumps_ = true, when_needed_ = false;
   std::vector<std::vector<int>> step_, jump_;
-  std::vector<char> legal_;
+  std::vector<char> legal_, shape_;
 };
 
 // The layouts' own generator (base), plus a draw below n.

@@ -165,5 +165,21 @@ TEST(Geometry, FacingDifferenceIsTheAngleBetweenFacings) {
   EXPECT_NEAR(facingDifferenceDeg(b, b), 0.0, 1e-6);
 }
 
+TEST(Geometry, MidStepFacingIsHalfwayTheShortWay) {
+  auto near = [](glm::dvec2 a, glm::dvec2 b) {
+    return std::abs(a.x - b.x) < 1e-12 && std::abs(a.y - b.y) < 1e-12;
+  };
+  const glm::dvec2 north(0, 1), east(1, 0), west(-1, 0), south(0, -1);
+  EXPECT_TRUE(near(midStepFacing(north, north), north));
+  EXPECT_TRUE(near(midStepFacing(north, east), glm::dvec2(std::sqrt(0.5), std::sqrt(0.5))));
+  EXPECT_TRUE(near(midStepFacing(east, north), glm::dvec2(std::sqrt(0.5), std::sqrt(0.5))));
+  // Opposite: the earlier facing turned counter-clockwise by 90°.
+  EXPECT_TRUE(near(midStepFacing(north, south), west));
+  // Across ±180°, the short way.
+  const glm::dvec2 a(std::cos(2.9), std::sin(2.9)), b(std::cos(-2.9), std::sin(-2.9));
+  EXPECT_TRUE(near(midStepFacing(a, b), west));
+  EXPECT_TRUE(near(midStepFacing(glm::dvec2(0.0), east), east));
+}
+
 }  // namespace
 }  // namespace liondance

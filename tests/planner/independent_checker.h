@@ -18,6 +18,11 @@ struct P3 {
   double x, y, z;
 };
 
+/// Unit facings (xy) of the two dancers' bodies, head and tail.
+struct Facings {
+  double hx, hy, tx, ty;
+};
+
 class Checker {
  public:
   /// `scene`: the resolved scene (liondance scene --resolved).
@@ -46,8 +51,11 @@ class Checker {
     turn_ = m["turn_threshold_deg"];
   }
 
-  /// Empty when legal; otherwise which rule failed.
-  std::string configuration(const std::array<int, 4>& q) const {
+  /// Empty when legal; otherwise which rule failed. `body`: the bodies'
+  /// facings for the facing limit and the reach (null: the feet lines');
+  /// `body_rules` false skips those two.
+  std::string configuration(const std::array<int, 4>& q, const Facings* body = nullptr,
+                            bool body_rules = true) const {
     for (int i = 0; i < 4; ++i)
       for (int j = i + 1; j < 4; ++j)
         if (q[i] == q[j]) return "rule 1";
@@ -59,17 +67,55 @@ class Checker {
     const double bx = tl.x - tr.x, by = tl.y - tr.y;
     if (!(ax * bx + ay * by > 0)) return "rule 2c";
     // Beyond the chapter: the two facings (a and b turned alike) differ by at most the limit.
-    const double cos_facing = (ax * bx + ay * by) / (std::hypot(ax, ay) * std::hypot(bx, by));
-    if (std::acos(std::fmin(1.0, cos_facing)) * 180.0 / M_PI > facing_max_)
+    const double cos_facing = body ? body->hx * body->tx + body->hy * body->ty
+                                   : (ax * bx + ay * by) / (std::hypot(ax, ay) * std::hypot(bx, by));
+    if (body_rules && std::acos(std::fmin(1.0, cos_facing)) * 180.0 / M_PI > facing_max_)
       return "rule 2c (facing difference)";
     const double sh = dist(hl, hr), st = dist(tl, tr);
     if (sh < dl_ || sh > du_ || st < dl_ || st > du_) return "rule 3";
     if (std::fabs(hl.z - hr.z) > h_ || std::fabs(tl.z - tr.z) > h_) return "rule 4";
     const P3 ph = pelvis(hl, hr, sh), pt = pelvis(tl, tr, st);
-    const double body = dist(ph, pt);
-    if (body < rl_ || body > ru_) return "rule 5";
-    if (shortestReach(ph, hl, hr, pt, tl, tr) > arm_) return "rule 5 (reach)";
+    const double pelvises = dist(ph, pt);
+    if (pelvises < rl_ || pelvises > ru_) return "rule 5";
+    const Facings feet = {ay / std::hypot(ax, ay), -ax / std::hypot(ax, ay), by / std::hypot(bx, by),
+                          -bx / std::hypot(bx, by)};
+    if (body_rules && shortestReach(ph, pt, body ? *body : feet) > arm_) return "rule 5 (reach)";
     return "";
+  }
+
+  /// The README's body facing in a walk's via: each dancer's facing halfway
+  /// (the short way) between his feet lines' facings before (`a`) and after
+  /// (`b`) the walk, i.e. along their sum; opposite facings: `a`'s turned
+  /// by +90 degrees.
+  Facings midStep(const std::array<int, 4>& a, const std::array<int, 4>& b) const {
+    auto facing = [&](const std::array<int, 4>& q, int left) {
+      const P3 l = at(q[left]), r = at(q[left + 1]);
+      const double fx = l.y - r.y, fy = -(l.x - r.x), n = std::hypot(fx, fy);
+      return std::array<double, 2>{fx / n, fy / n};
+    };
+    Facings f{};
+    for (int dancer = 0; dancer < 2; ++dancer) {
+      const auto u = facing(a, 2 * dancer), v = facing(b, 2 * dancer);
+      double x = u[0] + v[0], y = u[1] + v[1];
+      const double n = std::hypot(x, y);
+      if (n < 1e-12) {
+        x = -u[1];
+        y = u[0];
+      } else {
+        x /= n;
+        y /= n;
+      }
+      (dancer == 0 ? f.hx : f.tx) = x;
+      (dancer == 0 ? f.hy : f.ty) = y;
+    }
+    return f;
+  }
+
+  /// Empty when `via` is legal between the phases of a walk from `a` to `b`.
+  std::string via(const std::array<int, 4>& a, const std::array<int, 4>& via,
+                  const std::array<int, 4>& b) const {
+    const Facings body = midStep(a, b);
+    return configuration(via, &body);
   }
 
   /// Empty when `move` legally takes `a` to `b`; otherwise why not.
@@ -80,7 +126,7 @@ class Checker {
     const std::string type = move["type"];
     if (type == "walk") {
       const std::array<int, 4> via = move["via"].get<std::array<int, 4>>();
-      if (auto e = configuration(via); !e.empty()) return "between the phases: " + e;
+      if (auto e = this->via(a, via, b); !e.empty()) return "between the phases: " + e;
       const std::string order = move["order"];
       const bool hl_first = order == "HL+TR";
       if (!hl_first && order != "HR+TL") return "unknown order " + order;
@@ -163,20 +209,15 @@ class Checker {
 
   // Rule 5 from the body, as the README words it: the grips sit on the head
   // dancer's waist (half the grip width to each side of his pelvis, across his
-  // feet's facing; the grip height above; the grip distance behind); the
+  // body's facing f.h; the grip height above; the grip distance behind); the
   // tail dancer's upper body turns (in the ground plane) to face their
   // midpoint from his pelvis and leans, back straight, between upright and
   // his limit; each shoulder (the shoulder height up the torso, half the
   // shoulder width to its side) must be within arm_length of its grip at one
   // lean. Returns the farther shoulder's distance at the best lean, found by
   // sampling every degree and narrowing around the best sample.
-  double shortestReach(const P3& ph, const P3& hl, const P3& hr, const P3& pt, const P3& tl,
-                       const P3& tr) const {
-    // The head's facing: its feet's left-minus-right turned by -90 degrees.
-    double fx = hl.y - hr.y, fy = -(hl.x - hr.x);
-    const double fn = std::hypot(fx, fy);
-    fx /= fn;
-    fy /= fn;
+  double shortestReach(const P3& ph, const P3& pt, const Facings& f) const {
+    const double fx = f.hx, fy = f.hy;
     // Its right is the facing turned by -90 degrees again.
     const double rx = fy, ry = -fx;
     P3 grip[2];
@@ -188,9 +229,9 @@ class Checker {
     double gx = (grip[0].x + grip[1].x) / 2 - pt.x, gy = (grip[0].y + grip[1].y) / 2 - pt.y;
     double gn = std::hypot(gx, gy);
     if (gn < 1e-9) {  // straight above: the tail's own facing
-      gx = tl.y - tr.y;
-      gy = -(tl.x - tr.x);
-      gn = std::hypot(gx, gy);
+      gx = f.tx;
+      gy = f.ty;
+      gn = 1.0;
     }
     gx /= gn;
     gy /= gn;

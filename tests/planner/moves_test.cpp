@@ -29,20 +29,27 @@ Scene lane(int rows) {
   return s;
 }
 
-TEST(Moves, BothDancersDiagonalAtOnceTurnThemBeyondTheFacingLimit) {
+TEST(Moves, BothDancersDiagonalAtOnceWalkWithTheirBodiesFacingAhead) {
   // Between the phases of a one-row walk of both dancers, the head's feet
-  // turn it 40° one way and the tail's turn it 40° the other: 80° apart,
-  // beyond max_facing_difference_deg (45°). One dancer diagonal at a time is
-  // within it: the tail's right foot first, then the head's right and the
-  // tail's left.
+  // line turns 40° one way and the tail's 40° the other: 80° apart, beyond
+  // max_facing_difference_deg (45°), and the grips turn away from the tail's
+  // hands. Their bodies do not turn: each faces midway between its facings
+  // before and after the walk, straight ahead, so the walk is legal.
   Scene s = lane(5);
   s.moves.jumps = false;
   const Generated g(s, {4, 5, 0, 1});
-  EXPECT_EQ(g.find({6, 7, 2, 3}), nullptr);
-  const Successor* tail_first = g.find({4, 7, 2, 3});
-  ASSERT_NE(tail_first, nullptr);
-  EXPECT_EQ(tail_first->move.order, WalkOrder::kHeadLeftTailRightFirst);
-  EXPECT_EQ(tail_first->move.via, (Configuration{4, 5, 0, 3}));
+  const Successor* both = g.find({6, 7, 2, 3});
+  ASSERT_NE(both, nullptr);
+  EXPECT_EQ(both->move.order, WalkOrder::kHeadLeftTailRightFirst);
+  EXPECT_EQ(both->move.via, (Configuration{6, 5, 0, 3}));
+  const ConfigurationChecker checker(g.scene);
+  EXPECT_EQ(checker.check(both->move.via), Rule::kTailBehindHead);  // the feet lines' facings
+  EXPECT_EQ(checker.checkVia({4, 5, 0, 1}, both->move.via, {6, 7, 2, 3}), Rule::kNone);
+  EXPECT_TRUE(checker.viaShapeLegal(both->move.via));
+  Scene strict = s;
+  strict.dancer.arm_length = 0.3;  // the reach from the body, with the bodies' facings
+  const ConfigurationChecker short_arms(strict);
+  EXPECT_EQ(short_arms.checkVia({4, 5, 0, 1}, both->move.via, {6, 7, 2, 3}), Rule::kCoupling);
 }
 
 TEST(Moves, WalkOneRowForwardInBothOrders) {
@@ -76,7 +83,7 @@ TEST(Moves, EverySuccessorIsLegalForwardAndChangesAFoot) {
     EXPECT_NE(x.to, (Configuration{4, 5, 0, 1}));
     EXPECT_TRUE(walksForward(g.scene, {4, 5, 0, 1}, x.to));
     if (x.move.type == MoveType::kWalk) {
-      EXPECT_TRUE(checker.isLegal(x.move.via));
+      EXPECT_EQ(checker.checkVia({4, 5, 0, 1}, x.move.via, x.to), Rule::kNone);
     }
     EXPECT_TRUE(generator.isLegalMove({4, 5, 0, 1}, x.move, x.to));
   }
@@ -87,7 +94,8 @@ TEST(Moves, IllegalViaRejectsTheWalk) {
   Scene s = lane(5);
   s.moves.jumps = false;
   const Generated g(s, {4, 5, 0, 1});
-  for (const Successor& x : g.out) EXPECT_TRUE(ConfigurationChecker(g.scene).isLegal(x.move.via));
+  for (const Successor& x : g.out)
+    EXPECT_EQ(ConfigurationChecker(g.scene).checkVia({4, 5, 0, 1}, x.move.via, x.to), Rule::kNone);
   // The tail's right foot onto pole 5 in phase 1, while the head's right foot still stands there:
   const PoleGraph graph(g.scene);
   const ConfigurationChecker checker(g.scene);

@@ -48,7 +48,7 @@ INSTANTIATE_TEST_SUITE_P(
                       SceneExpectation{"lane.json", SearchStatus::kFound, 5, 0, 0},
                       SceneExpectation{"grid.json", SearchStatus::kFound, 0, 0, 0},
                       SceneExpectation{"gap.json", SearchStatus::kFound, 1, 1, 0},
-                      SceneExpectation{"curve.json", SearchStatus::kFound, 5, 0, 2},
+                      SceneExpectation{"curve.json", SearchStatus::kFound, 5, 0, 1},
                       SceneExpectation{"unreachable.json", SearchStatus::kNoPath, 0, 0, 0}),
     [](const auto& param_info) {
       std::string name = param_info.param.file;

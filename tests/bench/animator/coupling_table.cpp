@@ -1,6 +1,7 @@
 // Prints, for each scene file given, how the coupled pair holds together in
 // its plan: the tail dancer's arm (shoulder to palm), the largest head–tail
-// facing difference over the plan's configurations (and every walk's via),
+// facing difference over the plan's configurations (and every walk's via,
+// with the bodies' mid-step facings),
 // and the farthest a tail hand is from its grip over every frame. The table
 // of issue 12 in the README is this program's output. Not a test.
 
@@ -39,13 +40,18 @@ int main(int argc, char** argv) {
       continue;
     }
     double facing = 0.0;
-    auto measure = [&](const Configuration& q) {
-      const double a = signedAngle(headStance(scene, q).facing, tailStance(scene, q).facing);
-      facing = std::max(facing, std::abs(a) * 180.0 / M_PI);
+    auto measure = [&](const glm::dvec2& head, const glm::dvec2& tail) {
+      facing = std::max(facing, std::abs(signedAngle(head, tail)) * 180.0 / M_PI);
     };
-    for (const Configuration& q : plan.configurations) measure(q);
-    for (const Move& m : plan.moves)
-      if (m.type == MoveType::kWalk) measure(m.via);
+    for (const Configuration& q : plan.configurations)
+      measure(headStance(scene, q).facing, tailStance(scene, q).facing);
+    // In a walk's via the bodies face midStepFacing (the extensions' facing there).
+    for (std::size_t k = 0; k < plan.moves.size(); ++k)
+      if (plan.moves[k].type == MoveType::kWalk) {
+        const Configuration &a = plan.configurations[k], &b = plan.configurations[k + 1];
+        measure(midStepFacing(headStance(scene, a).facing, headStance(scene, b).facing),
+                midStepFacing(tailStance(scene, a).facing, tailStance(scene, b).facing));
+      }
     const AnimationSettings settings = parseAnimationSettings(scene);
     const Rig rig = buildRig(scene, plan, settings);
     const Motion motion = animate(scene, plan, settings);

@@ -90,4 +90,16 @@ double largestReach(const DancerLimits& dancer);
 /// Degrees, [0, 180]: the angle between the head's and the tail's facings.
 double facingDifferenceDeg(const DancerStance& head, const DancerStance& tail);
 
+/// The facing of a dancer's body (pelvis and torso) in a walk's via, the
+/// configuration between its two phases: halfway, the short way round, from
+/// his feet-line facing before the walk, `before`, to the one after it,
+/// `after` (both unit, xy): the bisector. A dancer mid-step has one foot
+/// ahead of the other, so his feet line swings (about 40° on a field 0.6 m
+/// by 0.5 m); his pelvis does not, it turns from where he faced to where he
+/// will face. Used for the reach from the body (rule 5) and the facing limit
+/// in the via, and posed by the animator; rule 2c, rule 6, turn labels and
+/// the cost keep the feet-line facing (SPEC §2). When the two are opposite,
+/// `before` turned counter-clockwise by 90°; when one is zero, the other.
+glm::dvec2 midStepFacing(const glm::dvec2& before, const glm::dvec2& after);
+
 }  // namespace liondance

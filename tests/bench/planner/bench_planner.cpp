@@ -7,13 +7,20 @@
 // the allocation hooks below, so it is the planner's own, not the process's).
 // Targets for fewest_moves (issue 11): the competition array <= 10 ms, the
 // 20 x 20 field <= 200 ms, the 80 x 80 field <= 5 s.
+// Every case knows what it measures: before timing it plans once and checks
+// the status and the number of moves it expects (kExpected below); a case
+// that no longer matches is skipped with an error and the program exits 1,
+// so a change of rules cannot leave it timing a different problem (the
+// ctest bench.planner runs every fast case once).
 
 #include <benchmark/benchmark.h>
 #include <malloc.h>
 
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <new>
 #include <string>
 
@@ -69,6 +76,61 @@ Scene squareField(int side) {
 
 const SearchKind kSearches[2] = {SearchKind::kBestFirst, SearchKind::kFewestMoves};
 
+// What each case must find: its scene's name (squareN for the fields, with
+// "/walks" when walked only), then the search; -1 moves for no path.
+const std::map<std::string, int> kExpected = {
+    {"square25 best_first", 2},
+    {"square25 fewest_moves", 2},
+    {"square100 best_first", 4},
+    {"square100 fewest_moves", 4},
+    {"square400 best_first", 8},
+    {"square400 fewest_moves", 8},
+    {"square1600 best_first", 17},
+    {"square1600 fewest_moves", 17},
+    {"square6400 best_first", 34},
+    {"square6400 fewest_moves", 34},
+    {"square100/walks best_first", 29},
+    {"square100/walks fewest_moves", 25},
+    {"square400/walks best_first", 61},
+    {"square400/walks fewest_moves", 55},
+    {"square6400/walks best_first", 242},
+    {"square6400/walks fewest_moves", 235},
+    {"competition21 best_first", 3},
+    {"competition21 fewest_moves", 3},
+    {"default best_first", 7},
+    {"default fewest_moves", 5},
+    {"ring best_first", 9},
+    {"ring fewest_moves", 5},
+};
+
+int mismatches = 0;
+
+// Plans `scene` once and checks it against kExpected[key]; on a mismatch
+// skips the benchmark with the reason (and main exits 1). True when it matches.
+bool planAsExpected(benchmark::State& state, const Scene& scene, const std::string& key) {
+  const auto expected = kExpected.find(key);
+  std::string why;
+  if (expected == kExpected.end()) {
+    why = "no expected result for " + key;
+  } else {
+    const Plan plan = planScene(scene);
+    const int moves = plan.status == SearchStatus::kFound ? static_cast<int>(plan.moves.size()) : -1;
+    if (moves != expected->second)
+      why = key + ": expected " +
+            (expected->second < 0 ? std::string("no path") : std::to_string(expected->second) + " moves") +
+            ", got " + nameOf(kSearchStatusNames, plan.status) +
+            (moves < 0 ? std::string() : " with " + std::to_string(moves) + " moves");
+  }
+  if (why.empty()) return true;
+  ++mismatches;
+  state.SkipWithError(why.c_str());
+  return false;
+}
+
+std::string keyOf(const Scene& scene) {
+  return scene.name + " " + nameOf(kSearchKindNames, scene.planner.search);
+}
+
 // One plan, measured for its peak heap.
 Plan planMeasured(const Scene& scene, double& peak_mib) {
   const std::size_t before = live_bytes.load();
@@ -90,6 +152,7 @@ void report(benchmark::State& state, const Plan& plan, double peak_mib) {
 void BM_SquareField(benchmark::State& state) {
   Scene scene = squareField(static_cast<int>(state.range(0)));
   scene.planner.search = kSearches[state.range(1)];
+  if (!planAsExpected(state, scene, keyOf(scene))) return;
   Plan plan;
   double peak_mib = 0.0;
   for (auto _ : state) {
@@ -108,13 +171,15 @@ BENCHMARK(BM_SquareField)
 // The same fields walked only (moves.jumps false): the fewest-moves search's
 // hard case. Its heuristic counts each foot's links, but a lion that may not
 // walk backwards needs about twice that to cross a field diagonally, so A*
-// expands a wide plateau of equal f (80 x 80 walks only: about 1.7 million
+// expands a wide plateau of equal f (80 x 80 walks only: about 370 000
 // expansions). The third argument is the anytime search's first ε (x10).
 void BM_SquareFieldWalksOnly(benchmark::State& state) {
   Scene scene = squareField(static_cast<int>(state.range(0)));
+  scene.name += "/walks";
   scene.moves.jumps = false;
   scene.planner.search = kSearches[state.range(1)];
   scene.planner.epsilon = static_cast<double>(state.range(2)) / 10.0;
+  if (!planAsExpected(state, scene, keyOf(scene))) return;
   Plan plan;
   double peak_mib = 0.0;
   for (auto _ : state) {
@@ -133,6 +198,8 @@ BENCHMARK(BM_SquareFieldWalksOnly)
     ->Args({20, 0, 10})
     ->Args({20, 1, 10})
     ->Args({20, 1, 30})
+    ->Args({80, 0, 10})
+    ->Args({80, 1, 10})
     ->ArgNames({"side", "search", "epsilon_x10"})
     ->Unit(benchmark::kMillisecond);
 
@@ -141,6 +208,7 @@ BENCHMARK(BM_SquareFieldWalksOnly)
 void BM_SceneFile(benchmark::State& state, const char* file) {
   Scene scene = loadScene(std::string(LIONDANCE_SCENES_DIR) + "/" + file);
   if (state.range(0) == 1) scene.planner.search = SearchKind::kFewestMoves;
+  if (!planAsExpected(state, scene, keyOf(scene))) return;
   Plan plan;
   double peak_mib = 0.0;
   for (auto _ : state) {
@@ -178,6 +246,21 @@ void BM_LinkTenThousandPoles(benchmark::State& state) {
 BENCHMARK(BM_LinkTenThousandPoles)->Unit(benchmark::kMillisecond);
 
 }  // namespace
+
+// The number of cases that did not find what they expect.
+int benchmarkMismatches() { return mismatches; }
+
 }  // namespace liondance
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  if (liondance::benchmarkMismatches() > 0) {
+    std::fprintf(stderr, "bench_planner: %d case(s) did not find what they measure\n",
+                 liondance::benchmarkMismatches());
+    return 1;
+  }
+  return 0;
+}

@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "flags.h"
 #include "liondance/animator/animator.h"
 #include "liondance/base/atomic_file.h"
 #include "liondance/base/format_version.h"
@@ -168,37 +169,41 @@ void parseSize(const std::string& text, RenderOptions& options, const std::strin
                      "must be WIDTHxHEIGHT in pixels (e.g. 320x180), not \"" + text + "\"");
 }
 
+/// An error in a setting the variant's "render" gave, named by its field
+/// there ("VARIANTS.jsonl:3: /render/size: ..."); others as they are.
+InputError variantField(const InputError& e, const std::string& where) {
+  if (e.file().empty() && e.pointer() == "render.size") return InputError(where, "/render/size", e.reason());
+  if (e.file().empty() && e.pointer() == "frames") return InputError(where, "/render/frames", e.reason());
+  return e;
+}
+
 /// Renders the selected frames of `motion` into `dir`/frame_NNNN.png (the
 /// motion's frame numbers) with one context.
 void renderFrames(const Scene& scene, const Motion& motion, const RenderRequest& request, const fs::path& dir,
                   const std::string& where, Result& result) {
   RenderOptions options;
   options.encode_threads = 1;  // the sweep runs one batch per core
-  if (!request.size.empty()) {
-    parseSize(request.size, options, where);
-    // Checked here so that the message names the variant's field, not --size.
-    RenderSettings settings = parseRenderSettings(scene);
-    try {
-      applyRenderOverrides(options.render, settings);
-    } catch (const InputError& e) {
-      throw InputError(where, "/render/size", e.reason());
-    }
-  }
-  if (!request.frames.empty()) {
-    // Checked here too, so that the message names the variant's field.
-    parseFrameSpec(request.frames, static_cast<int>(motion.frames.size()), where + ": /render/frames");
-    options.frames = request.frames;
-  }
-  fs::create_directories(dir);
+  if (!request.size.empty()) parseSize(request.size, options, where);
   options.output = dir.string();
   options.stop = stopSignal;
-  std::ostringstream log;
-  const RenderReport report = renderSequence(scene, &motion, options, &log);
-  result.stopped_by = report.stopped_by;
-  result.frames = report.frames;
-  result.render_s = report.wall;
-  result.fps = report.fps();
-  result.backend = report.backend;
+  try {
+    const RenderSettings settings = resolveRenderSettings(scene, options);
+    if (!request.frames.empty()) {
+      // Checked before the folder is made, as the render would check it.
+      parseFrameSpec(request.frames, static_cast<int>(motion.frames.size()));
+      options.frames = request.frames;
+    }
+    fs::create_directories(dir);
+    std::ostringstream log;
+    const RenderReport report = renderSequence(scene, settings, &motion, options, &log);
+    result.stopped_by = report.stopped_by;
+    result.frames = report.frames;
+    result.render_s = report.wall;
+    result.fps = report.fps();
+    result.backend = report.backend;
+  } catch (const InputError& e) {
+    throw variantField(e, where);
+  }
 }
 
 nlohmann::json resultToJson(const Variant& v, const Result& r) {
@@ -253,7 +258,7 @@ bool runVariant(const Variant& v, const fs::path& out, SceneCache& scenes, std::
     }
   } catch (const InputError& e) {
     r.status = "bad_input";
-    r.message = e.what();
+    r.message = withFlags(e).what();
   } catch (const std::exception& e) {
     r.status = "failed";
     r.message = e.what();

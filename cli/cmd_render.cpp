@@ -169,18 +169,20 @@ CommandRun addRenderCommand(CLI::App& app) {
     if (!o->shard.empty()) {
       options.shard = parseShard(o->shard, [](const char* name) -> const char* { return std::getenv(name); });
       std::fprintf(stderr, "liondance: render: shard %d of %d (%s)\n", options.shard.index,
-                   options.shard.count, options.shard.source.c_str());
+                   options.shard.count,
+                   (options.shard.source.empty() ? "--shard " + o->shard : options.shard.source).c_str());
     }
     options.skip_existing = o->skip_existing;
     options.assets_roots = o->assets_roots;
     if (!o->camera.empty()) options.render.camera = parseName(kCameraModeNames, o->camera, "", "--camera");
     if (!o->quiet) options.progress = ProgressReport(isatty(STDERR_FILENO) != 0, o->progress_every);
-    options.validate();
     // SIGTERM / SIGINT: finish or drop the frames in hand and say how far it got.
     installStopHandlers();
     options.stop = stopSignal;
 
     const Scene scene = loadSceneInput(o->input);
+    // The options and the render section, checked once, before the search.
+    const RenderSettings settings = resolveRenderSettings(scene, options);
     std::optional<Motion> motion;
     if (!o->motion.empty()) {
       motion = loadMotion(o->motion);
@@ -196,7 +198,8 @@ CommandRun addRenderCommand(CLI::App& app) {
       }
       motion = animate(scene, plan, parseAnimationSettings(scene));
     }
-    const RenderReport report = renderSequence(scene, motion ? &*motion : nullptr, options, &std::cout);
+    const RenderReport report =
+        renderSequence(scene, settings, motion ? &*motion : nullptr, options, &std::cout);
     for (const std::string& removed : report.stale_temporaries)
       std::fprintf(stderr, "liondance: render: removed %s, left by a run that is gone\n", removed.c_str());
     std::printf(

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "flags.h"
 #include "liondance/base/input_error.h"
 #include "liondance/base/stop_signal.h"
 #include "liondance/base/version.h"
@@ -66,7 +67,7 @@ int main(int argc, char** argv) {
       }
     writeStandardOutput("");  // what is still buffered: a full disk or a closed pipe is a failed write
   } catch (const liondance::InputError& e) {
-    std::fprintf(stderr, "liondance: error: %s\n", e.what());
+    std::fprintf(stderr, "liondance: error: %s\n", withFlags(e).what());
     return kExitBadInput;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "liondance: failed: %s\n", e.what());

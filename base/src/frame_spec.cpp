@@ -21,10 +21,10 @@ bool readNumber(const std::string& text, std::size_t& pos, std::int64_t& out) {
   return true;
 }
 
-[[noreturn]] void failSpec(const std::string& option, const std::string& spec, const std::string& item,
+[[noreturn]] void failSpec(const std::string& setting, const std::string& spec, const std::string& item,
                            const std::string& why) {
   const std::string where = item == spec ? "\"" + spec + "\"" : "\"" + spec + "\" (at \"" + item + "\")";
-  throw InputError::option(option, where + ": " + why);
+  throw InputError::setting(setting, where + ": " + why);
 }
 
 std::vector<std::string> split(const std::string& text, char separator) {
@@ -40,9 +40,9 @@ std::vector<std::string> split(const std::string& text, char separator) {
 
 }  // namespace
 
-std::vector<int> parseFrameSpec(const std::string& spec, int frame_count, const std::string& option) {
+std::vector<int> parseFrameSpec(const std::string& spec, int frame_count, const std::string& setting) {
   const std::int64_t last = frame_count - 1;
-  auto fail = [&](const std::string& item, const std::string& why) { failSpec(option, spec, item, why); };
+  auto fail = [&](const std::string& item, const std::string& why) { failSpec(setting, spec, item, why); };
   if (spec.empty()) fail(spec, "is empty");
   std::vector<int> frames;
   for (const std::string& item : split(spec, ',')) {
@@ -90,11 +90,11 @@ std::vector<int> parseFrameSpec(const std::string& spec, int frame_count, const 
 }
 
 Shard parseShard(const std::string& text, const std::function<const char*(const char*)>& getenv,
-                 const std::string& option) {
+                 const std::string& setting) {
   auto number = [&](const std::string& value, const std::string& name, std::int64_t& out) {
     std::size_t pos = 0;
     if (!readNumber(value, pos, out) || pos != value.size())
-      throw InputError::option(option, name + " must be a whole number, not \"" + value + "\"");
+      throw InputError::setting(setting, name + " must be a whole number, not \"" + value + "\"");
   };
   Shard shard;
   std::int64_t index = 0, count = 1;
@@ -107,25 +107,26 @@ Shard parseShard(const std::string& text, const std::function<const char*(const 
       const char* n = getenv("SLURM_ARRAY_TASK_COUNT");
       const char* step = getenv("SLURM_ARRAY_TASK_STEP");
       if (!min || !n)
-        throw InputError::option(option,
-                                 "auto: SLURM_ARRAY_TASK_ID is set but SLURM_ARRAY_TASK_MIN or "
-                                 "SLURM_ARRAY_TASK_COUNT is not");
+        throw InputError::setting(setting,
+                                  "auto: SLURM_ARRAY_TASK_ID is set but SLURM_ARRAY_TASK_MIN or "
+                                  "SLURM_ARRAY_TASK_COUNT is not");
       std::int64_t task = 0, lo = 0, hi = 0, s = 1;
       number(id, "SLURM_ARRAY_TASK_ID", task);
       number(min, "SLURM_ARRAY_TASK_MIN", lo);
       number(n, "SLURM_ARRAY_TASK_COUNT", count);
       if (step && *step) number(step, "SLURM_ARRAY_TASK_STEP", s);
       if (s != 1)
-        throw InputError::option(
-            option, "auto: the Slurm array has a step (SLURM_ARRAY_TASK_STEP=" + std::to_string(s) +
-                        "), so its task ids do not number the shards; submit --array=0-" +
-                        std::to_string(count - 1) + " or pass --shard I/N");
+        throw InputError::setting(
+            setting, "auto: the Slurm array has a step (SLURM_ARRAY_TASK_STEP=" + std::to_string(s) +
+                         "), so its task ids do not number the shards; number the tasks 0-" +
+                         std::to_string(count - 1) + " or give the shard as I/N");
       if (max && *max) {
         number(max, "SLURM_ARRAY_TASK_MAX", hi);
         if (hi - lo + 1 != count)
-          throw InputError::option(option, "auto: the Slurm array has gaps (ids " + std::to_string(lo) +
-                                               ".." + std::to_string(hi) + " for " + std::to_string(count) +
-                                               " tasks), so some shards would never run; pass --shard I/N");
+          throw InputError::setting(setting,
+                                    "auto: the Slurm array has gaps (ids " + std::to_string(lo) + ".." +
+                                        std::to_string(hi) + " for " + std::to_string(count) +
+                                        " tasks), so some shards would never run; give the shard as I/N");
       }
       index = task - lo;
       shard.source = "Slurm job array: SLURM_ARRAY_TASK_ID " + std::to_string(task) +
@@ -134,31 +135,31 @@ Shard parseShard(const std::string& text, const std::function<const char*(const 
     } else if (completion && *completion) {
       const char* n = getenv("LIONDANCE_SHARD_COUNT");
       if (!n || !*n)
-        throw InputError::option(option,
-                                 "auto: JOB_COMPLETION_INDEX is set (a Kubernetes Indexed Job) but "
-                                 "LIONDANCE_SHARD_COUNT is not: set it to the Job's completions");
+        throw InputError::setting(setting,
+                                  "auto: JOB_COMPLETION_INDEX is set (a Kubernetes Indexed Job) but "
+                                  "LIONDANCE_SHARD_COUNT is not: set it to the Job's completions");
       number(completion, "JOB_COMPLETION_INDEX", index);
       number(n, "LIONDANCE_SHARD_COUNT", count);
       shard.source = "Kubernetes Indexed Job: JOB_COMPLETION_INDEX " + std::to_string(index) +
                      " of LIONDANCE_SHARD_COUNT " + std::to_string(count);
     } else {
-      throw InputError::option(option,
-                               "auto: neither a Slurm job array (SLURM_ARRAY_TASK_ID) nor a Kubernetes "
-                               "Indexed Job (JOB_COMPLETION_INDEX) is in the environment");
+      throw InputError::setting(setting,
+                                "auto: neither a Slurm job array (SLURM_ARRAY_TASK_ID) nor a Kubernetes "
+                                "Indexed Job (JOB_COMPLETION_INDEX) is in the environment");
     }
   } else {
     const std::size_t slash = text.find('/');
     if (slash == std::string::npos)
-      throw InputError::option(option, "must be I/N (shard I of N, I from 0) or auto, not \"" + text + "\"");
+      throw InputError::setting(setting,
+                                "must be I/N (shard I of N, I from 0) or auto, not \"" + text + "\"");
     number(text.substr(0, slash), "I", index);
     number(text.substr(slash + 1), "N", count);
-    shard.source = "--shard " + text;
   }
   if (count < 1 || count > 100000)
-    throw InputError::option(option, "the shard count must be 1..100000, not " + std::to_string(count));
+    throw InputError::setting(setting, "the shard count must be 1..100000, not " + std::to_string(count));
   if (index < 0 || index >= count)
-    throw InputError::option(option, "shard " + std::to_string(index) + " does not exist among " +
-                                         std::to_string(count) + " (I runs from 0 to N-1)");
+    throw InputError::setting(setting, "shard " + std::to_string(index) + " does not exist among " +
+                                           std::to_string(count) + " (I runs from 0 to N-1)");
   shard.index = static_cast<int>(index);
   shard.count = static_cast<int>(count);
   return shard;

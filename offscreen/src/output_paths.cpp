@@ -33,14 +33,14 @@ std::vector<ImageFormat> parseFormats(const std::string& text, const std::string
 const char* extension(ImageFormat format) { return format == ImageFormat::kPng ? ".png" : ".exr"; }
 
 OutputNaming::OutputNaming(const std::string& output) {
-  if (output.empty()) throw InputError::option("--output", "must not be empty");
+  if (output.empty()) throw InputError::setting("output", "must not be empty");
   const std::size_t last_hash = output.rfind('#');
   if (last_hash == std::string::npos) {
     const std::filesystem::path p(output);
     const std::string ext = p.extension().string();
     if (ext == ".png" || ext == ".exr")
-      throw InputError::option(
-          "--output",
+      throw InputError::setting(
+          "output",
           "\"" + output + "\" names one file; use a directory or a pattern with #### for the frame number");
     directory_ = output;
     prefix_ = (p / "frame_").string();
@@ -55,11 +55,11 @@ OutputNaming::OutputNaming(const std::string& output) {
   if (dot != std::string::npos && suffix_.find('/') == std::string::npos) {
     const std::string ext = suffix_.substr(dot);
     if (ext != ".png" && ext != ".exr")
-      throw InputError::option("--output", "pattern extension must be .png or .exr, not \"" + ext + "\"");
+      throw InputError::setting("output", "pattern extension must be .png or .exr, not \"" + ext + "\"");
     suffix_ = suffix_.substr(0, dot);
   }
   if (prefix_.find('#') != std::string::npos || suffix_.find('/') != std::string::npos)
-    throw InputError::option("--output", "use one run of # for the frame number, in the file name");
+    throw InputError::setting("output", "use one run of # for the frame number, in the file name");
   directory_ = std::filesystem::path(prefix_).parent_path().string();
 }
 

@@ -74,25 +74,36 @@ void writeRenderInfo(const Scene& scene, const Motion* motion, const RenderSetti
 }  // namespace
 
 void RenderOptions::validate() const {
-  if (formats.empty()) throw InputError("", "--format", "no format chosen");
-  if (png_compression < 0 || png_compression > 9) throw InputError("", "--png-compression", "must be 0..9");
-  if (encode_threads < 0 || encode_threads > 256) throw InputError("", "--threads", "must be 0..256");
+  if (formats.empty()) throw InputError::setting("formats", "no format chosen");
+  if (png_compression < 0 || png_compression > 9)
+    throw InputError::setting("png_compression", "must be 0..9");
+  if (encode_threads < 0 || encode_threads > 256)
+    throw InputError::setting("encode_threads", "must be 0..256");
   if (shard.count < 1 || shard.index < 0 || shard.index >= shard.count)
-    throw InputError::option("--shard", "shard " + std::to_string(shard.index) + " of " +
-                                            std::to_string(shard.count) + " does not exist");
+    throw InputError::setting("shard", "shard " + std::to_string(shard.index) + " of " +
+                                           std::to_string(shard.count) + " does not exist");
   for (const std::string& root : assets_roots) {
     std::error_code error;
     if (!std::filesystem::is_directory(root, error))
-      throw InputError::option("--assets-root", "\"" + root + "\" is not a folder");
+      throw InputError::setting("assets_roots", "\"" + root + "\" is not a folder");
   }
 }
 
-RenderReport renderSequence(const Scene& scene, const Motion* motion, const RenderOptions& options,
-                            std::ostream* log) {
+RenderSettings resolveRenderSettings(const Scene& scene, const RenderOptions& options) {
   options.validate();
   RenderSettings settings = parseRenderSettings(scene);
   applyRenderOverrides(options.render, settings);
   confineSceneAssets(scene, settings, options.assets_roots);
+  return settings;
+}
+
+RenderReport renderSequence(const Scene& scene, const Motion* motion, const RenderOptions& options,
+                            std::ostream* log) {
+  return renderSequence(scene, resolveRenderSettings(scene, options), motion, options, log);
+}
+
+RenderReport renderSequence(const Scene& scene, const RenderSettings& settings, const Motion* motion,
+                            const RenderOptions& options, std::ostream* log) {
   const OutputNaming naming(options.output);
 
   const int available = motion ? static_cast<int>(motion->frames.size()) : 1;

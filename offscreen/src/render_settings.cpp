@@ -215,10 +215,10 @@ const std::array<EnumName<CameraMode>, 6> kCameraModeNames{{{CameraMode::kFixed,
 
 const char* toString(CameraMode mode) { return nameOf(kCameraModeNames, mode); }
 
-void checkRenderOverride(const char* key, int value, const std::string& option) {
+void checkRenderOverride(const char* key, int value, const std::string& setting) {
   if (const std::string why = rangeError(intField(key), value); !why.empty())
-    throw InputError::option(option,
-                             std::string(std::string(key) == "samples" ? "" : std::string(key) + " ") + why);
+    throw InputError::setting(setting,
+                              std::string(std::string(key) == "samples" ? "" : std::string(key) + " ") + why);
 }
 
 bool parseImageSize(const std::string& text, RenderOverrides& overrides) {
@@ -231,15 +231,15 @@ bool parseImageSize(const std::string& text, RenderOverrides& overrides) {
 
 void applyRenderOverrides(const RenderOverrides& overrides, RenderSettings& settings) {
   if (overrides.width) {
-    checkRenderOverride("width", *overrides.width, "--size");
+    checkRenderOverride("width", *overrides.width, "render.size");
     settings.width = *overrides.width;
   }
   if (overrides.height) {
-    checkRenderOverride("height", *overrides.height, "--size");
+    checkRenderOverride("height", *overrides.height, "render.size");
     settings.height = *overrides.height;
   }
   if (overrides.samples) {
-    checkRenderOverride("samples", *overrides.samples, "--samples");
+    checkRenderOverride("samples", *overrides.samples, "render.samples");
     settings.samples = *overrides.samples;
   }
   if (overrides.camera) settings.camera.mode = *overrides.camera;
@@ -364,9 +364,9 @@ void confineSceneAssets(const Scene& scene, const RenderSettings& settings,
     std::string why = "\"" + given->get<std::string>() + "\" resolves to " + resolvedLocation(path).string() +
                       ", outside the scene's folder " + resolvedLocation(scene_dir).string();
     if (assets_roots.empty()) {
-      why += "; name a folder that holds it with --assets-root DIR";
+      why += "; name a folder that holds it with assets_roots";
     } else {
-      why += " and outside every --assets-root (";
+      why += " and outside every folder of assets_roots (";
       for (std::size_t i = 0; i < assets_roots.size(); ++i)
         why += (i ? ", " : "") + resolvedLocation(assets_roots[i]).string();
       why += ")";

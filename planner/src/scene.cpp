@@ -189,11 +189,11 @@ Scene loadScene(const std::string& path) { return parseScene(readJsonFile(path),
 
 std::string SceneOverride::text() const { return pointer + "=" + value.dump(); }
 
-SceneOverride parseSceneOverride(const std::string& text, const std::string& option) {
+SceneOverride parseSceneOverride(const std::string& text, const std::string& setting) {
   const std::size_t equals = text.find('=');
   if (text.empty() || text[0] != '/' || equals == std::string::npos)
-    throw InputError::option(option,
-                             "must be /json/pointer=value (e.g. /moves/jumps=false), not \"" + text + "\"");
+    throw InputError::setting(setting,
+                              "must be /json/pointer=value (e.g. /moves/jumps=false), not \"" + text + "\"");
   SceneOverride o;
   o.pointer = text.substr(0, equals);
   const std::string value = text.substr(equals + 1);
@@ -202,19 +202,20 @@ SceneOverride parseSceneOverride(const std::string& text, const std::string& opt
   } catch (const nlohmann::json::parse_error&) {
     o.value = value;  // a bare string: --set /name=demo
   } catch (const nlohmann::json::out_of_range&) {
-    throw InputError::option(
-        option, "\"" + text + "\": the number " + value + " is too large for a double (beyond +-1.8e308)");
+    throw InputError::setting(
+        setting, "\"" + text + "\": the number " + value + " is too large for a double (beyond +-1.8e308)");
   }
   try {
     (void)nlohmann::json::json_pointer(o.pointer);
   } catch (const nlohmann::json::exception& e) {
-    throw InputError::option(option, "\"" + text + "\": not a JSON pointer (" + std::string(e.what()) + ")");
+    throw InputError::setting(setting,
+                              "\"" + text + "\": not a JSON pointer (" + std::string(e.what()) + ")");
   }
   return o;
 }
 
 void applySceneOverrides(nlohmann::json& document, const std::vector<SceneOverride>& overrides,
-                         const std::string& option) {
+                         const std::string& setting) {
   for (const SceneOverride& o : overrides) {
     // Walk the pointer: objects are created where missing; arrays take an
     // index inside them or "-"/their size to append; anything else cannot hold a field.
@@ -233,17 +234,17 @@ void applySceneOverrides(nlohmann::json& document, const std::vector<SceneOverri
         const bool digits = !token.empty() && token.find_first_not_of("0123456789") == std::string::npos &&
                             (token.size() == 1 || token[0] != '0') && token.size() <= 9;
         if (token != "-" && !digits)
-          throw InputError::option(option,
-                                   o.text() + ": " + walked + " indexes an array with \"" + token + "\"");
+          throw InputError::setting(setting,
+                                    o.text() + ": " + walked + " indexes an array with \"" + token + "\"");
         const std::size_t index = token == "-" ? at->size() : std::stoul(token);
         if (index > at->size())
-          throw InputError::option(option, o.text() + ": " + walked + " is past the end of an array of " +
-                                               std::to_string(at->size()));
+          throw InputError::setting(setting, o.text() + ": " + walked + " is past the end of an array of " +
+                                                 std::to_string(at->size()));
         if (index == at->size()) at->push_back(nullptr);
         at = &(*at)[index];
       } else {
-        throw InputError::option(option, o.text() + ": " + walked.substr(0, walked.rfind('/')) + " is " +
-                                             std::string(at->type_name()) + ", not an object or array");
+        throw InputError::setting(setting, o.text() + ": " + walked.substr(0, walked.rfind('/')) + " is " +
+                                               std::string(at->type_name()) + ", not an object or array");
       }
     }
     *at = o.value;

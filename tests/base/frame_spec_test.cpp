@@ -26,12 +26,11 @@ std::vector<int> range(int a, int b, int step = 1) {
 }
 
 TEST(FrameSpecValidity, BadSpecsNameTheSpecAndTheReason) {
-  EXPECT_EQ(errorOf("5-1x0"), "--frames: \"5-1x0\": the step must be at least 1");
-  EXPECT_EQ(errorOf("5-1"), "--frames: \"5-1\": the range runs backwards (5 > 1)");
-  EXPECT_NE(errorOf("a-b").find("--frames: \"a-b\": must be frame numbers"), std::string::npos);
-  EXPECT_EQ(errorOf("0-240"), "--frames: \"0-240\": frame 240 is past the last frame (239)");
-  EXPECT_EQ(errorOf("0-10,300"),
-            "--frames: \"0-10,300\" (at \"300\"): frame 300 is past the last frame (239)");
+  EXPECT_EQ(errorOf("5-1x0"), "frames: \"5-1x0\": the step must be at least 1");
+  EXPECT_EQ(errorOf("5-1"), "frames: \"5-1\": the range runs backwards (5 > 1)");
+  EXPECT_NE(errorOf("a-b").find("frames: \"a-b\": must be frame numbers"), std::string::npos);
+  EXPECT_EQ(errorOf("0-240"), "frames: \"0-240\": frame 240 is past the last frame (239)");
+  EXPECT_EQ(errorOf("0-10,300"), "frames: \"0-10,300\" (at \"300\"): frame 300 is past the last frame (239)");
   EXPECT_NE(errorOf("0-10:2").find("OpenCue's interleave A-B:N is not supported"), std::string::npos);
   EXPECT_NE(errorOf("").find("is empty"), std::string::npos);
   EXPECT_NE(errorOf("1,,2").find("empty item"), std::string::npos);

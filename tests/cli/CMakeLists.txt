@@ -176,7 +176,7 @@ cli_test(render_scene_asset_link 2 "scene_link\\.json: /render/assets/pole: \"li
          --absent ${ac}/out_sl/frame_0000.png -- ${bin} render ${acs}/scene_link.json --still -o ${ac}/out_sl)
 cli_test(render_scene_asset_absolute 2 "scene_absolute\\.json: /render/assets/pole: .* outside the scene's folder"
          --absent ${ac}/out_sa/frame_0000.png -- ${bin} render ${acs}/scene_absolute.json --still -o ${ac}/out_sa)
-cli_test(render_scene_asset_other_root 2 "/render/assets/pole: .* and outside every --assets-root \\(.*/scenes\\)"
+cli_test(render_scene_asset_other_root 2 "/render/assets/pole: .* and outside every folder of --assets-root \\(.*/scenes\\)"
          --absent ${ac}/out_sr/frame_0000.png
          -- ${bin} render ${acs}/scene_outside.json --still -o ${ac}/out_sr --assets-root ${ac}/scenes)
 cli_test(render_scene_asset_root_missing 2 "error: --assets-root: \".*/nowhere\" is not a folder"

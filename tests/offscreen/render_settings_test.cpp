@@ -132,7 +132,7 @@ TEST(RenderSettingsConfinement, SceneAssetsStayInTheScenesFolderOrAnAssetsRoot) 
                         "/head.glb, outside the scene's folder"),
             std::string::npos)
       << escape;
-  EXPECT_NE(escape.find("--assets-root"), std::string::npos);
+  EXPECT_NE(escape.find("assets_roots"), std::string::npos);
   EXPECT_NE(
       error(scene(R"({"body_material": "lib_link/silk.glb"})"), {}).find("/render/assets/body_material"),
       std::string::npos);
@@ -145,7 +145,8 @@ TEST(RenderSettingsConfinement, SceneAssetsStayInTheScenesFolderOrAnAssetsRoot) 
                 library + R"(/ground.glb"})"),
           {library}),
       "");
-  EXPECT_NE(error(scene(R"({"lion_head": "../../head.glb"})"), {library}).find("outside every --assets-root"),
+  EXPECT_NE(error(scene(R"({"lion_head": "../../head.glb"})"), {library})
+                .find("outside every folder of assets_roots"),
             std::string::npos);
 }
 

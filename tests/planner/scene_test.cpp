@@ -333,11 +333,13 @@ std::string overrideError(const std::vector<std::string>& sets) {
 }
 
 TEST(SceneOverrideValidity, BadOverridesNameTheOptionOrTheField) {
-  EXPECT_NE(overrideError({"moves/jumps=false"}).find("--set: must be /json/pointer=value"),
+  EXPECT_NE(overrideError({"moves/jumps=false"}).find("overrides: must be /json/pointer=value"),
             std::string::npos);
-  EXPECT_NE(overrideError({"/moves/jumps"}).find("--set: must be /json/pointer=value"), std::string::npos);
-  EXPECT_NE(overrideError({"/name/x=1"}).find("--set: /name/x=1: /name is string, not an object or array"),
-            std::string::npos)
+  EXPECT_NE(overrideError({"/moves/jumps"}).find("overrides: must be /json/pointer=value"),
+            std::string::npos);
+  EXPECT_NE(
+      overrideError({"/name/x=1"}).find("overrides: /name/x=1: /name is string, not an object or array"),
+      std::string::npos)
       << overrideError({"/name/x=1"});
   EXPECT_NE(overrideError({"/start/9=1"}).find("past the end of an array of 4"), std::string::npos);
   EXPECT_NE(overrideError({"/start/x=1"}).find("indexes an array with \"x\""), std::string::npos);

@@ -19,15 +19,16 @@
 namespace liondance {
 
 /// Parses `spec` against a motion of `frame_count` frames (≥ 1). Throws
-/// InputError naming `option` ("--frames"), the spec and the reason.
+/// InputError naming the setting `setting` ("frames"; the command line maps
+/// it to its flag), the spec and the reason.
 std::vector<int> parseFrameSpec(const std::string& spec, int frame_count,
-                                const std::string& option = "--frames");
+                                const std::string& setting = "frames");
 
 /// One of `count` shards: index in [0, count).
 struct Shard {
   int index = 0;
   int count = 1;
-  std::string source;  ///< where it came from: "--shard 1/4", "SLURM_ARRAY_TASK_ID=…", …
+  std::string source;  ///< where it came from: "" when given as I/N, "Slurm job array: …", …
 };
 
 /// Parses "I/N" (0 ≤ I < N ≤ 100000); "auto" reads the environment through
@@ -35,9 +36,9 @@ struct Shard {
 /// (SLURM_ARRAY_TASK_ID − SLURM_ARRAY_TASK_MIN of SLURM_ARRAY_TASK_COUNT; an
 /// array with a step or with gaps is refused) or a Kubernetes Indexed Job
 /// (JOB_COMPLETION_INDEX of LIONDANCE_SHARD_COUNT, which the Job's spec must
-/// set). Throws InputError naming `option` otherwise.
+/// set). Throws InputError naming the setting `setting` otherwise.
 Shard parseShard(const std::string& text, const std::function<const char*(const char*)>& getenv,
-                 const std::string& option = "--shard");
+                 const std::string& setting = "shard");
 
 /// The frames of `selected` that `shard` renders: every count-th one from
 /// position index (round robin, so each shard gets early and late frames and

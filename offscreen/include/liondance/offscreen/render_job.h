@@ -51,7 +51,9 @@ struct RenderOptions {
   std::function<int()> stop;
 
   /// Checks the options that are not render-section overrides (those are
-  /// checked by applyRenderOverrides); InputError naming the option.
+  /// checked by applyRenderOverrides); InputError naming the setting (the
+  /// member's name: "formats", "png_compression", "encode_threads", "shard",
+  /// "assets_roots"), which the command line maps to its flag.
   void validate() const;
 };
 
@@ -80,10 +82,20 @@ struct RenderReport {
 /// sequence's frame rate.
 constexpr const char* kRenderInfoFile = "render.json";
 
-/// Renders `motion`'s frames (a single still at t = 0 when `motion` is null).
+/// The one check of a render's options and settings, before any long work:
+/// validates `options`, parses the scene's render section (once), applies
+/// `options.render` and confines the scene's assets to its folder and
+/// `options.assets_roots`. InputError naming the setting or the scene field.
+RenderSettings resolveRenderSettings(const Scene& scene, const RenderOptions& options);
+
+/// Renders `motion`'s frames (a single still at t = 0 when `motion` is null)
+/// with `settings`, which resolveRenderSettings(scene, options) gave.
 /// `log` receives the chosen back end and renderer, and failed attempts.
-/// Throws InputError for bad options or assets, std::runtime_error when no
-/// back end starts or a file cannot be written.
+/// Throws InputError for a bad output or frame selection, or bad assets,
+/// std::runtime_error when no back end starts or a file cannot be written.
+RenderReport renderSequence(const Scene& scene, const RenderSettings& settings, const Motion* motion,
+                            const RenderOptions& options, std::ostream* log);
+/// The same, resolving the settings first (tests, benchmarks).
 RenderReport renderSequence(const Scene& scene, const Motion* motion, const RenderOptions& options,
                             std::ostream* log);
 

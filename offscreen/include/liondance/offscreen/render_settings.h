@@ -95,8 +95,9 @@ struct RenderOverrides {
 bool parseImageSize(const std::string& text, RenderOverrides& overrides);
 
 /// Checks each override against the same table as the scene file's field
-/// (InputError naming the option: "--size: width must be 16..8192 pixels")
-/// and applies it.
+/// (InputError naming the setting: "render.size: width must be 16..8192
+/// pixels", "render.samples: ..."; the command line names its flag) and
+/// applies it.
 void applyRenderOverrides(const RenderOverrides& overrides, RenderSettings& settings);
 
 /// Parses `scene.render`, filling defaults (some from the pole layout). Every
@@ -108,8 +109,9 @@ RenderSettings parseRenderSettings(const Scene& scene);
 /// offscreen/README.md "Assets stay in their folder"): each one the scene
 /// names must, once `..` and symbolic links are resolved, lie inside the
 /// scene file's folder (the working directory for the built-in scene) or
-/// inside one of `assets_roots` (render --assets-root DIR). Otherwise
-/// InputError naming the scene file, the field's JSON pointer and the path.
+/// inside one of `assets_roots` (the setting assets_roots; render
+/// --assets-root DIR). Otherwise InputError naming the scene file, the
+/// field's JSON pointer and the path.
 /// The shipped default assets are not the scene's and are not checked.
 void confineSceneAssets(const Scene& scene, const RenderSettings& settings,
                         const std::vector<std::string>& assets_roots);

@@ -130,13 +130,14 @@ struct SceneOverride {
   /// "pointer=value" with the value as compact JSON: what plans record.
   std::string text() const;
 };
-/// Parses "POINTER=VALUE"; InputError naming `option` when it is not one.
-SceneOverride parseSceneOverride(const std::string& text, const std::string& option = "--set");
+/// Parses "POINTER=VALUE"; InputError naming the setting `setting` (the
+/// command line maps "overrides" to --set) when it is not one.
+SceneOverride parseSceneOverride(const std::string& text, const std::string& setting = "overrides");
 /// Sets each override's field in `document` (creating missing objects on the
-/// way). InputError naming `option` and the override when its path cannot
+/// way). InputError naming `setting` and the override when its path cannot
 /// exist (through a number or a string, past an array's end).
 void applySceneOverrides(nlohmann::json& document, const std::vector<SceneOverride>& overrides,
-                         const std::string& option = "--set");
+                         const std::string& setting = "overrides");
 /// Parses `document` with `overrides` applied, checked exactly like the file;
 /// the scene records the overrides.
 Scene parseScene(nlohmann::json document, const std::string& file,

@@ -43,6 +43,7 @@ find_package(Threads REQUIRED)
 
 include(GNUInstallDirs)
 add_subdirectory(base)
+add_subdirectory(farm)
 add_subdirectory(planner)
 add_subdirectory(animator)
 add_subdirectory(offscreen)

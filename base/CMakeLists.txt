@@ -7,7 +7,6 @@ add_library(liondance_base
   src/json.cpp
   src/atomic_file.cpp
   src/format_version.cpp
-  src/frame_spec.cpp
   src/confined_path.cpp
   src/stop_signal.cpp)
 add_library(liondance::base ALIAS liondance_base)

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "dance.h"
 #include "liondance/animator/animator.h"
 #include "liondance/animator/gltf_export.h"
 #include "liondance/animator/motion_io.h"
@@ -76,18 +77,23 @@ CommandRun addAnimateCommand(CLI::App& app) {
   sub->footer("Exit codes: 0 animated, 1 the scene has no path (nothing written), 2 bad input, 3 I/O error.");
   return [o]() {
     const Scene scene = loadSceneInput(o->input);
-    // Settings first: a typo in the animation section fails before a long search.
-    const AnimationSettings settings = parseAnimationSettings(scene);
-    // The export's meshes too: a bad asset fails before anything is written.
+    // Settings first (planAndAnimate): a typo in the animation section fails
+    // before a long search; the export's meshes next: a bad asset fails
+    // before anything is written.
     std::optional<ExportLook> look;
-    if (!o->glb.empty()) look = loadExportLook(scene, o->assets_roots);
-    const Plan plan = o->plan.empty() ? planScene(scene) : loadPlan(o->plan, scene);
-    if (plan.status != SearchStatus::kFound) {
+    DanceRequest request;
+    if (!o->plan.empty()) request.plan = [&] { return loadPlan(o->plan, scene); };
+    request.checked = [&] {
+      if (!o->glb.empty()) look = loadExportLook(scene, o->assets_roots);
+    };
+    const Dance dance = planAndAnimate(scene, request);
+    const Plan& plan = dance.plan;
+    if (!dance.motion) {
       std::fprintf(stderr, "liondance: %s: no path to animate (%s)\n",
                    (o->plan.empty() ? sceneLabel(o->input) : o->plan).c_str(), toString(plan.status));
       return kExitNegative;
     }
-    const Motion motion = animate(scene, plan, settings);
+    const Motion& motion = *dance.motion;
     saveMotion(o->output, motion);
     if (look) exportGlb(o->glb, scene, motion, *look);
     std::printf("animated %s: %zu moves, %zu frames at %g fps (%.2f s) -> %s%s%s\n", scene.name.c_str(),

@@ -15,11 +15,13 @@
 #include <vector>
 
 #include "commands.h"
+#include "dance.h"
 #include "liondance/animator/animator.h"
 #include "liondance/animator/motion_io.h"
 #include "liondance/base/enum_names.h"
 #include "liondance/base/input_error.h"
 #include "liondance/base/stop_signal.h"
+#include "liondance/farm/progress.h"
 #include "liondance/offscreen/render_job.h"
 #include "liondance/offscreen/render_settings.h"
 #include "liondance/planner/scene.h"
@@ -34,54 +36,6 @@ void parseSize(const std::string& text, RenderOptions& options) {
     throw InputError::option("--size",
                              "must be WIDTHxHEIGHT in pixels (e.g. 1280x720), not \"" + text + "\"");
 }
-
-/// Progress on stderr: a bar redrawn in place on a terminal; otherwise one
-/// plain line every `every` seconds (CI logs stay readable), and the last.
-class ProgressReport {
- public:
-  ProgressReport(bool terminal, double every) : terminal_(terminal), every_(every) {}
-
-  void operator()(const RenderProgress& p) {
-    const double fps = p.elapsed > 0.0 ? (p.done - p.skipped) / p.elapsed : 0.0;
-    const double eta = fps > 0.0 ? (p.total - p.done) / fps : 0.0;
-    if (terminal_) {
-      constexpr int kWidth = 30;
-      const int filled = p.total > 0 ? kWidth * p.done / p.total : kWidth;
-      std::fprintf(stderr, "\r[%s%s] %d/%d frames  %.1f fps  ETA %s ",
-                   std::string(static_cast<std::size_t>(filled), '#').c_str(),
-                   std::string(static_cast<std::size_t>(kWidth - filled), '.').c_str(), p.done, p.total, fps,
-                   duration(eta).c_str());
-      if (p.done == p.total) std::fputc('\n', stderr);
-      std::fflush(stderr);
-      return;
-    }
-    const bool last = p.done == p.total;
-    if (p.done == 0 || (!last && p.elapsed < next_)) return;
-    next_ = p.elapsed + every_;
-    std::fprintf(stderr, "liondance: render: %d/%d frames (%d%%), %.1f fps, %s elapsed, ETA %s%s\n", p.done,
-                 p.total, p.total > 0 ? 100 * p.done / p.total : 100, fps, duration(p.elapsed).c_str(),
-                 duration(eta).c_str(),
-                 p.skipped ? (", " + std::to_string(p.skipped) + " kept from an earlier run").c_str() : "");
-    std::fflush(stderr);
-  }
-
- private:
-  static std::string duration(double seconds) {
-    const long s = std::lround(seconds);
-    char buffer[32];
-    if (s >= 3600)
-      std::snprintf(buffer, sizeof buffer, "%ldh%02ldm", s / 3600, s / 60 % 60);
-    else if (s >= 60)
-      std::snprintf(buffer, sizeof buffer, "%ldm%02lds", s / 60, s % 60);
-    else
-      std::snprintf(buffer, sizeof buffer, "%lds", s);
-    return buffer;
-  }
-
-  bool terminal_;
-  double every_;
-  double next_ = 0.0;
-};
 
 }  // namespace
 
@@ -190,13 +144,13 @@ CommandRun addRenderCommand(CLI::App& app) {
         std::fprintf(stderr, "liondance: warning: %s was made for scene \"%s\", not \"%s\"\n",
                      o->motion.c_str(), motion->scene.c_str(), scene.name.c_str());
     } else if (!o->still) {
-      const Plan plan = planScene(scene);
-      if (plan.status != SearchStatus::kFound) {
+      Dance dance = planAndAnimate(scene);
+      if (!dance.motion) {
         std::fprintf(stderr, "liondance: %s: no plan to animate (%s); --still renders the poles alone\n",
-                     sceneLabel(o->input).c_str(), toString(plan.status));
+                     sceneLabel(o->input).c_str(), toString(dance.plan.status));
         return kExitNegative;
       }
-      motion = animate(scene, plan, parseAnimationSettings(scene));
+      motion = std::move(dance.motion);
     }
     const RenderReport report =
         renderSequence(scene, settings, motion ? &*motion : nullptr, options, &std::cout);

@@ -29,7 +29,8 @@ const std::vector<SettingFlag>& settingFlags() {
   static const std::vector<SettingFlag> table{
       {"overrides", "--set"},   // planner: parseSceneOverride, applySceneOverrides
       {"frames", "--frames"},   // farm: parseFrameSpec
-      {"shard", "--shard"},     // farm: parseShard; RenderOptions::shard
+      {"shard", "--shard"},     // farm: parseShard, selectVariants; RenderOptions::shard
+      {"only", "--only"},       // farm: selectVariants
       {"output", "--output"},   // offscreen: OutputNaming
       {"formats", "--format"},  // RenderOptions::formats
       {"png_compression", "--png-compression"},

@@ -48,6 +48,8 @@ target_link_libraries(liondance_offscreen
 # The motion types (the animator's contract) and the glTF layer (the loader
 # includes tiny_gltf.h with liondance_gltf's configuration).
 target_link_libraries(liondance_offscreen PUBLIC liondance::animator PRIVATE liondance::gltf)
+# Which frames a run draws, resuming and progress (render_job.h) are the farm's.
+target_link_libraries(liondance_offscreen PUBLIC liondance::farm)
 
 # Writes the default assets under scenes/assets, byte for byte reproducibly.
 add_executable(liondance_assets tools/make_assets.cpp)

@@ -3,6 +3,7 @@ include(GoogleTest)
 set(LIONDANCE_SCENES_DIR "${PROJECT_SOURCE_DIR}/scenes")
 
 add_subdirectory(base)
+add_subdirectory(farm)
 add_subdirectory(planner)
 add_subdirectory(animator)
 add_subdirectory(offscreen)

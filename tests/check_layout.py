@@ -14,7 +14,7 @@ contracts = {
     'planner': {'scene.h', 'configuration.h', 'geometry.h', 'plan.h'},
     'animator': {'motion.h', 'lion_skin.h', 'lion_parts.h'},
 }
-order = ['base', 'planner', 'animator', 'offscreen']
+order = ['base', 'farm', 'planner', 'animator', 'offscreen']
 include = re.compile(r'^\s*#\s*include\s+"liondance/([a-z_]+)/([^"]+)"', re.M)
 bad = []
 checked = 0
@@ -28,7 +28,7 @@ for stage in order:
                 continue
             if other not in order or order.index(other) > order.index(stage):
                 bad.append(f'{path.relative_to(root)}: includes liondance/{other}/{header}: a later stage')
-            elif header not in contracts.get(other, set()):
+            elif other != 'farm' and header not in contracts.get(other, set()):  # farm: all of include/
                 bad.append(f'{path.relative_to(root)}: includes liondance/{other}/{header}, '
                            f'which is not part of the {other} contract {sorted(contracts.get(other, []))}')
 for line in bad:

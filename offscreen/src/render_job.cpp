@@ -15,6 +15,7 @@
 #include "liondance/base/input_error.h"
 #include "liondance/base/json.h"
 #include "liondance/base/version.h"
+#include "liondance/farm/resume.h"
 #include "liondance/offscreen/encode_queue.h"
 #include "liondance/offscreen/frame_image.h"
 #include "liondance/offscreen/frame_renderer.h"
@@ -107,13 +108,8 @@ RenderReport renderSequence(const Scene& scene, const RenderSettings& settings, 
   const OutputNaming naming(options.output);
 
   const int available = motion ? static_cast<int>(motion->frames.size()) : 1;
-  std::vector<int> selected;
-  if (options.frames.empty()) {
-    for (int f = 0; f < available; ++f) selected.push_back(f);
-  } else {
-    selected = parseFrameSpec(options.frames, available);
-  }
-  const std::vector<int> frames = shardFrames(selected, options.shard);
+  FrameRun run(selectFrames(options.frames, available, options.shard), options.skip_existing,
+               options.progress);
 
   std::string attempts;
   std::unique_ptr<GlContext> context = createContext(options.context, &attempts);
@@ -125,7 +121,7 @@ RenderReport renderSequence(const Scene& scene, const RenderSettings& settings, 
          << context->version() << ")\n";
 
   if (!naming.directory().empty()) std::filesystem::create_directories(naming.directory());
-  if (options.skip_existing) report.stale_temporaries = removeStaleTemporaries(naming.directory());
+  report.stale_temporaries = run.clearDeadRuns(naming.directory());
   const bool with_depth =
       std::find(options.formats.begin(), options.formats.end(), ImageFormat::kExr) != options.formats.end();
   {
@@ -156,22 +152,14 @@ RenderReport renderSequence(const Scene& scene, const RenderSettings& settings, 
     auto stopSignal = [&options] { return options.stop ? options.stop() : 0; };
     const double cpu_start = processCpuSeconds();
     const auto wall_start = std::chrono::steady_clock::now();
-    RenderProgress progress;
-    progress.total = static_cast<int>(frames.size());
-    report.selected = progress.total;
-    if (options.progress) options.progress(progress);
+    report.selected = run.selected();
+    run.begin();
     {
       EncodeQueue queue(threads, threads + 1, [&stopSignal] { return stopSignal() != 0; });
-      for (int f : frames) {
+      const auto complete = [&](int f) { return frameIsComplete(naming, options.formats, f, settings); };
+      for (int f : run.frames()) {
         if (stopSignal() != 0) break;
-        if (options.skip_existing && frameIsComplete(naming, options.formats, f, settings)) {
-          ++report.skipped;
-          ++progress.skipped;
-          ++progress.done;
-          progress.elapsed = since(wall_start);
-          if (options.progress) options.progress(progress);
-          continue;
-        }
+        if (run.keep(f, complete)) continue;
         const MotionFrame* frame = motion ? &motion->frames[static_cast<std::size_t>(f)] : nullptr;
         const FrameScene view =
             buildFrame(scene, settings, models, frame, cameras[motion ? static_cast<std::size_t>(f) : 0]);
@@ -197,12 +185,11 @@ RenderReport renderSequence(const Scene& scene, const RenderSettings& settings, 
           report.encode += spent;
           written.push_back(f);
         });
-        ++progress.done;
-        progress.elapsed = since(wall_start);
-        if (options.progress) options.progress(progress);
+        run.drawn();
       }
       queue.finish();
     }
+    report.skipped = run.skipped();
     std::sort(written.begin(), written.end());
     report.frames = static_cast<int>(written.size());
     for (int f : written)

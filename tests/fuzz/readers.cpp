@@ -8,9 +8,9 @@
 
 #include "liondance/animator/animator.h"
 #include "liondance/animator/motion_io.h"
-#include "liondance/base/frame_spec.h"
 #include "liondance/base/input_error.h"
 #include "liondance/base/json.h"
+#include "liondance/farm/frame_spec.h"
 #include "liondance/offscreen/model.h"
 #include "liondance/offscreen/render_settings.h"
 #include "liondance/planner/plan.h"

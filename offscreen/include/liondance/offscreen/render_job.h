@@ -9,7 +9,8 @@
 #include <vector>
 
 #include "liondance/animator/motion.h"
-#include "liondance/base/frame_spec.h"
+#include "liondance/farm/frame_spec.h"
+#include "liondance/farm/progress.h"
 #include "liondance/offscreen/context.h"
 #include "liondance/offscreen/frame_image.h"
 #include "liondance/offscreen/output_paths.h"
@@ -18,13 +19,8 @@
 
 namespace liondance {
 
-/// How far a sequence has got.
-struct RenderProgress {
-  int done = 0;          ///< frames drawn or skipped so far
-  int total = 0;         ///< frames this run will draw or skip
-  int skipped = 0;       ///< of `done`, kept from an earlier run (--skip-existing)
-  double elapsed = 0.0;  ///< s since the first frame began
-};
+/// How far a sequence has got (farm/progress.h).
+using RenderProgress = Progress;
 
 struct RenderOptions {
   ContextRequest context;
@@ -37,7 +33,7 @@ struct RenderOptions {
   /// section names (render --assets-root DIR, repeatable; confineSceneAssets).
   std::vector<std::string> assets_roots;
   int encode_threads = 0;  ///< encoder threads; 0: one per hardware thread
-  /// The frames to render, in the grammar of base/frame_spec.h ("0-239x2",
+  /// The frames to render, in the grammar of farm/frame_spec.h ("0-239x2",
   /// "0,5,9", "10:20"); "" for every frame of the motion.
   std::string frames;
   Shard shard;                 ///< this run's share of the selected frames

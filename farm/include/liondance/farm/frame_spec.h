@@ -45,4 +45,8 @@ Shard parseShard(const std::string& text, const std::function<const char*(const 
 /// similar work). The shards together hold every selected frame exactly once.
 std::vector<int> shardFrames(const std::vector<int>& selected, const Shard& shard);
 
+/// The frames one run draws: those `spec` selects among `frame_count` (every
+/// frame when `spec` is ""), then `shard`'s share of them.
+std::vector<int> selectFrames(const std::string& spec, int frame_count, const Shard& shard);
+
 }  // namespace liondance

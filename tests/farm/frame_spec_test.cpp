@@ -1,4 +1,4 @@
-#include "liondance/base/frame_spec.h"
+#include "liondance/farm/frame_spec.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "liondance/base/frame_spec.h"
+#include "liondance/farm/frame_spec.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -171,6 +171,16 @@ std::vector<int> shardFrames(const std::vector<int>& selected, const Shard& shar
        i += static_cast<std::size_t>(shard.count))
     out.push_back(selected[i]);
   return out;
+}
+
+std::vector<int> selectFrames(const std::string& spec, int frame_count, const Shard& shard) {
+  std::vector<int> selected;
+  if (spec.empty()) {
+    for (int f = 0; f < frame_count; ++f) selected.push_back(f);
+  } else {
+    selected = parseFrameSpec(spec, frame_count);
+  }
+  return shardFrames(selected, shard);
 }
 
 }  // namespace liondance

@@ -48,6 +48,8 @@ add_subdirectory(planner)
 add_subdirectory(animator)
 add_subdirectory(offscreen)
 add_subdirectory(cli)
+# liondance-compare, the helper behind `liondance compare`: after cli, beside whose program it is built.
+add_subdirectory(compare)
 
 if(LIONDANCE_BUILD_TESTS)
   enable_testing()

@@ -37,6 +37,6 @@ file(GLOB liondance_scenes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/*.json
 install(FILES ${liondance_scenes} DESTINATION ${CMAKE_INSTALL_DATADIR}/liondance/scenes)
 
 # `liondance compare` runs the helper liondance-compare, built beside it from
-# cli/compare/: the helper alone links OpenImageIO.
+# compare/ (a folder of its own, added after this one): the helper alone
+# links OpenImageIO.
 target_sources(liondance PRIVATE cmd_compare.cpp)
-add_subdirectory(compare)

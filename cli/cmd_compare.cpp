@@ -1,6 +1,6 @@
 // liondance compare A B [--fail T] [--failpercent P] [--warn T] [--warnpercent P] [--hardfail T]
 //   [--diff OUT] [--json report.json]
-// Runs the helper program liondance-compare (cli/compare/) with the same
+// Runs the helper program liondance-compare (compare/) with the same
 // arguments: only the helper links OpenImageIO, so this program stays lean.
 // The helper is found beside this program's executable (the build tree and
 // the installed bin/ folder alike). Its exit codes are compare's own: 0 pass,

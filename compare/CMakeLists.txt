@@ -2,8 +2,8 @@
 # execs it). A program of its own so that only it links OpenImageIO, which
 # brings ~260 shared libraries and half a second of start-up; the main
 # program stays lean (tests/cli/check_links.sh). It is built beside the main
-# program (the same folder, where cmd_compare.cpp looks for it) and installed
-# beside it.
+# program (the same folder, where cli/cmd_compare.cpp looks for it) and
+# installed beside it.
 find_package(OpenImageIO REQUIRED)
 # Debian's OpenImageIO config names /usr/include/opencv4, which is not
 # installed; CMake refuses to generate with a missing include directory.

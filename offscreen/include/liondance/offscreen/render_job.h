@@ -9,20 +9,16 @@
 #include <vector>
 
 #include "liondance/animator/motion.h"
-#include "liondance/base/frame_spec.h"
+#include "liondance/farm/frame_spec.h"
+#include "liondance/farm/progress.h"
 #include "liondance/offscreen/render_choices.h"
 #include "liondance/offscreen/render_settings.h"
 #include "liondance/planner/scene.h"
 
 namespace liondance {
 
-/// How far a sequence has got.
-struct RenderProgress {
-  int done = 0;          ///< frames drawn or skipped so far
-  int total = 0;         ///< frames this run will draw or skip
-  int skipped = 0;       ///< of `done`, kept from an earlier run (--skip-existing)
-  double elapsed = 0.0;  ///< s since the first frame began
-};
+/// How far a sequence has got (farm/progress.h).
+using RenderProgress = Progress;
 
 struct RenderOptions {
   ContextRequest context;
@@ -35,7 +31,7 @@ struct RenderOptions {
   /// section names (render --assets-root DIR, repeatable; confineSceneAssets).
   std::vector<std::string> assets_roots;
   int encode_threads = 0;  ///< encoder threads; 0: one per hardware thread
-  /// The frames to render, in the grammar of base/frame_spec.h ("0-239x2",
+  /// The frames to render, in the grammar of farm/frame_spec.h ("0-239x2",
   /// "0,5,9", "10:20"); "" for every frame of the motion.
   std::string frames;
   Shard shard;                 ///< this run's share of the selected frames
@@ -49,7 +45,9 @@ struct RenderOptions {
   std::function<int()> stop;
 
   /// Checks the options that are not render-section overrides (those are
-  /// checked by applyRenderOverrides); InputError naming the option.
+  /// checked by applyRenderOverrides); InputError naming the setting (the
+  /// member's name: "formats", "png_compression", "encode_threads", "shard",
+  /// "assets_roots"), which the command line maps to its flag.
   void validate() const;
 };
 
@@ -78,10 +76,20 @@ struct RenderReport {
 /// sequence's frame rate.
 constexpr const char* kRenderInfoFile = "render.json";
 
-/// Renders `motion`'s frames (a single still at t = 0 when `motion` is null).
+/// The one check of a render's options and settings, before any long work:
+/// validates `options`, parses the scene's render section (once), applies
+/// `options.render` and confines the scene's assets to its folder and
+/// `options.assets_roots`. InputError naming the setting or the scene field.
+RenderSettings resolveRenderSettings(const Scene& scene, const RenderOptions& options);
+
+/// Renders `motion`'s frames (a single still at t = 0 when `motion` is null)
+/// with `settings`, which resolveRenderSettings(scene, options) gave.
 /// `log` receives the chosen back end and renderer, and failed attempts.
-/// Throws InputError for bad options or assets, std::runtime_error when no
-/// back end starts or a file cannot be written.
+/// Throws InputError for a bad output or frame selection, or bad assets,
+/// std::runtime_error when no back end starts or a file cannot be written.
+RenderReport renderSequence(const Scene& scene, const RenderSettings& settings, const Motion* motion,
+                            const RenderOptions& options, std::ostream* log);
+/// The same, resolving the settings first (tests, benchmarks).
 RenderReport renderSequence(const Scene& scene, const Motion* motion, const RenderOptions& options,
                             std::ostream* log);
 

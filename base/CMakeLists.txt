@@ -5,6 +5,8 @@
 add_library(liondance_base
   src/input_error.cpp
   src/json.cpp
+  src/format.cpp
+  src/image_size.cpp
   src/atomic_file.cpp
   src/format_version.cpp
   src/frame_spec.cpp

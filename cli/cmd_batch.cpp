@@ -29,6 +29,7 @@
 #include "liondance/base/atomic_file.h"
 #include "liondance/base/format_version.h"
 #include "liondance/base/frame_spec.h"
+#include "liondance/base/image_size.h"
 #include "liondance/base/input_error.h"
 #include "liondance/base/json.h"
 #include "liondance/base/stop_signal.h"
@@ -162,12 +163,6 @@ double millisecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-void parseSize(const std::string& text, RenderOptions& options, const std::string& where) {
-  if (!parseImageSize(text, options.render))
-    throw InputError(where, "/render/size",
-                     "must be WIDTHxHEIGHT in pixels (e.g. 320x180), not \"" + text + "\"");
-}
-
 /// Renders the selected frames of `motion` into `dir`/frame_NNNN.png (the
 /// motion's frame numbers) with one context.
 void renderFrames(const Scene& scene, const Motion& motion, const RenderRequest& request, const fs::path& dir,
@@ -175,7 +170,9 @@ void renderFrames(const Scene& scene, const Motion& motion, const RenderRequest&
   RenderOptions options;
   options.encode_threads = 1;  // the sweep runs one batch per core
   if (!request.size.empty()) {
-    parseSize(request.size, options, where);
+    const ImageSize size = parseImageSize(request.size, where, "/render/size", "320x180");
+    options.render.width = size.width;
+    options.render.height = size.height;
     // Checked here so that the message names the variant's field, not --size.
     RenderSettings settings = parseRenderSettings(scene);
     try {

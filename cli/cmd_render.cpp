@@ -18,6 +18,7 @@
 #include "liondance/animator/animator.h"
 #include "liondance/animator/motion_io.h"
 #include "liondance/base/enum_names.h"
+#include "liondance/base/image_size.h"
 #include "liondance/base/input_error.h"
 #include "liondance/base/stop_signal.h"
 #include "liondance/offscreen/render_job.h"
@@ -28,12 +29,6 @@
 
 namespace liondance::cli {
 namespace {
-
-void parseSize(const std::string& text, RenderOptions& options) {
-  if (!parseImageSize(text, options.render))
-    throw InputError::option("--size",
-                             "must be WIDTHxHEIGHT in pixels (e.g. 1280x720), not \"" + text + "\"");
-}
 
 /// Progress on stderr: a bar redrawn in place on a terminal; otherwise one
 /// plain line every `every` seconds (CI logs stay readable), and the last.
@@ -164,7 +159,11 @@ CommandRun addRenderCommand(CLI::App& app) {
     options.exr_compression = parseExrCompression(o->exr_compression, "--exr-compression");
     options.render.samples = o->samples;
     options.encode_threads = o->threads;
-    if (!o->size.empty()) parseSize(o->size, options);
+    if (!o->size.empty()) {
+      const ImageSize size = parseImageSize(o->size, "", "--size");
+      options.render.width = size.width;
+      options.render.height = size.height;
+    }
     options.frames = o->frames;
     if (!o->shard.empty()) {
       options.shard = parseShard(o->shard, [](const char* name) -> const char* { return std::getenv(name); });

@@ -2,6 +2,7 @@
 #include <string>
 
 #include "liondance/animator/animator.h"
+#include "liondance/base/format.h"
 #include "liondance/base/json.h"
 
 namespace liondance {
@@ -50,11 +51,7 @@ const Field kFields[] = {
     {"body_sag", &AnimationSettings::body_sag, 0.0, 1.0},
 };
 
-std::string metres(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g m", v);
-  return buf;
-}
+std::string metres(double v) { return formatSignificant(v, 4) + " m"; }
 
 }  // namespace
 

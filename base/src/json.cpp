@@ -11,8 +11,9 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
-#include <sstream>
 #include <vector>
+
+#include "liondance/base/format.h"
 
 namespace liondance {
 namespace {
@@ -21,12 +22,6 @@ std::string describe(const nlohmann::json& v) {
   std::string s = v.dump();
   if (s.size() > 40) s = s.substr(0, 37) + "...";
   return s;
-}
-
-std::string formatNumber(double v) {
-  std::ostringstream out;
-  out << v;
-  return out.str();
 }
 
 /// Edits (insert, delete, substitute, swap two neighbours) from `a` to `b`:
@@ -377,12 +372,12 @@ double ObjectReader::number(const std::string& key, double fallback, double min,
   if (d < min || d > max) {
     std::string reason = "must be ";
     if (min > -1e300 && max < 1e300)
-      reason += "in [" + formatNumber(min) + ", " + formatNumber(max) + "]";
+      reason += "in [" + formatShort(min) + ", " + formatShort(max) + "]";
     else if (min > -1e300)
-      reason += ">= " + formatNumber(min);
+      reason += ">= " + formatShort(min);
     else
-      reason += "<= " + formatNumber(max);
-    fail(key, reason + " (got " + formatNumber(d) + ")");
+      reason += "<= " + formatShort(max);
+    fail(key, reason + " (got " + formatShort(d) + ")");
   }
   return d;
 }
@@ -391,7 +386,7 @@ double ObjectReader::positive(const std::string& key, double fallback) {
   const nlohmann::json* v = raw(key);
   if (!v) return fallback;
   const double d = finiteNumber(key, *v, pointerTo(key));
-  if (!(d > 0.0)) fail(key, "must be > 0 (got " + formatNumber(d) + ")");
+  if (!(d > 0.0)) fail(key, "must be > 0 (got " + formatShort(d) + ")");
   return d;
 }
 
@@ -456,12 +451,12 @@ std::array<double, 2> ObjectReader::range(const std::string& key, std::array<dou
   for (std::size_t i = 0; i < 2; ++i) {
     out[i] = finiteNumberAt((*v)[i], file_, childPointer(pointerTo(key), i));
     if (out[i] < lo || out[i] > hi)
-      throw InputError(file_, childPointer(pointerTo(key), i),
-                       "must be in [" + formatNumber(lo) + ", " + formatNumber(hi) + "] (got " +
-                           formatNumber(out[i]) + ")");
+      throw InputError(
+          file_, childPointer(pointerTo(key), i),
+          "must be in [" + formatShort(lo) + ", " + formatShort(hi) + "] (got " + formatShort(out[i]) + ")");
   }
   if (out[0] > out[1])
-    fail(key, "min must not exceed max (got [" + formatNumber(out[0]) + ", " + formatNumber(out[1]) + "])");
+    fail(key, "min must not exceed max (got [" + formatShort(out[0]) + ", " + formatShort(out[1]) + "])");
   return out;
 }
 

@@ -5,15 +5,15 @@
 #include <cstdio>
 #include <ostream>
 
+#include "liondance/base/format.h"
+
 namespace liondance::cli {
 namespace {
 
 std::string number(double value) {
   if (std::isnan(value)) return "nan";
   if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", value);
-  return text;
+  return formatShort(value);
 }
 
 std::string pixelsOver(std::uint64_t count, double percent, const char* option, double threshold) {

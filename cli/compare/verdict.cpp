@@ -3,17 +3,14 @@
 #include <cmath>
 #include <cstdio>
 
+#include "liondance/base/format.h"
 #include "liondance/base/input_error.h"
 
 namespace liondance::cli {
 
 namespace {
 
-std::string shortNumber(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", value);
-  return text;
-}
+std::string shortNumber(double value) { return formatShort(value); }
 
 }  // namespace
 

@@ -25,6 +25,7 @@
 #include <nlohmann/json.hpp>
 
 #include "liondance/base/confined_path.h"
+#include "liondance/base/format.h"
 #include "liondance/base/glb_writer.h"
 #include "liondance/base/gltf_image.h"
 #include "liondance/base/input_error.h"
@@ -165,9 +166,7 @@ double declared(const nlohmann::json& object, const char* key) {
 std::string declaredText(double value) {
   if (value >= 0.0 && value < 9007199254740992.0 && value == std::floor(value))
     return std::to_string(static_cast<long long>(value));
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", value);
-  return text;
+  return formatShort(value);
 }
 
 /// The checks made on the JSON before tinygltf reads anything it names:

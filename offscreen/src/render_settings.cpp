@@ -4,14 +4,13 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
-#include <regex>
-#include <sstream>
 #include <stdexcept>
 
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 
 #include "liondance/base/confined_path.h"
+#include "liondance/base/format.h"
 #include "liondance/base/json.h"
 #include "liondance/offscreen/default_assets.h"
 
@@ -107,12 +106,6 @@ const VectorField kVectorFields[] = {
     {"light", "zenith", [](RenderSettings& s) -> glm::dvec3& { return s.light.zenith; }, true},
 };
 
-std::string number(double v) {
-  std::ostringstream out;
-  out << v;
-  return out.str();
-}
-
 /// Why `value` is not allowed for `f`, or "".
 std::string rangeError(const IntField& f, std::int64_t value) {
   if (std::string(f.key) == "samples") {
@@ -129,8 +122,8 @@ std::string rangeError(const NumberField& f, double value) {
   const bool low = f.open_min ? !(value > f.min) : !(value >= f.min);
   const bool high = f.open_max ? !(value < f.max) : !(value <= f.max);
   if (!low && !high) return "";
-  if (f.max >= kHuge) return std::string("must be ") + (f.open_min ? "> " : ">= ") + number(f.min);
-  return "must be in " + std::string(f.open_min ? "(" : "[") + number(f.min) + ", " + number(f.max) +
+  if (f.max >= kHuge) return std::string("must be ") + (f.open_min ? "> " : ">= ") + formatShort(f.min);
+  return "must be in " + std::string(f.open_min ? "(" : "[") + formatShort(f.min) + ", " + formatShort(f.max) +
          (f.open_max ? ")" : "]") + " " + f.unit;
 }
 
@@ -221,14 +214,6 @@ void checkRenderOverride(const char* key, int value, const std::string& option) 
                              std::string(std::string(key) == "samples" ? "" : std::string(key) + " ") + why);
 }
 
-bool parseImageSize(const std::string& text, RenderOverrides& overrides) {
-  std::smatch m;
-  if (!std::regex_match(text, m, std::regex(R"((\d{1,5})x(\d{1,5}))"))) return false;
-  overrides.width = std::stoi(m[1]);
-  overrides.height = std::stoi(m[2]);
-  return true;
-}
-
 void applyRenderOverrides(const RenderOverrides& overrides, RenderSettings& settings) {
   if (overrides.width) {
     checkRenderOverride("width", *overrides.width, "--size");
@@ -314,8 +299,8 @@ std::string renderSettingsTable() {
            " | " + f.unit + " |\n";
   for (const NumberField& f : kNumberFields) {
     std::string range =
-        f.max >= kHuge ? (f.min <= -kHuge ? std::string("any") : (f.open_min ? "> " : ">= ") + number(f.min))
-                       : std::string(f.open_min ? "(" : "[") + number(f.min) + ", " + number(f.max) +
+        f.max >= kHuge ? (f.min <= -kHuge ? std::string("any") : (f.open_min ? "> " : ">= ") + formatShort(f.min))
+                       : std::string(f.open_min ? "(" : "[") + formatShort(f.min) + ", " + formatShort(f.max) +
                              (f.open_max ? ")" : "]");
     out += "| " + name(f.section, f.key) + " | " + range + " | " + f.unit + " |\n";
   }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "liondance/base/format.h"
 #include "liondance/base/json.h"
 #include "liondance/planner/geometry.h"
 #include "liondance/planner/layout.h"
@@ -17,11 +18,8 @@ std::string stem(const std::string& path) {
   return dot == std::string::npos || dot == 0 ? base : base.substr(0, dot);
 }
 
-std::string fixed(double v) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.3f", v);
-  return buffer;
-}
+/// Millimetres in messages: "0.900".
+std::string fixed(double v) { return formatFixed(v, 3); }
 
 void readDancer(ObjectReader& r, DancerLimits& d) {
   d = DancerLimits::scaledDefaults(r.positive("leg_length", d.leg_length));

@@ -7,17 +7,14 @@
 #include <string>
 #include <utility>
 
+#include "liondance/base/format.h"
 #include "liondance/planner/pole_graph.h"
 #include "liondance/planner/potential_field.h"
 
 namespace liondance {
 namespace {
 
-std::string num(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.3f", v);
-  return buffer;
-}
+std::string num(double v) { return formatFixed(v, 3); }
 
 }  // namespace
 

@@ -89,11 +89,6 @@ struct RenderOverrides {
   std::optional<CameraMode> camera;
 };
 
-/// Reads "WIDTHxHEIGHT" (1 to 5 digits each) into `overrides`' width and
-/// height; false when `text` is not of that form (the caller names the
-/// place). The values are checked by applyRenderOverrides.
-bool parseImageSize(const std::string& text, RenderOverrides& overrides);
-
 /// Checks each override against the same table as the scene file's field
 /// (InputError naming the option: "--size: width must be 16..8192 pixels")
 /// and applies it.

@@ -7,6 +7,7 @@ add_library(liondance_base
   src/json.cpp
   src/format.cpp
   src/image_size.cpp
+  src/settings_table.cpp
   src/atomic_file.cpp
   src/format_version.cpp
   src/frame_spec.cpp

@@ -12,124 +12,116 @@
 #include "liondance/base/confined_path.h"
 #include "liondance/base/format.h"
 #include "liondance/base/json.h"
+#include "liondance/base/settings_table.h"
 #include "liondance/offscreen/default_assets.h"
 
 namespace liondance {
 
 namespace {
 
-glm::dvec3 vec(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
-std::array<double, 3> arr(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
+bool isSampleCount(std::int64_t n) { return n == 1 || n == 2 || n == 4 || n == 8 || n == 16; }
 
-// Every numeric setting of the section, described once: where it lives, its
-// range and unit. This one table drives reading the scene file, checking
-// command-line overrides, the --resolved output and the README's table.
-struct IntField {
-  const char* section;  ///< "" (the render section itself) or a sub-object
-  const char* key;
-  int& (*get)(RenderSettings&);
-  int min, max;  ///< inclusive
-  const char* unit;
-};
-struct NumberField {
-  const char* section;
-  const char* key;
-  double& (*get)(RenderSettings&);
-  double min, max;  ///< the range
-  bool open_min;    ///< min itself is not allowed
-  bool open_max;    ///< max itself is not allowed
-  const char* unit;
-};
-struct BoolField {
-  const char* section;
-  const char* key;
-  bool& (*get)(RenderSettings&);
-  const char* meaning;
-};
-struct VectorField {
-  const char* section;
-  const char* key;
-  glm::dvec3& (*get)(RenderSettings&);
-  bool colour;  ///< components >= 0 (linear RGB)
-};
+// Every setting of the section, described once: name, unit, range, default
+// and meaning. These tables drive reading the scene file, checking
+// command-line overrides, the --resolved output, `liondance scene
+// --settings` and offscreen/README.md's table. Within each, the order is
+// the order fields are checked in.
+using R = RenderSettings;
+const SettingsTable<RenderSettings> kRenderTable{
+    "render",
+    Wording::kWithUnit,
+    {
+        integer<&R::width>("width", "pixels", inRange(16, 8192), "image width (`--size` overrides)"),
+        integer<&R::height>("height", "pixels", inRange(16, 8192), "image height (`--size` overrides)"),
+        integer<&R::samples>("samples", "", inRange(1, 16),
+                             "MSAA samples, at most the context's `GL_MAX_SAMPLES` (`--samples` overrides)",
+                             "1, 2, 4, 8 or 16", isSampleCount),
+        number<&R::ground_margin>("ground_margin", "m", inRange(0.0, 1e4),
+                                  "how far the floor extends past the outermost poles (laid in tiles of "
+                                  "about 2 m, scaled to end there exactly)"),
+    }};
 
-constexpr double kHuge = 1e300;
+using C = CameraSettings;
+const SettingsTable<CameraSettings> kCameraTable{
+    "render.camera",
+    Wording::kWithUnit,
+    {
+        choice<&C::mode, kCameraModeNames>("mode", "how the camera moves (see *Framing cameras*)"),
+        number<&C::fov_deg>("fov_deg", "degrees", inRange(1.0, 170.0, true, true), "vertical field of view"),
+        number<&C::near>("near", "m", above(0.0), "near clip distance"),
+        number<&C::far>("far", "m", above(0.0), "far clip distance; must be > `near`"),
+        number<&C::radius>("radius", "m", above(0.0), "orbit: circle radius")
+            .withDefault("as far as the default eye"),
+        number<&C::height>("height", "m", anyNumber(), "orbit: eye height above the target"),
+        number<&C::period>("period", "s", above(0.0),
+                           "orbit: one counter-clockwise turn (seen from above) per period"),
+        number<&C::fill>("fill", "", inRange(0.0, 1.0, true, false),
+                         "follow, side, front, top: the lion's bounding sphere covers this fraction of the "
+                         "image's smaller side"),
+        number<&C::smoothing>(
+            "smoothing", "s", inRange(0.0, 60.0),
+            "follow, side, front, top: σ of the centred Gaussian over the lion's centre and size (0: none)"),
+        number<&C::start_angle_deg>(
+            "start_angle_deg", "degrees", anyNumber(),
+            "orbit: angle at t = 0, from +x towards +y (-90: in front, on the -y side)"),
+        point<&C::eye>("eye", "m", "fixed: camera position; must differ from `target`")
+            .withDefault("in front of the layout (-y) and above, far enough back to see all of it"),
+        point<&C::target>("target", "m", "fixed: the point looked at; orbit: the centre of the circle")
+            .withDefault("the layout's centre at mean pole height"),
+        point<&C::offset>("offset", "m",
+                          "follow: the direction from the lion to the eye (the distance frames the lion), "
+                          "not zero; a still looks at `target` from `target + offset`"),
+    }};
 
-const IntField kIntFields[] = {
-    {"", "width", [](RenderSettings& s) -> int& { return s.width; }, 16, 8192, "pixels"},
-    {"", "height", [](RenderSettings& s) -> int& { return s.height; }, 16, 8192, "pixels"},
-    {"", "samples", [](RenderSettings& s) -> int& { return s.samples; }, 1, 16,
-     "MSAA samples (1, 2, 4, 8 or 16)"},
-    {"light", "shadow_map_size", [](RenderSettings& s) -> int& { return s.light.shadow_map_size; }, 256, 8192,
-     "texels per side of the sun's depth map"},
-};
+using L = LightSettings;
+const SettingsTable<LightSettings> kLightTable{
+    "render.light",
+    Wording::kWithUnit,
+    {
+        integer<&L::shadow_map_size>("shadow_map_size", "texels per side of the sun's depth map",
+                                     inRange(256, 8192), "the shadow map's resolution"),
+        number<&L::exposure>("exposure", "", inRange(0.0, 100.0, true, false),
+                             "scale on linear light before the PNG's tone map (EXR is not scaled)"),
+        boolean<&L::shadows>("shadows", "",
+                             "the sun casts shadows; `false` is the plain look (no shadow map)"),
+        point<&L::direction>("direction", "", "towards the sun (normalised), not zero"),
+        colour<&L::color>("color", "the sun's irradiance"),
+        colour<&L::ambient>("ambient",
+                            "fill from the sky, on surfaces facing up (hemisphere: blended with "
+                            "`render.light.ground` by n_z)"),
+        colour<&L::ground>("ground", "fill bounced off the ground, on surfaces facing down"),
+        colour<&L::background>("background",
+                               "sky colour at the horizon (and below it, past the ground's edge)"),
+        colour<&L::zenith>("zenith", "sky colour straight up"),
+    }};
 
-const BoolField kBoolFields[] = {
-    {"light", "shadows", [](RenderSettings& s) -> bool& { return s.light.shadows; },
-     "the sun casts shadows (false: the plain look)"},
-};
+// The asset paths as written; parseRenderSettings resolves them (kAssetFields).
+using S = AssetSettings;
+const SettingsTable<AssetSettings> kAssetsTable{
+    "render.assets",
+    Wording::kWithUnit,
+    {
+        text<&S::ground>("ground", "path", "floor tile mesh").withDefault("the shipped `ground.glb`"),
+        text<&S::pole>("pole", "path", "pole mesh").withDefault("the shipped `pole.glb`"),
+        text<&S::bone>("bone", "path", "bone mesh of the dancers").withDefault("the shipped `bone.glb`"),
+        text<&S::lion_head>("lion_head", "path", "the lion's head")
+            .withDefault("the shipped `lion_head.glb`"),
+        text<&S::lion_body>("lion_body", "path", "the lion's fur colour (its first part's base colour)")
+            .withDefault("the shipped `lion_body.glb`"),
+        text<&S::body_material>(
+            "body_material", "path",
+            "a `.glb`/`.gltf` whose first primitive's material (`baseColorFactor`, `baseColorTexture`) "
+            "dresses every part of the cloth body instead of `lion_body`'s own"),
+    }};
 
-const NumberField kNumberFields[] = {
-    {"", "ground_margin", [](RenderSettings& s) -> double& { return s.ground_margin; }, 0.0, 1e4, false,
-     false, "m"},
-    {"camera", "fov_deg", [](RenderSettings& s) -> double& { return s.camera.fov_deg; }, 1.0, 170.0, true,
-     true, "degrees"},
-    {"camera", "near", [](RenderSettings& s) -> double& { return s.camera.near; }, 0.0, kHuge, true, false,
-     "m"},
-    {"camera", "far", [](RenderSettings& s) -> double& { return s.camera.far; }, 0.0, kHuge, true, false,
-     "m"},
-    {"camera", "radius", [](RenderSettings& s) -> double& { return s.camera.radius; }, 0.0, kHuge, true,
-     false, "m"},
-    {"camera", "height", [](RenderSettings& s) -> double& { return s.camera.height; }, -kHuge, kHuge, false,
-     false, "m"},
-    {"camera", "period", [](RenderSettings& s) -> double& { return s.camera.period; }, 0.0, kHuge, true,
-     false, "s"},
-    {"camera", "fill", [](RenderSettings& s) -> double& { return s.camera.fill; }, 0.0, 1.0, true, false,
-     "fraction of the image's smaller side"},
-    {"camera", "smoothing", [](RenderSettings& s) -> double& { return s.camera.smoothing; }, 0.0, 60.0, false,
-     false, "s"},
-    {"camera", "start_angle_deg", [](RenderSettings& s) -> double& { return s.camera.start_angle_deg; },
-     -kHuge, kHuge, false, false, "degrees"},
-    {"light", "exposure", [](RenderSettings& s) -> double& { return s.light.exposure; }, 0.0, 100.0, true,
-     false, "scale on linear light before the PNG's tone map"},
-};
-
-const VectorField kVectorFields[] = {
-    {"camera", "eye", [](RenderSettings& s) -> glm::dvec3& { return s.camera.eye; }, false},
-    {"camera", "target", [](RenderSettings& s) -> glm::dvec3& { return s.camera.target; }, false},
-    {"camera", "offset", [](RenderSettings& s) -> glm::dvec3& { return s.camera.offset; }, false},
-    {"light", "direction", [](RenderSettings& s) -> glm::dvec3& { return s.light.direction; }, false},
-    {"light", "color", [](RenderSettings& s) -> glm::dvec3& { return s.light.color; }, true},
-    {"light", "ambient", [](RenderSettings& s) -> glm::dvec3& { return s.light.ambient; }, true},
-    {"light", "ground", [](RenderSettings& s) -> glm::dvec3& { return s.light.ground; }, true},
-    {"light", "background", [](RenderSettings& s) -> glm::dvec3& { return s.light.background; }, true},
-    {"light", "zenith", [](RenderSettings& s) -> glm::dvec3& { return s.light.zenith; }, true},
-};
-
-/// Why `value` is not allowed for `f`, or "".
-std::string rangeError(const IntField& f, std::int64_t value) {
-  if (std::string(f.key) == "samples") {
-    if (value != 1 && value != 2 && value != 4 && value != 8 && value != 16)
-      return "must be 1, 2, 4, 8 or 16";
-    return "";
-  }
-  if (value < f.min || value > f.max)
-    return "must be " + std::to_string(f.min) + ".." + std::to_string(f.max) + " " + f.unit;
-  return "";
+/// Why `value` is not allowed for the integer field `f`, or "".
+std::string rangeError(const Setting<RenderSettings>& f, std::int64_t value) {
+  return integerReason(f, value);
 }
 
-std::string rangeError(const NumberField& f, double value) {
-  const bool low = f.open_min ? !(value > f.min) : !(value >= f.min);
-  const bool high = f.open_max ? !(value < f.max) : !(value <= f.max);
-  if (!low && !high) return "";
-  if (f.max >= kHuge) return std::string("must be ") + (f.open_min ? "> " : ">= ") + formatShort(f.min);
-  return "must be in " + std::string(f.open_min ? "(" : "[") + formatShort(f.min) + ", " + formatShort(f.max) +
-         (f.open_max ? ")" : "]") + " " + f.unit;
-}
-
-const IntField& intField(const char* key) {
-  for (const IntField& f : kIntFields)
-    if (std::string(f.key) == key) return f;
+const Setting<RenderSettings>& intField(const char* key) {
+  for (const Setting<RenderSettings>& f : kRenderTable.fields)
+    if (f.kind == SettingKind::kInteger && std::string(f.key) == key) return f;
   throw std::logic_error("no render field " + std::string(key));
 }
 
@@ -148,53 +140,13 @@ const AssetField kAssetFields[] = {
     {"body_material", &AssetSettings::body_material, ""},
 };
 
-std::string assetPath(ObjectReader& reader, const std::string& key, const std::string& scene_dir,
+std::string assetPath(const std::string& given, const std::string& scene_dir,
                       const std::string& default_file) {
-  const std::string given = reader.string(key, "");
   if (given.empty() && default_file.empty()) return "";
   if (given.empty()) return (std::filesystem::path(defaultAssetsDir()) / default_file).string();
   std::filesystem::path p(given);
   if (p.is_relative() && !scene_dir.empty()) p = std::filesystem::path(scene_dir) / p;
   return p.string();
-}
-
-/// Reads the table's fields that live in `section` from `reader`.
-void readFields(ObjectReader& reader, const std::string& section, RenderSettings& s) {
-  for (const IntField& f : kIntFields) {
-    if (section != f.section) continue;
-    int& v = f.get(s);
-    const std::int64_t read = reader.integer(f.key, v, INT32_MIN, INT32_MAX);
-    if (const std::string why = rangeError(f, read); !why.empty()) reader.fail(f.key, why);
-    v = static_cast<int>(read);
-  }
-  for (const NumberField& f : kNumberFields) {
-    if (section != f.section) continue;
-    double& v = f.get(s);
-    v = reader.number(f.key, v);
-    if (const std::string why = rangeError(f, v); !why.empty()) reader.fail(f.key, why);
-  }
-  for (const BoolField& f : kBoolFields)
-    if (section == f.section) f.get(s) = reader.boolean(f.key, f.get(s));
-  for (const VectorField& f : kVectorFields) {
-    if (section != f.section) continue;
-    glm::dvec3& v = f.get(s);
-    v = vec(reader.numbers<3>(f.key, arr(v)));
-    if (f.colour && (v.x < 0.0 || v.y < 0.0 || v.z < 0.0))
-      reader.fail(f.key, "colour components must be >= 0 (linear RGB)");
-  }
-}
-
-/// The table's fields that live in `section`, as JSON.
-void writeFields(const RenderSettings& settings, const std::string& section, nlohmann::json& out) {
-  RenderSettings& s = const_cast<RenderSettings&>(settings);  // the getters only read here
-  for (const IntField& f : kIntFields)
-    if (section == f.section) out[f.key] = f.get(s);
-  for (const NumberField& f : kNumberFields)
-    if (section == f.section) out[f.key] = f.get(s);
-  for (const BoolField& f : kBoolFields)
-    if (section == f.section) out[f.key] = f.get(s);
-  for (const VectorField& f : kVectorFields)
-    if (section == f.section) out[f.key] = arr(f.get(s));
 }
 
 }  // namespace
@@ -255,11 +207,10 @@ RenderSettings parseRenderSettings(const Scene& scene) {
   }
 
   ObjectReader r(scene.render, scene.file, "/render");
-  readFields(r, "", s);
+  readSettings(kRenderTable, r, s);
   if (const nlohmann::json* camera = r.raw("camera")) {
     ObjectReader c(*camera, scene.file, r.pointerTo("camera"));
-    s.camera.mode = c.name("mode", CameraMode::kFixed, kCameraModeNames);
-    readFields(c, "camera", s);
+    readSettings(kCameraTable, c, s.camera);
     // Relations between fields, after all of them are read.
     if (!(s.camera.far > s.camera.near)) c.fail("far", "must be > near");
     if (s.camera.mode == CameraMode::kFixed && glm::length(s.camera.eye - s.camera.target) < 1e-6)
@@ -270,7 +221,7 @@ RenderSettings parseRenderSettings(const Scene& scene) {
   }
   if (const nlohmann::json* light = r.raw("light")) {
     ObjectReader l(*light, scene.file, r.pointerTo("light"));
-    readFields(l, "light", s);
+    readSettings(kLightTable, l, s.light);
     if (glm::length(s.light.direction) < 1e-9) l.fail("direction", "must not be zero");
     l.finish();
   }
@@ -279,44 +230,29 @@ RenderSettings parseRenderSettings(const Scene& scene) {
   const nlohmann::json no_assets = nlohmann::json::object();  // outlives the reader, which keeps a reference
   const nlohmann::json* assets = r.raw("assets");
   ObjectReader a(assets ? *assets : no_assets, scene.file, r.pointerTo("assets"));
+  AssetSettings given;
+  readSettings(kAssetsTable, a, given);
   for (const AssetField& f : kAssetFields)
-    s.assets.*f.member = assetPath(a, f.key, scene_dir, f.default_file);
+    s.assets.*f.member = assetPath(given.*f.member, scene_dir, f.default_file);
   a.finish();
   r.finish();
   if (glm::length(s.light.direction) > 0.0) s.light.direction = glm::normalize(s.light.direction);
   return s;
 }
 
-std::string renderSettingsTable() {
-  std::string out = "| field | range | unit |\n|---|---|---|\n";
-  auto name = [](const char* section, const char* key) {
-    return std::string("`") + (*section ? std::string(section) + "." : std::string()) + key + "`";
-  };
-  for (const IntField& f : kIntFields)
-    out += "| " + name(f.section, f.key) + " | " +
-           (std::string(f.key) == "samples" ? std::string("1, 2, 4, 8, 16")
-                                            : std::to_string(f.min) + "..." + std::to_string(f.max)) +
-           " | " + f.unit + " |\n";
-  for (const NumberField& f : kNumberFields) {
-    std::string range =
-        f.max >= kHuge ? (f.min <= -kHuge ? std::string("any") : (f.open_min ? "> " : ">= ") + formatShort(f.min))
-                       : std::string(f.open_min ? "(" : "[") + formatShort(f.min) + ", " + formatShort(f.max) +
-                             (f.open_max ? ")" : "]");
-    out += "| " + name(f.section, f.key) + " | " + range + " | " + f.unit + " |\n";
-  }
-  for (const BoolField& f : kBoolFields)
-    out += "| " + name(f.section, f.key) + " | true, false | " + f.meaning + " |\n";
-  for (const VectorField& f : kVectorFields)
-    out += "| " + name(f.section, f.key) + " | " + (f.colour ? "3 numbers >= 0" : "3 numbers") + " | " +
-           (f.colour ? "linear RGB" : "m, world space") + " |\n";
-  return out;
+std::vector<SettingDoc> renderSettingsDocs() {
+  std::vector<SettingDoc> rows = describeSettings(kRenderTable);
+  for (std::vector<SettingDoc> more :
+       {describeSettings(kCameraTable), describeSettings(kLightTable), describeSettings(kAssetsTable)})
+    rows.insert(rows.end(), more.begin(), more.end());
+  return rows;
 }
 
 nlohmann::json renderSettingsToJson(const RenderSettings& s) {
-  nlohmann::json camera = {{"mode", toString(s.camera.mode)}};
-  writeFields(s, "camera", camera);
+  nlohmann::json camera = nlohmann::json::object();
+  settingsToJson(kCameraTable, s.camera, camera);
   nlohmann::json light = nlohmann::json::object();
-  writeFields(s, "light", light);
+  settingsToJson(kLightTable, s.light, light);
   nlohmann::json assets = nlohmann::json::object();
   for (const AssetField& f : kAssetFields) {
     const std::string& path = s.assets.*f.member;
@@ -325,7 +261,7 @@ nlohmann::json renderSettingsToJson(const RenderSettings& s) {
     if (path != fallback) assets[f.key] = path;
   }
   nlohmann::json out = nlohmann::json::object();
-  writeFields(s, "", out);
+  settingsToJson(kRenderTable, s, out);
   out["camera"] = camera;
   out["light"] = light;
   out["assets"] = assets;

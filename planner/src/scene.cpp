@@ -4,6 +4,7 @@
 
 #include "liondance/base/format.h"
 #include "liondance/base/json.h"
+#include "liondance/base/settings_table.h"
 #include "liondance/planner/geometry.h"
 #include "liondance/planner/layout.h"
 #include "liondance/planner/rules.h"
@@ -21,79 +22,149 @@ std::string stem(const std::string& path) {
 /// Millimetres in messages: "0.900".
 std::string fixed(double v) { return formatFixed(v, 3); }
 
+constexpr std::array<EnumName<JumpPolicy>, 2> kJumpPolicyNames{
+    {{JumpPolicy::kScored, "scored"}, {JumpPolicy::kWhenNeeded, "when_needed"}}};
+constexpr std::array<EnumName<PotentialMetric>, 2> kPotentialMetricNames{
+    {{PotentialMetric::kDistance, "distance"}, {PotentialMetric::kHops, "hops"}}};
+
+using D = DancerLimits;
+const SettingsTable<DancerLimits> kDancerTable{
+    "dancer",
+    Wording::kWithValue,
+    {
+        number<&D::leg_length>("leg_length", "m", above(0.0),
+                               "R of eq. 4.10, pelvis to foot standing naturally"),
+        interval<&D::foot_spacing_min, &D::foot_spacing_max>(
+            "foot_spacing", "m", atLeast(0.0),
+            "[d_l, d_u] of rule 3 (3-D distance of one dancer's feet); d_u must be `< 2R`"),
+        number<&D::natural_foot_spacing>("natural_foot_spacing", "m", above(0.0), "s_nat of f1"),
+        number<&D::max_height_difference>("max_height_difference", "m", atLeast(0.0), "h of rule 4"),
+        number<&D::arm_length>("arm_length", "m", above(0.0),
+                               "shoulder to palm, both dancers; the animator never lengthens it")
+            .withDefault("{} × R / 0.95"),
+        number<&D::shoulder_height>("shoulder_height", "m", above(0.0),
+                                    "pelvis to the line between the shoulders, along the torso")
+            .withDefault("{} × R / 0.95"),
+        number<&D::shoulder_width>("shoulder_width", "m", inRange(0.0, 10.0), "between the shoulders")
+            .withDefault("{} × R / 0.95"),
+        number<&D::tail_max_lean_deg>("tail_max_lean_deg", "degrees", inRange(0.0, 180.0),
+                                      "the most the tail dancer bends forward (from vertical, back straight, "
+                                      "hinging at the hips) to reach"),
+        number<&D::waist_grip_width>(
+            "waist_grip_width", "m", inRange(0.0, 10.0),
+            "between the tail dancer's two grips on the head dancer's waist (his hip joints)")
+            .withDefault("{} × R / 0.95"),
+        number<&D::waist_grip_height>("waist_grip_height", "m", inRange(-10.0, 10.0),
+                                      "the grips above the head dancer's pelvis")
+            .withDefault("{} × R / 0.95"),
+        number<&D::waist_grip_behind>("waist_grip_behind", "m", inRange(-10.0, 10.0),
+                                      "the grips behind the head dancer's pelvis, along his facing")
+            .withDefault("{} × R / 0.95"),
+        number<&D::max_facing_difference_deg>(
+            "max_facing_difference_deg", "degrees", inRange(0.0, 90.0),
+            "the most the head's and the tail's facings may differ (beyond the chapter)"),
+        interval<&D::body_distance_min, &D::body_distance_max>(
+            "body_distance", "m", atLeast(0.0),
+            "[r_l, r_u] of rule 5, pelvis to pelvis: a coarse bound. r_u may not exceed the tail dancer's "
+            "largest reach in the best case (below): more is exit 2, naming both numbers and the "
+            "`dancer.arm_length` that would allow it")
+            .withDefault("{}: r_u is the largest reach of the proportions"),
+        number<&D::natural_body_distance>("natural_body_distance", "m", above(0.0), "b_nat of f1"),
+    }};
+
+using M = MoveLimits;
+const SettingsTable<MoveLimits> kMovesTable{
+    "moves",
+    Wording::kWithValue,
+    {
+        number<&M::step_reach>("step_reach", "m", above(0.0), "horizontal distance of a step neighbour"),
+        boolean<&M::jumps>("jumps", "", "plan jumps (and spread potentials over jump links)"),
+        number<&M::jump_reach>(
+            "jump_reach", "m", above(0.0),
+            "horizontal distance of a jump neighbour; must exceed `step_reach` when jumps are on"),
+        number<&M::turn_threshold_deg>("turn_threshold_deg", "degrees", inRange(0.0, 180.0),
+                                       "a move whose head facing changes by more is labelled a turn"),
+        choice<&M::jump_policy, kJumpPolicyNames>(
+            "jump_policy",
+            "`scored`: jumps compete with walks on cost (SPEC §4, §6 as written); `when_needed`: jumps are "
+            "offered only from configurations that have no legal walk (the chapter's first case, \"when no "
+            "walk can cross a gap\")"),
+    }};
+
+using P = PlannerSettings;
+const SettingsTable<PlannerSettings> kPlannerTable{
+    "planner",
+    Wording::kWithValue,
+    {
+        numbers<&P::weights>("weights", "", atLeast(0.0), "a_1..a_4 of eq. 4.9"),
+        numbers<&P::scales>("scales", "", atLeast(0.0),
+                            "scale_1..scale_4 of eq. 4.9; 0 picks the automatic scale below", "0: automatic"),
+        integer<&P::max_expansions>("max_expansions", "", atLeast(1),
+                                    "the search gives up (status `gave_up`) after this many expansions"),
+        choice<&P::potential, kPotentialMetricNames>("potential",
+                                                     "`distance`: Dijkstra over the links weighted by "
+                                                     "pole-top distance; `hops`: classic NF1 hop counts"),
+        choice<&P::search, kSearchKindNames>(
+            "search",
+            "`best_first`: the chapter's best-first search ordered by eq. 4.9 (SPEC §6); `fewest_moves`: A* "
+            "that finds a plan with the fewest moves ([Which search](#which-search))"),
+        number<&P::epsilon>("epsilon", "", inRange(1.0, 100.0),
+                            "`fewest_moves` only: the first inflation ε of the anytime search; each solution "
+                            "has at most ε × the fewest moves; 1 is plain A*"),
+        number<&P::epsilon_step>(
+            "epsilon_step", "", above(0.0),
+            "`fewest_moves` only: after each solution ε falls to the bound proven less this, down to 1"),
+    }};
+
+/// Reads one field of `table` by key (the fields whose value others' defaults follow).
+template <typename S>
+void readSetting(const SettingsTable<S>& table, const char* key, ObjectReader& r, S& s) {
+  for (const Setting<S>& f : table.fields)
+    if (std::string(f.key) == key) f.read(f, r, s, table.wording);
+}
+
 void readDancer(ObjectReader& r, DancerLimits& d) {
-  d = DancerLimits::scaledDefaults(r.positive("leg_length", d.leg_length));
-  const auto spacing = r.range("foot_spacing", {d.foot_spacing_min, d.foot_spacing_max}, 0.0);
-  d.foot_spacing_min = spacing[0];
-  d.foot_spacing_max = spacing[1];
+  // The proportions' defaults follow leg_length, and body_distance's the
+  // proportions as read.
+  readSetting(kDancerTable, "leg_length", r, d);
+  d = DancerLimits::scaledDefaults(d.leg_length);
+  readSettings(kDancerTable, r, d);
+  const double largest = largestReach(d);
+  if (!r.has("body_distance")) d.body_distance_max = largest;
+
   if (!(d.foot_spacing_max < 2.0 * d.leg_length))
     throw InputError(r.file(), childPointer(r.pointerTo("foot_spacing"), 1),
                      "foot_spacing max (" + fixed(d.foot_spacing_max) +
                          ") must be less than 2 × leg_length (" + fixed(2.0 * d.leg_length) +
                          "): eq. 4.10 has no pelvis height there");
-  d.natural_foot_spacing = r.positive("natural_foot_spacing", d.natural_foot_spacing);
-  d.max_height_difference = r.number("max_height_difference", d.max_height_difference, 0.0);
-  d.arm_length = r.positive("arm_length", d.arm_length);
-  d.shoulder_height = r.positive("shoulder_height", d.shoulder_height);
-  d.shoulder_width = r.number("shoulder_width", d.shoulder_width, 0.0, 10.0);
-  d.tail_max_lean_deg = r.number("tail_max_lean_deg", d.tail_max_lean_deg, 0.0, 180.0);
-  d.waist_grip_width = r.number("waist_grip_width", d.waist_grip_width, 0.0, 10.0);
-  d.waist_grip_height = r.number("waist_grip_height", d.waist_grip_height, -10.0, 10.0);
-  d.waist_grip_behind = r.number("waist_grip_behind", d.waist_grip_behind, -10.0, 10.0);
-  d.max_facing_difference_deg = r.number("max_facing_difference_deg", d.max_facing_difference_deg, 0.0, 90.0);
   // Rule 5's coarse bound may not ask for more than the body reaches.
-  const double largest = largestReach(d);
-  const auto body = r.range("body_distance", {d.body_distance_min, largest}, 0.0);
-  if (body[1] > largest + 1e-9) {
+  if (d.body_distance_max > largest + 1e-9) {
     const double torso = largest - (d.arm_length > 0.5 * std::abs(d.shoulder_width - d.waist_grip_width)
                                         ? std::sqrt(d.arm_length * d.arm_length -
                                                     0.25 * std::pow(d.shoulder_width - d.waist_grip_width, 2))
                                         : 0.0);
-    const double arm_needed = std::hypot(body[1] - torso, 0.5 * (d.shoulder_width - d.waist_grip_width));
+    const double arm_needed =
+        std::hypot(d.body_distance_max - torso, 0.5 * (d.shoulder_width - d.waist_grip_width));
     throw InputError(
         r.file(), childPointer(r.pointerTo("body_distance"), 1),
-        "body_distance max (" + fixed(body[1]) +
+        "body_distance max (" + fixed(d.body_distance_max) +
             ") is more than the tail dancer's largest reach, pelvis to pelvis in the best case (" +
             fixed(largest) + " with arm_length " + fixed(d.arm_length) + "); dancer.arm_length " +
             fixed(arm_needed) + " would allow it");
   }
-  d.body_distance_min = body[0];
-  d.body_distance_max = body[1];
-  d.natural_body_distance = r.positive("natural_body_distance", d.natural_body_distance);
   r.finish();
 }
 
 void readMoves(ObjectReader& r, MoveLimits& m) {
-  m.step_reach = r.positive("step_reach", m.step_reach);
-  m.jumps = r.boolean("jumps", m.jumps);
-  m.jump_reach = r.positive("jump_reach", m.jump_reach);
+  readSettings(kMovesTable, r, m);
   if (m.jumps && !(m.jump_reach > m.step_reach))
     r.fail("jump_reach",
            "must be greater than step_reach (" + fixed(m.step_reach) + ") (got " + fixed(m.jump_reach) + ")");
-  m.turn_threshold_deg = r.number("turn_threshold_deg", m.turn_threshold_deg, 0.0, 180.0);
-  m.jump_policy = r.string("jump_policy", "scored", {"scored", "when_needed"}) == "when_needed"
-                      ? JumpPolicy::kWhenNeeded
-                      : JumpPolicy::kScored;
   r.finish();
 }
 
 void readPlanner(ObjectReader& r, PlannerSettings& p) {
-  p.weights = r.numbers<4>("weights", p.weights);
-  for (std::size_t i = 0; i < 4; ++i)
-    if (p.weights[i] < 0.0)
-      throw InputError(r.file(), childPointer(r.pointerTo("weights"), i), "must be >= 0");
-  p.scales = r.numbers<4>("scales", p.scales);
-  for (std::size_t i = 0; i < 4; ++i)
-    if (p.scales[i] < 0.0)
-      throw InputError(r.file(), childPointer(r.pointerTo("scales"), i), "must be >= 0 (0: automatic)");
-  p.max_expansions = static_cast<std::uint64_t>(
-      r.integer("max_expansions", static_cast<std::int64_t>(p.max_expansions), 1, INT64_MAX));
-  p.potential = r.string("potential", "distance", {"distance", "hops"}) == "hops"
-                    ? PotentialMetric::kHops
-                    : PotentialMetric::kDistance;
-  p.search = r.name("search", p.search, kSearchKindNames);
-  p.epsilon = r.number("epsilon", p.epsilon, 1.0, 100.0);
-  p.epsilon_step = r.positive("epsilon_step", p.epsilon_step);
+  readSettings(kPlannerTable, r, p);
   r.finish();
 }
 
@@ -183,6 +254,14 @@ Scene parseScene(const nlohmann::json& document, const std::string& file) {
   return scene;
 }
 
+std::vector<SettingDoc> sceneSettingsDocs(const std::string& section) {
+  if (section == "dancer")
+    return describeSettings(kDancerTable, DancerLimits::scaledDefaults(DancerLimits{}.leg_length));
+  if (section == "moves") return describeSettings(kMovesTable);
+  if (section == "planner") return describeSettings(kPlannerTable);
+  return {};
+}
+
 Scene loadScene(const std::string& path) { return parseScene(readJsonFile(path), path); }
 
 std::string SceneOverride::text() const { return pointer + "=" + value.dump(); }
@@ -263,35 +342,9 @@ nlohmann::json sceneToJson(const Scene& scene) {
   for (const Pole& p : scene.poles)
     poles.push_back({{"x", p.x}, {"y", p.y}, {"height", p.height}, {"radius", p.radius}});
   j["poles"] = std::move(poles);
-  const DancerLimits& d = scene.dancer;
-  j["dancer"] = {{"leg_length", d.leg_length},
-                 {"foot_spacing", {d.foot_spacing_min, d.foot_spacing_max}},
-                 {"natural_foot_spacing", d.natural_foot_spacing},
-                 {"max_height_difference", d.max_height_difference},
-                 {"body_distance", {d.body_distance_min, d.body_distance_max}},
-                 {"natural_body_distance", d.natural_body_distance},
-                 {"arm_length", d.arm_length},
-                 {"shoulder_height", d.shoulder_height},
-                 {"shoulder_width", d.shoulder_width},
-                 {"tail_max_lean_deg", d.tail_max_lean_deg},
-                 {"waist_grip_width", d.waist_grip_width},
-                 {"waist_grip_height", d.waist_grip_height},
-                 {"waist_grip_behind", d.waist_grip_behind},
-                 {"max_facing_difference_deg", d.max_facing_difference_deg}};
-  const MoveLimits& m = scene.moves;
-  j["moves"] = {{"step_reach", m.step_reach},
-                {"jump_reach", m.jump_reach},
-                {"jumps", m.jumps},
-                {"turn_threshold_deg", m.turn_threshold_deg},
-                {"jump_policy", m.jump_policy == JumpPolicy::kWhenNeeded ? "when_needed" : "scored"}};
-  const PlannerSettings& p = scene.planner;
-  j["planner"] = {{"weights", p.weights},
-                  {"scales", p.scales},
-                  {"max_expansions", p.max_expansions},
-                  {"potential", p.potential == PotentialMetric::kHops ? "hops" : "distance"},
-                  {"search", nameOf(kSearchKindNames, p.search)},
-                  {"epsilon", p.epsilon},
-                  {"epsilon_step", p.epsilon_step}};
+  settingsToJson(kDancerTable, scene.dancer, j["dancer"]);
+  settingsToJson(kMovesTable, scene.moves, j["moves"]);
+  settingsToJson(kPlannerTable, scene.planner, j["planner"]);
   j["start"] = scene.start;
   j["goal"] = scene.goal;
   j["animation"] = scene.animation;

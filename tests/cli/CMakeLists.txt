@@ -39,6 +39,16 @@ cli_test(plan_body_distance_with_longer_arms 0 "status: found"
 cli_test(scene_valid 0 "valid scene \"default\" with 21 poles" -- ${bin} scene ${scenes}/default.json)
 cli_test(scene_resolved 0 "\"jump_policy\": \"when_needed\"" -- ${bin} scene --resolved ${scenes}/default.json)
 cli_test(scene_bad 2 "unknown_key.json: /dancer/leg_lenght" -- ${bin} scene ${data}/unknown_key.json)
+# The settings listing, from the tables that parse the sections; the READMEs'
+# tables are what it prints (scripts/dev/readme_tables.sh rewrites them).
+cli_test(scene_settings 0 "render.camera.fov_deg` \\| degrees \\| \\(1, 170\\) \\| 45 \\|"
+         -- ${bin} scene --settings render)
+cli_test(scene_settings_all 0 "`animation.fps` \\| frames/s" -- ${bin} scene --settings)
+cli_test(scene_settings_unknown 2 "--settings: must name dancer, moves, planner, animation or render \\(got \"dancers\"\\)"
+         -- ${bin} scene --settings dancers)
+cli_test(scene_settings_alone 2 "--settings: lists the settings alone" -- ${bin} scene --resolved --settings)
+add_test(NAME cli.readme_settings_tables
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/dev/readme_tables.sh --check ${bin})
 
 # plan --search: the ring is where the two searches differ; the plan records
 # which search made it (and the override); a search that does not exist is usage.

@@ -3,9 +3,12 @@
 // both dancers, the lion's head and its cloth body. Metres, seconds, radians
 // unless a field says degrees; world space, z up.
 
+#include <vector>
+
 #include <nlohmann/json.hpp>
 
 #include "liondance/animator/motion.h"
+#include "liondance/base/settings_table.h"
 #include "liondance/planner/plan.h"
 #include "liondance/planner/scene.h"
 
@@ -69,6 +72,10 @@ AnimationSettings parseAnimationSettings(const Scene& scene);
 /// Every field with its value (resolved), for `liondance scene --resolved`;
 /// parsing the result again gives the same settings.
 nlohmann::json animationSettingsToJson(const AnimationSettings& settings);
+
+/// The section's fields as the docs show them (name, unit, range, default,
+/// meaning): `liondance scene --settings` and animator/README.md's table.
+std::vector<SettingDoc> animationSettingsDocs();
 
 /// Animates a found plan (Plan::status kFound, at least one configuration).
 /// Deterministic: the same inputs give the same motion, bit for bit.

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "liondance/base/enum_names.h"
+#include "liondance/base/settings_table.h"
 #include "liondance/planner/scene.h"
 
 namespace liondance {
@@ -95,7 +96,7 @@ struct RenderOverrides {
 void applyRenderOverrides(const RenderOverrides& overrides, RenderSettings& settings);
 
 /// Parses `scene.render`, filling defaults (some from the pole layout). Every
-/// value is checked against one table of ranges (the README prints it);
+/// value is checked against one table per object (renderSettingsDocs);
 /// InputError names the scene file and the field's JSON pointer.
 RenderSettings parseRenderSettings(const Scene& scene);
 
@@ -109,8 +110,11 @@ RenderSettings parseRenderSettings(const Scene& scene);
 void confineSceneAssets(const Scene& scene, const RenderSettings& settings,
                         const std::vector<std::string>& assets_roots);
 
-/// The table of numeric fields as Markdown (field, range, unit), for the docs.
-std::string renderSettingsTable();
+/// The section's fields, its camera's, light's and assets' (name, unit,
+/// range, default, meaning): `liondance scene --settings` and
+/// offscreen/README.md's table. The same tables drive parseRenderSettings,
+/// applyRenderOverrides and renderSettingsToJson.
+std::vector<SettingDoc> renderSettingsDocs();
 
 /// The section with every default filled in (for `liondance scene
 /// --resolved`); parsing it again gives the same settings. Asset paths are

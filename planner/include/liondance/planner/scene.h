@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "liondance/base/settings_table.h"
 #include "liondance/planner/configuration.h"
 #include "liondance/planner/search_kind.h"
 
@@ -122,6 +123,12 @@ Configuration configurationFromJson(const nlohmann::json& value, const std::stri
 Scene parseScene(const nlohmann::json& document, const std::string& file);
 /// Reads, parses and validates a scene file. Throws InputError.
 Scene loadScene(const std::string& path);
+
+/// The fields of the scene's section `section` ("dancer", "moves",
+/// "planner"; none for another) as the docs show them: `liondance scene
+/// --settings` and the README's table. One table per section drives these,
+/// parseScene and sceneToJson.
+std::vector<SettingDoc> sceneSettingsDocs(const std::string& section);
 
 /// One command-line override of a scene field: `--set /json/pointer=value`.
 struct SceneOverride {

@@ -19,6 +19,7 @@
 #include "dance.h"
 #include "flags.h"
 #include "liondance/base/atomic_file.h"
+#include "liondance/base/image_size.h"
 #include "liondance/base/input_error.h"
 #include "liondance/base/json.h"
 #include "liondance/base/stop_signal.h"
@@ -65,9 +66,11 @@ void renderFrames(const Scene& scene, const Motion& motion, const RenderRequest&
                   const std::string& where, VariantResult& result) {
   RenderOptions options;
   options.encode_threads = 1;  // the sweep runs one batch per core
-  if (!request.size.empty() && !parseImageSize(request.size, options.render))
-    throw InputError(where, "/render/size",
-                     "must be WIDTHxHEIGHT in pixels (e.g. 320x180), not \"" + request.size + "\"");
+  if (!request.size.empty()) {
+    const ImageSize size = parseImageSize(request.size, where, "/render/size", "320x180");
+    options.render.width = size.width;
+    options.render.height = size.height;
+  }
   options.output = dir.string();
   options.stop = stopSignal;
   options.frames = request.frames;

@@ -11,6 +11,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "lane_timeline.h"
 #include "liondance/animator/animator.h"
 #include "poser.h"
 #include "rig.h"
@@ -22,12 +23,7 @@ namespace {
 
 using namespace liondance::test;
 
-struct ClothLane : ::testing::Test {
-  Scene scene = laneScene();
-  Plan plan = lanePlan(scene);
-  AnimationSettings settings;
-  Rig rig = buildRig(scene, plan, settings);
-  Timeline timeline = buildTimeline(rig, scene, plan, settings);
+struct ClothLane : LaneTimeline {
   std::vector<int> frames() const {
     return {0, timeline.frame_count / 3, timeline.frame_count / 2, timeline.frame_count - 1};
   }

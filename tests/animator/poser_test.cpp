@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
+#include "lane_timeline.h"
 #include "liondance/animator/animator.h"
 #include "motion_checks.h"
 #include "rig.h"
@@ -20,13 +21,7 @@ namespace {
 
 using namespace liondance::test;
 
-struct AnimatorPoserLane : ::testing::Test {
-  Scene scene = laneScene();
-  Plan plan = lanePlan(scene);
-  AnimationSettings settings;
-  Rig rig = buildRig(scene, plan, settings);
-  Timeline timeline = buildTimeline(rig, scene, plan, settings);
-};
+struct AnimatorPoserLane : LaneTimeline {};
 
 void expectSameFrame(const MotionFrame& a, const MotionFrame& b, int i) {
   EXPECT_EQ(a.time, b.time) << i;

@@ -10,6 +10,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "lane_timeline.h"
 #include "liondance/animator/animator.h"
 #include "rig.h"
 #include "test_scenes.h"
@@ -20,13 +21,7 @@ namespace {
 
 using namespace liondance::test;
 
-struct SegmentDriveLane : ::testing::Test {
-  Scene scene = laneScene();
-  Plan plan = lanePlan(scene);
-  AnimationSettings settings;
-  Rig rig = buildRig(scene, plan, settings);
-  Timeline timeline = buildTimeline(rig, scene, plan, settings);
-
+struct SegmentDriveLane : LaneTimeline {
   const Segment& first(SegmentKind kind) const {
     for (const Segment& s : timeline.segments)
       if (s.kind == kind && s.frame_count > 0) return s;

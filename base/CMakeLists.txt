@@ -5,9 +5,11 @@
 add_library(liondance_base
   src/input_error.cpp
   src/json.cpp
+  src/format.cpp
+  src/image_size.cpp
+  src/settings_table.cpp
   src/atomic_file.cpp
   src/format_version.cpp
-  src/frame_spec.cpp
   src/confined_path.cpp
   src/stop_signal.cpp)
 add_library(liondance::base ALIAS liondance_base)

@@ -6,6 +6,7 @@ set(LIONDANCE_SCENES_DIR "${PROJECT_SOURCE_DIR}/scenes")
 include(reference/thresholds.cmake)
 
 add_subdirectory(base)
+add_subdirectory(farm)
 add_subdirectory(planner)
 add_subdirectory(animator)
 add_subdirectory(offscreen)

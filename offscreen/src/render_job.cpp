@@ -19,6 +19,7 @@
 #include "liondance/base/input_error.h"
 #include "liondance/base/json.h"
 #include "liondance/base/version.h"
+#include "liondance/farm/resume.h"
 #include "liondance/offscreen/scene_view.h"
 #include "output_paths.h"
 
@@ -76,35 +77,41 @@ void writeRenderInfo(const Scene& scene, const Motion* motion, const RenderSetti
 }  // namespace
 
 void RenderOptions::validate() const {
-  if (formats.empty()) throw InputError("", "--format", "no format chosen");
-  if (png_compression < 0 || png_compression > 9) throw InputError("", "--png-compression", "must be 0..9");
-  if (encode_threads < 0 || encode_threads > 256) throw InputError("", "--threads", "must be 0..256");
+  if (formats.empty()) throw InputError::setting("formats", "no format chosen");
+  if (png_compression < 0 || png_compression > 9)
+    throw InputError::setting("png_compression", "must be 0..9");
+  if (encode_threads < 0 || encode_threads > 256)
+    throw InputError::setting("encode_threads", "must be 0..256");
   if (shard.count < 1 || shard.index < 0 || shard.index >= shard.count)
-    throw InputError::option("--shard", "shard " + std::to_string(shard.index) + " of " +
-                                            std::to_string(shard.count) + " does not exist");
+    throw InputError::setting("shard", "shard " + std::to_string(shard.index) + " of " +
+                                           std::to_string(shard.count) + " does not exist");
   for (const std::string& root : assets_roots) {
     std::error_code error;
     if (!std::filesystem::is_directory(root, error))
-      throw InputError::option("--assets-root", "\"" + root + "\" is not a folder");
+      throw InputError::setting("assets_roots", "\"" + root + "\" is not a folder");
   }
 }
 
-RenderReport renderSequence(const Scene& scene, const Motion* motion, const RenderOptions& options,
-                            std::ostream* log) {
+RenderSettings resolveRenderSettings(const Scene& scene, const RenderOptions& options) {
   options.validate();
   RenderSettings settings = parseRenderSettings(scene);
   applyRenderOverrides(options.render, settings);
   confineSceneAssets(scene, settings, options.assets_roots);
+  return settings;
+}
+
+RenderReport renderSequence(const Scene& scene, const Motion* motion, const RenderOptions& options,
+                            std::ostream* log) {
+  return renderSequence(scene, resolveRenderSettings(scene, options), motion, options, log);
+}
+
+RenderReport renderSequence(const Scene& scene, const RenderSettings& settings, const Motion* motion,
+                            const RenderOptions& options, std::ostream* log) {
   const OutputNaming naming(options.output);
 
   const int available = motion ? static_cast<int>(motion->frames.size()) : 1;
-  std::vector<int> selected;
-  if (options.frames.empty()) {
-    for (int f = 0; f < available; ++f) selected.push_back(f);
-  } else {
-    selected = parseFrameSpec(options.frames, available);
-  }
-  const std::vector<int> frames = shardFrames(selected, options.shard);
+  FrameRun run(selectFrames(options.frames, available, options.shard), options.skip_existing,
+               options.progress);
 
   std::string attempts;
   std::unique_ptr<GlContext> context = createContext(options.context, &attempts);
@@ -116,7 +123,7 @@ RenderReport renderSequence(const Scene& scene, const Motion* motion, const Rend
          << context->version() << ")\n";
 
   if (!naming.directory().empty()) std::filesystem::create_directories(naming.directory());
-  if (options.skip_existing) report.stale_temporaries = removeStaleTemporaries(naming.directory());
+  report.stale_temporaries = run.clearDeadRuns(naming.directory());
   const bool with_depth =
       std::find(options.formats.begin(), options.formats.end(), ImageFormat::kExr) != options.formats.end();
   {
@@ -147,22 +154,14 @@ RenderReport renderSequence(const Scene& scene, const Motion* motion, const Rend
     auto stopSignal = [&options] { return options.stop ? options.stop() : 0; };
     const double cpu_start = processCpuSeconds();
     const auto wall_start = std::chrono::steady_clock::now();
-    RenderProgress progress;
-    progress.total = static_cast<int>(frames.size());
-    report.selected = progress.total;
-    if (options.progress) options.progress(progress);
+    report.selected = run.selected();
+    run.begin();
     {
       EncodeQueue queue(threads, threads + 1, [&stopSignal] { return stopSignal() != 0; });
-      for (int f : frames) {
+      const auto complete = [&](int f) { return frameIsComplete(naming, options.formats, f, settings); };
+      for (int f : run.frames()) {
         if (stopSignal() != 0) break;
-        if (options.skip_existing && frameIsComplete(naming, options.formats, f, settings)) {
-          ++report.skipped;
-          ++progress.skipped;
-          ++progress.done;
-          progress.elapsed = since(wall_start);
-          if (options.progress) options.progress(progress);
-          continue;
-        }
+        if (run.keep(f, complete)) continue;
         const MotionFrame* frame = motion ? &motion->frames[static_cast<std::size_t>(f)] : nullptr;
         const FrameScene view =
             buildFrame(scene, settings, models, frame, cameras[motion ? static_cast<std::size_t>(f) : 0]);
@@ -188,12 +187,11 @@ RenderReport renderSequence(const Scene& scene, const Motion* motion, const Rend
           report.encode += spent;
           written.push_back(f);
         });
-        ++progress.done;
-        progress.elapsed = since(wall_start);
-        if (options.progress) options.progress(progress);
+        run.drawn();
       }
       queue.finish();
     }
+    report.skipped = run.skipped();
     std::sort(written.begin(), written.end());
     report.frames = static_cast<int>(written.size());
     for (int f : written)

@@ -39,6 +39,16 @@ cli_test(plan_body_distance_with_longer_arms 0 "status: found"
 cli_test(scene_valid 0 "valid scene \"default\" with 21 poles" -- ${bin} scene ${scenes}/default.json)
 cli_test(scene_resolved 0 "\"jump_policy\": \"when_needed\"" -- ${bin} scene --resolved ${scenes}/default.json)
 cli_test(scene_bad 2 "unknown_key.json: /dancer/leg_lenght" -- ${bin} scene ${data}/unknown_key.json)
+# The settings listing, from the tables that parse the sections; the READMEs'
+# tables are what it prints (scripts/dev/readme_tables.sh rewrites them).
+cli_test(scene_settings 0 "render.camera.fov_deg` \\| degrees \\| \\(1, 170\\) \\| 45 \\|"
+         -- ${bin} scene --settings render)
+cli_test(scene_settings_all 0 "`animation.fps` \\| frames/s" -- ${bin} scene --settings)
+cli_test(scene_settings_unknown 2 "--settings: must name dancer, moves, planner, animation or render \\(got \"dancers\"\\)"
+         -- ${bin} scene --settings dancers)
+cli_test(scene_settings_alone 2 "--settings: lists the settings alone" -- ${bin} scene --resolved --settings)
+add_test(NAME cli.readme_settings_tables
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/dev/readme_tables.sh --check ${bin})
 
 # plan --search: the ring is where the two searches differ; the plan records
 # which search made it (and the override); a search that does not exist is usage.
@@ -176,7 +186,7 @@ cli_test(render_scene_asset_link 2 "scene_link\\.json: /render/assets/pole: \"li
          --absent ${ac}/out_sl/frame_0000.png -- ${bin} render ${acs}/scene_link.json --still -o ${ac}/out_sl)
 cli_test(render_scene_asset_absolute 2 "scene_absolute\\.json: /render/assets/pole: .* outside the scene's folder"
          --absent ${ac}/out_sa/frame_0000.png -- ${bin} render ${acs}/scene_absolute.json --still -o ${ac}/out_sa)
-cli_test(render_scene_asset_other_root 2 "/render/assets/pole: .* and outside every --assets-root \\(.*/scenes\\)"
+cli_test(render_scene_asset_other_root 2 "/render/assets/pole: .* and outside every folder of --assets-root \\(.*/scenes\\)"
          --absent ${ac}/out_sr/frame_0000.png
          -- ${bin} render ${acs}/scene_outside.json --still -o ${ac}/out_sr --assets-root ${ac}/scenes)
 cli_test(render_scene_asset_root_missing 2 "error: --assets-root: \".*/nowhere\" is not a folder"

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "liondance/base/enum_names.h"
+#include "liondance/base/settings_table.h"
 #include "liondance/planner/scene.h"
 
 namespace liondance {
@@ -89,18 +90,14 @@ struct RenderOverrides {
   std::optional<CameraMode> camera;
 };
 
-/// Reads "WIDTHxHEIGHT" (1 to 5 digits each) into `overrides`' width and
-/// height; false when `text` is not of that form (the caller names the
-/// place). The values are checked by applyRenderOverrides.
-bool parseImageSize(const std::string& text, RenderOverrides& overrides);
-
 /// Checks each override against the same table as the scene file's field
-/// (InputError naming the option: "--size: width must be 16..8192 pixels")
-/// and applies it.
+/// (InputError naming the setting: "render.size: width must be 16..8192
+/// pixels", "render.samples: ..."; the command line names its flag) and
+/// applies it.
 void applyRenderOverrides(const RenderOverrides& overrides, RenderSettings& settings);
 
 /// Parses `scene.render`, filling defaults (some from the pole layout). Every
-/// value is checked against one table of ranges (the README prints it);
+/// value is checked against one table per object (renderSettingsDocs);
 /// InputError names the scene file and the field's JSON pointer.
 RenderSettings parseRenderSettings(const Scene& scene);
 
@@ -108,14 +105,18 @@ RenderSettings parseRenderSettings(const Scene& scene);
 /// offscreen/README.md "Assets stay in their folder"): each one the scene
 /// names must, once `..` and symbolic links are resolved, lie inside the
 /// scene file's folder (the working directory for the built-in scene) or
-/// inside one of `assets_roots` (render --assets-root DIR). Otherwise
-/// InputError naming the scene file, the field's JSON pointer and the path.
+/// inside one of `assets_roots` (the setting assets_roots; render
+/// --assets-root DIR). Otherwise InputError naming the scene file, the
+/// field's JSON pointer and the path.
 /// The shipped default assets are not the scene's and are not checked.
 void confineSceneAssets(const Scene& scene, const RenderSettings& settings,
                         const std::vector<std::string>& assets_roots);
 
-/// The table of numeric fields as Markdown (field, range, unit), for the docs.
-std::string renderSettingsTable();
+/// The section's fields, its camera's, light's and assets' (name, unit,
+/// range, default, meaning): `liondance scene --settings` and
+/// offscreen/README.md's table. The same tables drive parseRenderSettings,
+/// applyRenderOverrides and renderSettingsToJson.
+std::vector<SettingDoc> renderSettingsDocs();
 
 /// The section with every default filled in (for `liondance scene
 /// --resolved`); parsing it again gives the same settings. Asset paths are

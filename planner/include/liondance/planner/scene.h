@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "liondance/base/settings_table.h"
 #include "liondance/planner/configuration.h"
 #include "liondance/planner/search_kind.h"
 
@@ -123,6 +124,12 @@ Scene parseScene(const nlohmann::json& document, const std::string& file);
 /// Reads, parses and validates a scene file. Throws InputError.
 Scene loadScene(const std::string& path);
 
+/// The fields of the scene's section `section` ("dancer", "moves",
+/// "planner"; none for another) as the docs show them: `liondance scene
+/// --settings` and the README's table. One table per section drives these,
+/// parseScene and sceneToJson.
+std::vector<SettingDoc> sceneSettingsDocs(const std::string& section);
+
 /// One command-line override of a scene field: `--set /json/pointer=value`.
 struct SceneOverride {
   std::string pointer;   ///< RFC 6901, into the scene document as written
@@ -130,13 +137,14 @@ struct SceneOverride {
   /// "pointer=value" with the value as compact JSON: what plans record.
   std::string text() const;
 };
-/// Parses "POINTER=VALUE"; InputError naming `option` when it is not one.
-SceneOverride parseSceneOverride(const std::string& text, const std::string& option = "--set");
+/// Parses "POINTER=VALUE"; InputError naming the setting `setting` (the
+/// command line maps "overrides" to --set) when it is not one.
+SceneOverride parseSceneOverride(const std::string& text, const std::string& setting = "overrides");
 /// Sets each override's field in `document` (creating missing objects on the
-/// way). InputError naming `option` and the override when its path cannot
+/// way). InputError naming `setting` and the override when its path cannot
 /// exist (through a number or a string, past an array's end).
 void applySceneOverrides(nlohmann::json& document, const std::vector<SceneOverride>& overrides,
-                         const std::string& option = "--set");
+                         const std::string& setting = "overrides");
 /// Parses `document` with `overrides` applied, checked exactly like the file;
 /// the scene records the overrides.
 Scene parseScene(nlohmann::json document, const std::string& file,

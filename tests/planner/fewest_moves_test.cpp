@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <deque>
+#include <map>
 #include <set>
 #include <vector>
 
@@ -352,6 +353,51 @@ TEST(FewestMoves, HeuristicFallsByAtMostOnePerMove) {
         }
     }
   }
+}
+
+TEST(FewestMoves, HeuristicNeverExceedsTheTrueRemainingMoves) {
+  // On walk-only layouts (the fewest-moves search's hard case), h of every
+  // legal configuration is at most its fewest moves to the goal, found here
+  // by a breadth-first search backwards over the independent search's moves,
+  // and never unreachable where the goal can be reached. A stronger
+  // heuristic (issue 21) must pass this too.
+  using Q = IndependentBfs::Q;
+  int layouts = 0, configurations = 0;
+  for (std::uint64_t seed = 1; seed <= 40 && layouts < 10; ++seed) {
+    Scene scene = randomLayout(seed);
+    scene.moves.jumps = false;
+    const IndependentBfs bfs(sceneToJson(scene));
+    const auto legal = bfs.legalConfigurations();
+    if (legal.size() < 8) continue;
+    const Q goal = legal.back();
+    std::map<Q, std::vector<Q>> predecessors;
+    for (const Q& a : legal)
+      for (const Q& b : bfs.successors(a)) predecessors[b].push_back(a);
+    std::map<Q, int> remaining{{goal, 0}};
+    std::deque<Q> queue{goal};
+    while (!queue.empty()) {
+      const Q b = queue.front();
+      queue.pop_front();
+      for (const Q& a : predecessors[b])
+        if (remaining.emplace(a, remaining[b] + 1).second) queue.push_back(a);
+    }
+    const PoleGraph graph(scene);
+    const Configuration g{goal[0], goal[1], goal[2], goal[3]};
+    const MoveDistance distance(graph, g);
+    for (const Q& a : legal) {
+      const Configuration q{a[0], a[1], a[2], a[3]};
+      const std::uint32_t h = distance.at(q);
+      const auto it = remaining.find(a);
+      if (it != remaining.end()) {
+        ASSERT_NE(h, MoveDistance::kUnreachable) << "seed " << seed;
+        EXPECT_LE(h, static_cast<std::uint32_t>(it->second)) << "seed " << seed;
+        ++configurations;
+      }
+    }
+    ++layouts;
+  }
+  EXPECT_GE(layouts, 5);
+  EXPECT_GT(configurations, 2 * layouts);
 }
 
 TEST(FewestMoves, ShippedScenesAreLegalAndNoLongerThanBestFirst) {

@@ -65,9 +65,11 @@ const SettingsTable<DancerLimits> kDancerTable{
             "the most the head's and the tail's facings may differ (beyond the chapter)"),
         interval<&D::body_distance_min, &D::body_distance_max>(
             "body_distance", "m", atLeast(0.0),
-            "[r_l, r_u] of rule 5, pelvis to pelvis: a coarse bound. r_u may not exceed the tail dancer's "
-            "largest reach in the best case (below): more is exit 2, naming both numbers and the "
-            "`dancer.arm_length` that would allow it")
+            "[r_l, r_u] of rule 5, pelvis to pelvis: a coarse bound. r_u may exceed the tail dancer's "
+            "largest reach in the best case (below; 1.2282929 m for the default proportions) by at most "
+            "0.0001 m, so that the reach written to four decimals (1.2283) passes: more is exit 2, printing "
+            "the max as written, the reach to 7 decimals and the `dancer.arm_length` that would allow it, "
+            "rounded up to 0.0001 m so that, written as printed, it does")
             .withDefault("{}: r_u is the largest reach of the proportions"),
         number<&D::natural_body_distance>("natural_body_distance", "m", above(0.0), "b_nat of f1"),
     }};
@@ -137,20 +139,22 @@ void readDancer(ObjectReader& r, DancerLimits& d) {
                      "foot_spacing max (" + fixed(d.foot_spacing_max) +
                          ") must be less than 2 × leg_length (" + fixed(2.0 * d.leg_length) +
                          "): eq. 4.10 has no pelvis height there");
-  // Rule 5's coarse bound may not ask for more than the body reaches.
-  if (d.body_distance_max > largest + 1e-9) {
-    const double torso = largest - (d.arm_length > 0.5 * std::abs(d.shoulder_width - d.waist_grip_width)
-                                        ? std::sqrt(d.arm_length * d.arm_length -
-                                                    0.25 * std::pow(d.shoulder_width - d.waist_grip_width, 2))
-                                        : 0.0);
-    const double arm_needed =
-        std::hypot(d.body_distance_max - torso, 0.5 * (d.shoulder_width - d.waist_grip_width));
+  // Rule 5's coarse bound may not ask for more than the body reaches. A max
+  // within kReachTolerance of the largest reach passes, so the reach written
+  // to four decimals, rounded either way (the README's 1.2283 m), is accepted.
+  constexpr double kReachTolerance = 1e-4;  // m
+  if (d.body_distance_max > largest + kReachTolerance) {
+    const double across = 0.5 * std::abs(d.shoulder_width - d.waist_grip_width);
+    const double torso =
+        largest - (d.arm_length > across ? std::sqrt(d.arm_length * d.arm_length - across * across) : 0.0);
+    // Rounded up to the 0.1 mm printed, so that the advice followed passes.
+    const double arm_needed = std::ceil(std::hypot(d.body_distance_max - torso, across) * 1e4) / 1e4;
     throw InputError(
         r.file(), childPointer(r.pointerTo("body_distance"), 1),
-        "body_distance max (" + fixed(d.body_distance_max) +
+        "body_distance max (" + formatSignificant(d.body_distance_max, 10) +
             ") is more than the tail dancer's largest reach, pelvis to pelvis in the best case (" +
-            fixed(largest) + " with arm_length " + fixed(d.arm_length) + "); dancer.arm_length " +
-            fixed(arm_needed) + " would allow it");
+            formatFixed(largest, 7) + " with arm_length " + formatSignificant(d.arm_length, 10) +
+            ", 0.0001 allowed over it); dancer.arm_length " + formatFixed(arm_needed, 4) + " would allow it");
   }
   r.finish();
 }

@@ -91,7 +91,8 @@ TEST(SettingsTable, ReadsAndWritesEveryField) {
 }
 
 TEST(SettingsTable, AbsentFieldsKeepTheirValue) {
-  ObjectReader r(nlohmann::json::object(), "t.json", "/toy");
+  const nlohmann::json empty = nlohmann::json::object();
+  ObjectReader r(empty, "t.json", "/toy");
   Toy toy;
   toy.speed = 3.0;
   readSettings(table(Wording::kWithValue), r, toy);

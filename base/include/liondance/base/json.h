@@ -45,6 +45,8 @@ class ObjectReader {
  public:
   /// Throws InputError unless `value` is a JSON object.
   ObjectReader(const nlohmann::json& value, std::string file, std::string pointer);
+  /// The reader keeps a reference to `value`: a temporary would dangle.
+  ObjectReader(nlohmann::json&& value, std::string file, std::string pointer) = delete;
 
   const std::string& file() const { return file_; }
   const std::string& pointer() const { return pointer_; }

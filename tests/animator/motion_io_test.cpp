@@ -1,9 +1,12 @@
 #include "liondance/animator/motion_io.h"
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -214,7 +217,8 @@ TEST(MotionIo, RoundTripsWithinWritingPrecision) {
 }
 
 TEST(MotionIo, FileRoundTripIsByteIdentical) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "liondance_motion_io_round_trip";
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("liondance_motion_io_round_trip_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const std::string a = (dir / "a.json").string(), b = (dir / "b.json").string();
   saveMotion(a, smallMotion());
@@ -232,7 +236,8 @@ TEST(MotionIo, FileRoundTripIsByteIdentical) {
 
 TEST(MotionIo, SaveWritesTheWholeFileAtomically) {
   const Motion m = smallMotion();
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "liondance_motion_io_test";
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("liondance_motion_io_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const std::string path = (dir / "motion.json").string();
   saveMotion(path, m);

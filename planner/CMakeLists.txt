@@ -8,9 +8,11 @@ add_library(liondance_planner
   src/cost_model.cpp
   src/moves.cpp
   src/search.cpp
+  src/failure.cpp
   src/best_first_search.cpp
   src/fewest_moves.cpp
   src/plan.cpp
+  src/routine.cpp
   src/svg.cpp)
 add_library(liondance::planner ALIAS liondance_planner)
 target_include_directories(liondance_planner PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

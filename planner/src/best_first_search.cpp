@@ -26,7 +26,7 @@ struct OpenEntry {
 }  // namespace
 
 Plan bestFirstSearch(const ConfigurationChecker& checker, const MoveGenerator& moves, const CostModel& cost,
-                     const Configuration& start, const Configuration& goal, const SearchLimits& limits) {
+                     const Configuration& start, const GoalRegion& goal, const SearchLimits& limits) {
   SearchRun run(start, goal);
   Plan& plan = run.plan();
   auto finish = [&run](SearchStatus status) { return run.finish(status); };
@@ -62,7 +62,7 @@ Plan bestFirstSearch(const ConfigurationChecker& checker, const MoveGenerator& m
       ++plan.stats.generated;
       const std::uint64_t index = nodes.size() - 1;
       open.push({c, index});
-      if (s.to == goal) {
+      if (goal.contains(s.to)) {
         goal_node = static_cast<std::int64_t>(index);
         break;
       }

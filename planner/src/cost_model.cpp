@@ -11,14 +11,14 @@
 namespace liondance {
 
 CostModel::CostModel(const Scene& scene, std::array<PotentialField, 4> fields, const Configuration& start,
-                     const Configuration& goal)
+                     const GoalRegion& goal)
     : scene_(scene),
       fields_(std::move(fields)),
       weights_(scene.planner.weights),
       scales_(scene.planner.scales) {
   start_potential_ = potential(start);
   start_facing_ = headStance(scene, start).facing;
-  goal_facing_ = headStance(scene, goal).facing;
+  goal_facing_ = headStance(scene, goal.configuration).facing;  // the head's feet only
 
   const DancerLimits& d = scene.dancer;
   const double automatic[4] = {2.0 * std::max(d.foot_spacing_max - d.natural_foot_spacing,

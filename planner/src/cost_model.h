@@ -2,6 +2,7 @@
 // The cost of a configuration (SPEC §5, eq. 4.5–4.9). Lower is better.
 
 #include <array>
+#include <utility>
 
 #include <glm/vec2.hpp>
 
@@ -28,8 +29,16 @@ class CostModel {
   ///   scale_2 = scale_3 = π;
   ///   scale_4 = Potential(q_start).
   /// A scale that would be 0 becomes 1.
+  ///
+  /// For a goal region (GoalRegion::head_only) the fields of the two free
+  /// feet are 0 wherever they have potential (PotentialField::goalFields), so
+  /// Potential and P count the head's feet only, and f3's goal facing is the
+  /// head dancer's facing on the region's two poles.
   CostModel(const Scene& scene, std::array<PotentialField, 4> fields, const Configuration& start,
-            const Configuration& goal);
+            const GoalRegion& goal);
+  CostModel(const Scene& scene, std::array<PotentialField, 4> fields, const Configuration& start,
+            const Configuration& goal)
+      : CostModel(scene, std::move(fields), start, GoalRegion::exactly(goal)) {}
 
   /// Potential(q); infinite when a foot stands on a pole without potential.
   double potential(const Configuration& q) const;

@@ -11,11 +11,16 @@
 
 namespace liondance {
 
-MoveDistance::MoveDistance(const PoleGraph& graph, const Configuration& goal) {
+MoveDistance::MoveDistance(const PoleGraph& graph, const GoalRegion& region) {
+  const Configuration& goal = region.configuration;
   const std::size_t n = graph.poleCount();
   std::vector<PoleIndex> frontier;
   for (std::size_t foot = 0; foot < 4; ++foot) {
     std::vector<std::uint32_t>& hops = hops_[foot];
+    if (foot >= region.fixedFeet()) {  // a foot the region leaves free
+      hops.assign(n, 0);
+      continue;
+    }
     hops.assign(n, kUnreachable);
     const PoleIndex g = goal[foot];
     if (g < 0 || static_cast<std::size_t>(g) >= n) continue;
@@ -169,15 +174,25 @@ class NodeTable {
 
 template <typename Keys>
 Plan search(const ConfigurationChecker& checker, const MoveGenerator& moves, const CostModel& cost,
-            const MoveDistance& distance, const Configuration& start, const Configuration& goal,
+            const MoveDistance& distance, const Configuration& start, const GoalRegion& goal,
             std::uint64_t max_expansions, const AnytimeSchedule& schedule) {
-  SearchRun run(start, goal);
+  SearchRun run(start, goal.configuration);
   Plan& plan = run.plan();
   plan.search.kind = SearchKind::kFewestMoves;
   auto finish = [&run](SearchStatus status) { return run.finish(status); };
-  if (const std::optional<SearchStatus> settled = run.settledBeforeSearch(checker)) {
-    if (*settled == SearchStatus::kFound) plan.search.solutions.push_back({1.0, 0, 0});
-    return finish(*settled);
+  if (!goal.head_only) {
+    if (const std::optional<SearchStatus> settled = run.settledBeforeSearch(checker)) {
+      if (*settled == SearchStatus::kFound) plan.search.solutions.push_back({1.0, 0, 0});
+      return finish(*settled);
+    }
+  } else {  // a region: its head pair was checked where it was read
+    if (!checker.isLegal(start)) return finish(SearchStatus::kInvalidStart);
+    if (goal.contains(start)) {
+      plan.goal = start;
+      plan.configurations.push_back(start);
+      plan.search.solutions.push_back({1.0, 0, 0});
+      return finish(SearchStatus::kFound);
+    }
   }
   const std::uint32_t h_start = distance.at(start);
   const double c_start = cost.cost(start);
@@ -196,7 +211,11 @@ Plan search(const ConfigurationChecker& checker, const MoveGenerator& moves, con
   table.insert(Keys::of(start), 0);
   push(0);
 
+  // The configuration of the goal (region) reached with the fewest moves so far.
   std::uint32_t goal_node = kNone;
+  auto consider_goal = [&](std::uint32_t n) {
+    if (goal.contains(nodes[n].q) && (goal_node == kNone || nodes[n].g < nodes[goal_node].g)) goal_node = n;
+  };
   std::vector<Successor> successors;
   // One round of weighted A* (ARA*'s ImprovePath). False when the budget ran out.
   auto improve = [&]() {
@@ -227,7 +246,7 @@ Plan search(const ConfigurationChecker& checker, const MoveGenerator& moves, con
           table.insert(Keys::of(s.to), n);
           ++plan.stats.generated;
           push(n);
-          if (s.to == goal && goal_node == kNone) goal_node = n;
+          consider_goal(n);
           continue;
         }
         Node& node = nodes[n];
@@ -235,6 +254,7 @@ Plan search(const ConfigurationChecker& checker, const MoveGenerator& moves, con
         node.g = g;
         node.parent = top.node;
         node.label = labelOf(s.move);
+        consider_goal(n);
         if (node.state == State::kClosed)
           node.state = State::kInconsistent;  // reopened in the next round
         else if (node.state != State::kInconsistent) {
@@ -277,6 +297,7 @@ Plan search(const ConfigurationChecker& checker, const MoveGenerator& moves, con
     plan.search.epsilon = bound;
     plan.search.solutions.push_back({bound, nodes[goal_node].g, plan.stats.expanded});
     read_path();
+    plan.goal = nodes[goal_node].q;
     if (!(bound > 1.0)) break;
     epsilon = std::max(1.0, bound - schedule.step);  // below what is proven, or the round proves nothing new
     // Next round: reopen the inconsistent, forget this round's closed list,
@@ -296,7 +317,7 @@ Plan search(const ConfigurationChecker& checker, const MoveGenerator& moves, con
 }  // namespace
 
 Plan fewestMovesSearch(const ConfigurationChecker& checker, const MoveGenerator& moves, const CostModel& cost,
-                       const MoveDistance& distance, const Configuration& start, const Configuration& goal,
+                       const MoveDistance& distance, const Configuration& start, const GoalRegion& goal,
                        std::uint64_t max_expansions, const AnytimeSchedule& schedule) {
   if (checker.scene().poles.size() <= 0x10000u)
     return search<PackedKey>(checker, moves, cost, distance, start, goal, max_expansions, schedule);

@@ -9,6 +9,7 @@
 
 #include "cost_model.h"
 #include "liondance/planner/plan.h"
+#include "liondance/planner/routine.h"
 #include "moves.h"
 #include "pole_graph.h"
 #include "rules.h"
@@ -26,7 +27,10 @@ class MoveDistance {
  public:
   static constexpr std::uint32_t kUnreachable = 0xFFFFFFFFu;
 
-  MoveDistance(const PoleGraph& graph, const Configuration& goal);
+  /// For a region (GoalRegion::head_only) only the head's feet have tables.
+  MoveDistance(const PoleGraph& graph, const GoalRegion& goal);
+  MoveDistance(const PoleGraph& graph, const Configuration& goal)
+      : MoveDistance(graph, GoalRegion::exactly(goal)) {}
   /// kUnreachable when some foot's pole is not linked to its goal pole.
   std::uint32_t at(const Configuration& q) const {
     std::uint32_t h = 0;
@@ -62,8 +66,18 @@ struct AnytimeSchedule {
 /// closed are reopened). The plan is the last solution; `plan.search`
 /// records every solution and the bound the plan carries. `gave_up` only
 /// when `max_expansions` runs out before the first solution.
+/// A goal region (GoalRegion::head_only) ends at the first configuration of
+/// the region a round closes with the fewest moves; Plan::goal is that
+/// configuration.
 Plan fewestMovesSearch(const ConfigurationChecker& checker, const MoveGenerator& moves, const CostModel& cost,
-                       const MoveDistance& distance, const Configuration& start, const Configuration& goal,
+                       const MoveDistance& distance, const Configuration& start, const GoalRegion& goal,
                        std::uint64_t max_expansions, const AnytimeSchedule& schedule = {});
+inline Plan fewestMovesSearch(const ConfigurationChecker& checker, const MoveGenerator& moves,
+                              const CostModel& cost, const MoveDistance& distance, const Configuration& start,
+                              const Configuration& goal, std::uint64_t max_expansions,
+                              const AnytimeSchedule& schedule = {}) {
+  return fewestMovesSearch(checker, moves, cost, distance, start, GoalRegion::exactly(goal), max_expansions,
+                           schedule);
+}
 
 }  // namespace liondance

@@ -1,6 +1,7 @@
 #include "moves.h"
 
 #include <cmath>
+#include <optional>
 
 #include "liondance/planner/geometry.h"
 
@@ -35,8 +36,13 @@ void MoveGenerator::successors(const Configuration& from, std::vector<Successor>
 // moved foot stays or goes to a step neighbour.
 void MoveGenerator::walks(const Configuration& from, WalkOrder order, std::vector<Successor>& out) const {
   const bool hl_first = order == WalkOrder::kHeadLeftTailRightFirst;
+  // Each phase moves one foot of each dancer: phase1[0] and phase2[0] are the
+  // head dancer's, phase1[1] and phase2[1] the tail dancer's. So a dancer's
+  // stance in the via depends on his phase-1 foot alone, and at the end on
+  // both his feet alone: each is computed once below, not once per pair.
   const Foot phase1[2] = {hl_first ? kHeadLeft : kHeadRight, hl_first ? kTailRight : kTailLeft};
   const Foot phase2[2] = {kPartner[phase1[0]], kPartner[phase1[1]]};
+  const DancerStance head_from = headStance(scene_, from), tail_from = tailStance(scene_, from);
 
   // Poles a foot may go to given its partner's pole, pruned by the dancer's own rules.
   auto options = [&](Foot foot, PoleIndex partner, std::vector<PoleIndex>& into) {
@@ -49,34 +55,86 @@ void MoveGenerator::walks(const Configuration& from, WalkOrder order, std::vecto
     consider(here);
     for (PoleIndex p : graph_.stepNeighbours(here)) consider(p);
   };
-
-  std::vector<PoleIndex> first_a, first_b, second_a, second_b;
-  options(phase1[0], from[kPartner[phase1[0]]], first_a);
-  options(phase1[1], from[kPartner[phase1[1]]], first_b);
-  for (PoleIndex a : first_a)
-    for (PoleIndex b : first_b) {
+  // A dancer's stance with `foot` on `pole` and his other foot on `partner`.
+  auto stanceWith = [&](Foot foot, PoleIndex pole, PoleIndex partner) {
+    return isLeft(foot) ? stanceOf(scene_, pole, partner) : stanceOf(scene_, partner, pole);
+  };
+  // One dancer after his phase-1 foot went to `pole`: his via stance and
+  // where his phase-2 foot may end (for the head dancer only where the walk
+  // goes forward: rule 6 depends on the head alone), ends[first, last).
+  // The body's mid-step facing of an end is computed when first needed.
+  struct End {
+    PoleIndex pole;
+    DancerStance stance;
+    bool has_mid = false;
+    glm::dvec2 mid{0.0};
+  };
+  struct Half {
+    PoleIndex pole;
+    DancerStance via;
+    std::size_t first, last;
+  };
+  // Scratch kept between calls: no allocation once warm.
+  thread_local std::vector<PoleIndex> poles, second;
+  thread_local std::vector<End> ends;
+  thread_local std::vector<Half> heads, tails;
+  ends.clear();
+  auto halves = [&](int dancer, std::vector<Half>& into) {
+    const Foot f1 = phase1[dancer], f2 = phase2[dancer];
+    options(f1, from[f2], poles);
+    into.clear();
+    for (PoleIndex a : poles) {
+      Half h{a, stanceWith(f1, a, from[f2]), ends.size(), 0};
+      options(f2, a, second);
+      for (PoleIndex c : second) {
+        const DancerStance end = stanceWith(f2, c, a);
+        // walksForward(from, to), from the stances: the same arithmetic.
+        if (dancer == 0 && !((end.mid.x - head_from.mid.x) * head_from.facing.x +
+                                 (end.mid.y - head_from.mid.y) * head_from.facing.y >
+                             0.0))
+          continue;
+        ends.push_back({c, end});
+      }
+      h.last = ends.size();
+      into.push_back(h);
+    }
+  };
+  auto midOf = [&](End& e, const glm::dvec2& before) -> const glm::dvec2& {
+    if (!e.has_mid) {
+      e.mid = midStepFacing(before, e.stance.facing);
+      e.has_mid = true;
+    }
+    return e.mid;
+  };
+  halves(0, heads);
+  halves(1, tails);
+  for (const Half& a : heads)
+    for (const Half& b : tails) {
       Configuration via = from;
-      via[phase1[0]] = a;
-      via[phase1[1]] = b;
+      via[phase1[0]] = a.pole;
+      via[phase1[1]] = b.pole;
       // The via's body facings depend on where the walk ends: its rules
       // from the body are checked with each destination below.
-      if (!checker_.viaShapeLegal(via)) continue;
-      options(phase2[0], via[kPartner[phase2[0]]], second_a);
-      options(phase2[1], via[kPartner[phase2[1]]], second_b);
-      for (PoleIndex c : second_a)
-        for (PoleIndex d : second_b) {
+      if (a.first == a.last || !checker_.viaShapeLegalWith(via, a.via, b.via)) continue;
+      for (std::size_t i = a.first; i < a.last; ++i)
+        for (std::size_t j = b.first; j < b.last; ++j) {
+          End& c = ends[i];
+          End& d = ends[j];
           Configuration to = via;
-          to[phase2[0]] = c;
-          to[phase2[1]] = d;
-          if (to == from || !walksForward(scene_, from, to) || !checker_.isLegal(to) ||
-              !checker_.viaBodyLegal(from, via, to))
+          to[phase2[0]] = c.pole;
+          to[phase2[1]] = d.pole;
+          if (to == from || !checker_.isLegalWith(to, c.stance, d.stance) ||
+              !checker_.viaBodyLegalWith(a.via, b.via, midOf(c, head_from.facing),
+                                         midOf(d, tail_from.facing)))
             continue;
           Successor s;
           s.to = to;
           s.move.type = MoveType::kWalk;
           s.move.order = order;
           s.move.via = via;
-          labelTurn(from, to, s.move);
+          const double change = signedAngle(head_from.facing, c.stance.facing);  // labelTurn's
+          s.move.facing_change_deg = change * 180.0 / M_PI;
+          s.move.turn = std::abs(s.move.facing_change_deg) > scene_.moves.turn_threshold_deg;
           out.push_back(s);
         }
     }
@@ -131,6 +189,84 @@ void MoveGenerator::jumps(const Configuration& from, std::vector<Successor>& out
       labelTurn(from, to, s.move);
       out.push_back(s);
     }
+}
+
+MoveCensus MoveGenerator::census(const Configuration& from,
+                                 const std::function<bool(const Configuration&)>& has_potential) const {
+  MoveCensus c;
+  auto count = [&c](Rejection r, std::uint64_t n = 1) { c.rejected[static_cast<std::size_t>(r)] += n; };
+  auto landed = [&](const Configuration& to) {
+    if (!walksForward(scene_, from, to))
+      count(Rejection::kBackwards);
+    else if (!has_potential(to))
+      count(Rejection::kNoPotential);
+    else
+      ++c.legal;
+  };
+  auto options = [&](Foot foot, bool jump) {
+    std::vector<PoleIndex> poles{from[foot]};
+    for (PoleIndex p : jump ? graph_.jumpNeighbours(from[foot]) : graph_.stepNeighbours(from[foot]))
+      poles.push_back(p);
+    return poles;
+  };
+  bool walked = false;
+  for (const WalkOrder order : {WalkOrder::kHeadLeftTailRightFirst, WalkOrder::kHeadRightTailLeftFirst}) {
+    const bool hl_first = order == WalkOrder::kHeadLeftTailRightFirst;
+    const Foot phase1[2] = {hl_first ? kHeadLeft : kHeadRight, hl_first ? kTailRight : kTailLeft};
+    const Foot phase2[2] = {kPartner[phase1[0]], kPartner[phase1[1]]};
+    const auto a_poles = options(phase1[0], false), b_poles = options(phase1[1], false);
+    const auto c_poles = options(phase2[0], false), d_poles = options(phase2[1], false);
+    for (PoleIndex a : a_poles)
+      for (PoleIndex b : b_poles)
+        for (PoleIndex pc : c_poles)
+          for (PoleIndex pd : d_poles) {
+            Configuration via = from;
+            via[phase1[0]] = a;
+            via[phase1[1]] = b;
+            Configuration to = via;
+            to[phase2[0]] = pc;
+            to[phase2[1]] = pd;
+            if (to == from) continue;
+            if (const auto r = firstBreachVia(scene_, from, via, to)) {
+              count(*r);
+            } else if (const auto r2 = firstBreach(scene_, to)) {
+              count(*r2);
+            } else {
+              walked = walked || walksForward(scene_, from, to);  // a legal walk: no jump is needed
+              landed(to);
+            }
+          }
+  }
+  if (!scene_.moves.jumps || !graph_.hasJumpLinks()) return c;
+  if (scene_.moves.jump_policy == JumpPolicy::kWhenNeeded && walked) return c;
+  struct Pair {
+    PoleIndex left, right;
+    std::optional<Rejection> own;
+  };
+  auto pairs = [&](Foot left, Foot right) {
+    std::vector<Pair> out;
+    for (PoleIndex l : options(left, true))
+      for (PoleIndex r : options(right, true)) out.push_back({l, r, dancerFeetBreach(scene_, l, r)});
+    return out;
+  };
+  const std::vector<Pair> heads = pairs(kHeadLeft, kHeadRight), tails = pairs(kTailLeft, kTailRight);
+  for (const Pair& h : heads) {
+    if (h.own) {
+      count(*h.own, tails.size());
+      continue;
+    }
+    for (const Pair& t : tails) {
+      const Configuration to{h.left, h.right, t.left, t.right};
+      if (to == from) continue;
+      if (t.own)
+        count(*t.own);
+      else if (const auto r = firstBreach(scene_, to))
+        count(*r);
+      else
+        landed(to);
+    }
+  }
+  return c;
 }
 
 bool MoveGenerator::isLegalMove(const Configuration& from, const Move& move, const Configuration& to) const {

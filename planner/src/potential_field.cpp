@@ -41,6 +41,23 @@ PotentialField PotentialField::spread(const Scene& scene, const PoleGraph& graph
   return field;
 }
 
+std::array<PotentialField, 4> PotentialField::goalFields(const Scene& scene, const PoleGraph& graph,
+                                                         const GoalRegion& goal, PotentialMetric metric) {
+  std::array<PotentialField, 4> fields;
+  for (std::size_t foot = 0; foot < goal.fixedFeet(); ++foot)
+    fields[foot] = spread(scene, graph, goal.configuration[foot], metric);
+  if (goal.head_only) {
+    PotentialField flat;
+    flat.values_.assign(scene.poles.size(), kUnreachable);
+    for (std::size_t i = 0; i < flat.values_.size(); ++i)
+      if (fields[kHeadLeft].values_[i] != kUnreachable || fields[kHeadRight].values_[i] != kUnreachable)
+        flat.values_[i] = 0.0;
+    fields[kTailLeft] = flat;
+    fields[kTailRight] = flat;
+  }
+  return fields;
+}
+
 double PotentialField::maximum() const {
   double m = 0.0;
   for (double v : values_)

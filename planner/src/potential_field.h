@@ -3,6 +3,7 @@
 // from the foot's goal pole over the pole graph, 0 at the goal and growing
 // outward. Poles not connected to the goal have no potential.
 
+#include <array>
 #include <limits>
 #include <vector>
 
@@ -20,6 +21,12 @@ class PotentialField {
   /// kHops by 1 (classic NF1).
   static PotentialField spread(const Scene& scene, const PoleGraph& graph, PoleIndex goal,
                                PotentialMetric metric);
+
+  /// The four feet's fields for a goal: each fixed foot's spread from its
+  /// goal pole; for a head-only region the tail's two feet get a flat field,
+  /// 0 on every pole that has potential for HL or HR, none elsewhere.
+  static std::array<PotentialField, 4> goalFields(const Scene& scene, const PoleGraph& graph,
+                                                  const GoalRegion& goal, PotentialMetric metric);
 
   double at(PoleIndex i) const { return values_[static_cast<std::size_t>(i)]; }
   bool reachable(PoleIndex i) const { return at(i) != kUnreachable; }

@@ -57,6 +57,16 @@ double facingDifferenceDeg(const BodyFacings& f) {
   return std::acos(std::clamp(dot, -1.0, 1.0)) * 180.0 / M_PI;
 }
 
+// facingDifferenceDeg(f) > limit_deg, with no arc cosine where the cosines
+// are clearly apart: acos falls monotonically, and within 1e-9 of the
+// limit's cosine the degrees are compared exactly as facingDifferenceDeg does.
+bool facingsDifferMoreThan(const BodyFacings& f, double limit_deg, double limit_cos) {
+  const double dot = f.head.x * f.tail.x + f.head.y * f.tail.y;
+  if (dot > limit_cos + 1e-9) return false;
+  if (dot < limit_cos - 1e-9) return true;
+  return facingDifferenceDeg(f) > limit_deg;
+}
+
 // Rule 5 from the body: how close the tail dancer's farther shoulder comes
 // to its grip on the head dancer's waist, both standing at rest (eq. 4.10),
 // their bodies facing `f`.
@@ -64,6 +74,40 @@ TailReach restReach(const DancerStance& head, const DancerStance& tail, const Bo
                     const DancerLimits& d) {
   const auto grips = waistGrips(d, head.pelvis, f.head);
   return closestReach(d, tail.pelvis, towardGrips(tail.pelvis, grips, f.tail), grips);
+}
+
+// restReach(head, tail, f, d).distance <= d.arm_length, deciding most cases
+// without closestReach's trigonometry. The farther shoulder within reach at
+// any one lean of [0, tail_max_lean] proves it (the least over the leans is
+// no more); `leans` holds the cosines and sines of a few such leans. A
+// shoulder whose grip is farther than arm + shoulder height from the
+// shoulder's base disproves it (that shoulder swings on a circle of radius
+// shoulder_height around its base). Both bounds keep a margin of 1e-9; in
+// between closestReach decides. The answer is restReach's.
+bool restReaches(const DancerStance& head, const DancerStance& tail, const BodyFacings& f,
+                 const DancerLimits& d, const std::vector<glm::dvec2>& leans) {
+  const auto grips = waistGrips(d, head.pelvis, f.head);
+  const glm::dvec2 forward = towardGrips(tail.pelvis, grips, f.tail);
+  const double h = d.shoulder_height, arm2 = d.arm_length * d.arm_length;
+  const glm::dvec3 right(forward.y, -forward.x, 0.0);
+  double c[2], u[2], v[2], below = 0.0;
+  for (int i = 0; i < 2; ++i) {
+    const glm::dvec3 base = tail.pelvis + right * ((i == 0 ? -0.5 : 0.5) * d.shoulder_width);
+    const glm::dvec3 D = grips[static_cast<std::size_t>(i)] - base;
+    const double D2 = glm::dot(D, D);
+    c[i] = D2 + h * h;
+    u[i] = D.z;
+    v[i] = D.x * forward.x + D.y * forward.y;
+    const double gap = std::sqrt(D2) - h;
+    if (gap > 0.0) below = std::max(below, gap * gap);
+  }
+  if (below > arm2 * (1.0 + 1e-9) + 1e-12) return false;
+  for (const glm::dvec2& lean : leans) {  // (cos, sin)
+    const double larger = std::max(c[0] - 2 * h * (u[0] * lean.x + v[0] * lean.y),
+                                   c[1] - 2 * h * (u[1] * lean.x + v[1] * lean.y));
+    if (larger <= arm2 * (1.0 - 1e-9)) return true;
+  }
+  return closestReach(d, tail.pelvis, forward, grips).distance <= d.arm_length;
 }
 
 // Rules 1–5 in the chapter's order, with the facing limit after rule 2 and
@@ -75,7 +119,9 @@ Rule configurationRules(const Configuration& q, const DancerStance& head, const 
     for (int j = i + 1; j < 4; ++j)
       if (q[static_cast<std::size_t>(i)] == q[static_cast<std::size_t>(j)]) return Rule::kDistinctPoles;
   if (tailBehindHead(head, tail)) return Rule::kTailBehindHead;
-  if (body && facingDifferenceDeg(*body) > d.max_facing_difference_deg) return Rule::kTailBehindHead;
+  if (body && facingsDifferMoreThan(*body, d.max_facing_difference_deg,
+                                    std::cos(d.max_facing_difference_deg * M_PI / 180.0)))
+    return Rule::kTailBehindHead;
   for (const DancerStance* s : {&head, &tail})
     if (s->spacing < d.foot_spacing_min || s->spacing > d.foot_spacing_max) return Rule::kFootSpacing;
   for (const DancerStance* s : {&head, &tail})
@@ -150,11 +196,54 @@ bool ConfigurationChecker::viaShapeLegal(const Configuration& via) const {
          Rule::kNone;
 }
 
+ConfigurationChecker::ConfigurationChecker(const Scene& scene)
+    : scene_(scene), facing_limit_cos_(std::cos(scene.dancer.max_facing_difference_deg * M_PI / 180.0)) {
+  // Leans inside [0, tail_max_lean], a hair from its ends, for restReaches' proof of reach.
+  const double hi = scene.dancer.tail_max_lean_deg * M_PI / 180.0;
+  for (int k = 0; k <= 8; ++k) {
+    const double t = hi * (0.001 + 0.998 * k / 8.0);
+    leans_.push_back({std::cos(t), std::sin(t)});
+  }
+}
+
+bool ConfigurationChecker::viaShapeLegalWith(const Configuration& via, const DancerStance& head,
+                                             const DancerStance& tail) const {
+  return configurationRules(via, head, tail, nullptr, scene_.dancer) == Rule::kNone;
+}
+
+bool ConfigurationChecker::isLegalWith(const Configuration& q, const DancerStance& head,
+                                       const DancerStance& tail) const {
+  // configurationRules' rules, cheapest first (legality does not depend on the order).
+  const DancerLimits& d = scene_.dancer;
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j)
+      if (q[static_cast<std::size_t>(i)] == q[static_cast<std::size_t>(j)]) return false;
+  for (const DancerStance* s : {&head, &tail})
+    if (s->spacing < d.foot_spacing_min || s->spacing > d.foot_spacing_max ||
+        std::abs(s->left.z - s->right.z) > d.max_height_difference)
+      return false;
+  const double distance = glm::length(head.pelvis - tail.pelvis);
+  if (distance < d.body_distance_min || distance > d.body_distance_max) return false;
+  if (tailBehindHead(head, tail)) return false;
+  const BodyFacings facings = feetLineFacings(head, tail);
+  if (facingsDifferMoreThan(facings, d.max_facing_difference_deg, facing_limit_cos_)) return false;
+  return restReaches(head, tail, facings, d, leans_);
+}
+
+bool ConfigurationChecker::viaBodyLegalWith(const DancerStance& via_head, const DancerStance& via_tail,
+                                            const glm::dvec2& head_body, const glm::dvec2& tail_body) const {
+  const BodyFacings facings{head_body, tail_body};
+  if (facingsDifferMoreThan(facings, scene_.dancer.max_facing_difference_deg, facing_limit_cos_))
+    return false;
+  return restReaches(via_head, via_tail, facings, scene_.dancer, leans_);
+}
+
 bool ConfigurationChecker::viaBodyLegal(const Configuration& from, const Configuration& via,
                                         const Configuration& to) const {
   const DancerStance head = headStance(scene_, via), tail = tailStance(scene_, via);
   const BodyFacings facings = viaFacings(scene_, from, to);
-  if (facingDifferenceDeg(facings) > scene_.dancer.max_facing_difference_deg) return false;
+  if (facingsDifferMoreThan(facings, scene_.dancer.max_facing_difference_deg, facing_limit_cos_))
+    return false;
   return restReach(head, tail, facings, scene_.dancer).distance <= scene_.dancer.arm_length;
 }
 
@@ -220,6 +309,48 @@ std::string ConfigurationChecker::explain(const Configuration& q) const {
       break;
   }
   return prefix;
+}
+
+namespace {
+
+std::optional<Rejection> feetBreach(const DancerStance& s, PoleIndex left, PoleIndex right,
+                                    const DancerLimits& d) {
+  if (left == right) return Rejection::kDistinctPoles;
+  if (s.spacing < d.foot_spacing_min || s.spacing > d.foot_spacing_max) return Rejection::kFootSpacing;
+  if (std::abs(s.left.z - s.right.z) > d.max_height_difference) return Rejection::kLevelFeet;
+  return std::nullopt;
+}
+
+std::optional<Rejection> breach(const Configuration& q, const DancerStance& head, const DancerStance& tail,
+                                const BodyFacings& body, const DancerLimits& d) {
+  if (auto r = feetBreach(head, q[kHeadLeft], q[kHeadRight], d)) return r;
+  if (auto r = feetBreach(tail, q[kTailLeft], q[kTailRight], d)) return r;
+  for (std::size_t h = 0; h < 2; ++h)
+    for (std::size_t t = 2; t < 4; ++t)
+      if (q[h] == q[t]) return Rejection::kDistinctPoles;
+  if (tailBehindHead(head, tail)) return Rejection::kTailBehindHead;
+  if (facingDifferenceDeg(body) > d.max_facing_difference_deg) return Rejection::kFacingDifference;
+  const double distance = glm::length(head.pelvis - tail.pelvis);
+  if (distance < d.body_distance_min || distance > d.body_distance_max) return Rejection::kReach;
+  if (restReach(head, tail, body, d).distance > d.arm_length) return Rejection::kReach;
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<Rejection> firstBreach(const Scene& scene, const Configuration& q) {
+  const DancerStance head = headStance(scene, q), tail = tailStance(scene, q);
+  return breach(q, head, tail, feetLineFacings(head, tail), scene.dancer);
+}
+
+std::optional<Rejection> firstBreachVia(const Scene& scene, const Configuration& from,
+                                        const Configuration& via, const Configuration& to) {
+  return breach(via, headStance(scene, via), tailStance(scene, via), viaFacings(scene, from, to),
+                scene.dancer);
+}
+
+std::optional<Rejection> dancerFeetBreach(const Scene& scene, PoleIndex left, PoleIndex right) {
+  return feetBreach(stanceOf(scene, left, right), left, right, scene.dancer);
 }
 
 bool walksForward(const Scene& scene, const Configuration& from, const Configuration& to) {

@@ -180,6 +180,161 @@ const nlohmann::json& sectionObject(ObjectReader& root, const std::string& key) 
   return *v;
 }
 
+// Whole beats a gesture lasts when its step does not say (README "The routine").
+int defaultBeats(Gesture g, int times) {
+  switch (g) {
+    case Gesture::kBow:
+      return 2 * times;
+    case Gesture::kSleep:
+      return 4;
+    case Gesture::kRise:
+      return 4;
+    default:
+      return 2;
+  }
+}
+
+constexpr std::int64_t kMaxBeats = 64;       // one step
+constexpr std::int64_t kMaxHoldBeats = 256;  // one hold
+constexpr std::int64_t kMaxBows = 9;
+
+std::string poleCount(std::size_t n) {
+  return "the scene has " + std::to_string(n) + " poles (0.." + std::to_string(n - 1) + ")";
+}
+
+PoleIndex poleAt(const nlohmann::json& v, const std::string& file, const std::string& pointer,
+                 std::size_t n) {
+  const double d = finiteNumberAt(v, file, pointer);
+  if (std::floor(d) != d)
+    throw InputError(file, pointer, "must be an integer pole index (got " + v.dump() + ")");
+  if (d < 0 || d >= static_cast<double>(n))
+    throw InputError(file, pointer, "pole " + v.dump() + " does not exist: " + poleCount(n));
+  return static_cast<PoleIndex>(d);
+}
+
+GoalRegion readTravel(const nlohmann::json& v, const std::string& file, const std::string& pointer,
+                      const Scene& scene, const ConfigurationChecker& checker) {
+  ObjectReader r(v, file, pointer);
+  const bool to = r.has("to"), head_on = r.has("head_on");
+  if (to == head_on) throw InputError(file, pointer, "must give exactly one of \"to\" or \"head_on\"");
+  GoalRegion goal;
+  if (to) {
+    goal =
+        GoalRegion::exactly(configurationFromJson(*r.raw("to"), file, r.pointerTo("to"), scene.poles.size()));
+    if (!checker.isLegal(goal.configuration))
+      r.fail("to", "the configuration is illegal: " + checker.explain(goal.configuration));
+  } else {
+    const nlohmann::json& pair = *r.raw("head_on");
+    if (!pair.is_array() || pair.size() != 2)
+      r.fail("head_on", "must be two pole indices [a, b]: HL on pole a, HR on pole b");
+    const std::string at = r.pointerTo("head_on");
+    const PoleIndex a = poleAt(pair[0], file, childPointer(at, 0), scene.poles.size());
+    const PoleIndex b = poleAt(pair[1], file, childPointer(at, 1), scene.poles.size());
+    if (const auto breach = dancerFeetBreach(scene, a, b)) {
+      const DancerStance s = stanceOf(scene, a, b);
+      const DancerLimits& d = scene.dancer;
+      std::string why;
+      if (*breach == Rejection::kDistinctPoles)
+        why = "rule 1 (distinct poles): HL and HR both on pole " + std::to_string(a);
+      else if (*breach == Rejection::kFootSpacing)
+        why = "rule 3 (foot spacing): the head dancer's feet would be " + fixed(s.spacing) +
+              " m apart, outside foot_spacing [" + fixed(d.foot_spacing_min) + ", " +
+              fixed(d.foot_spacing_max) + "]";
+      else
+        why = "rule 4 (level feet): the head dancer's feet would differ in height by " +
+              fixed(std::abs(s.left.z - s.right.z)) + " m, more than max_height_difference " +
+              fixed(d.max_height_difference);
+      r.fail("head_on", "the head dancer cannot stand on poles " + std::to_string(a) + " and " +
+                            std::to_string(b) + ": " + why);
+    }
+    goal = GoalRegion::headOn(a, b);
+  }
+  r.finish();
+  return goal;
+}
+
+RoutineStep readStep(const nlohmann::json& v, const std::string& file, const std::string& pointer,
+                     const Scene& scene, const ConfigurationChecker& checker) {
+  ObjectReader r(v, file, pointer);
+  RoutineStep step;
+  step.pointer = pointer;
+  std::vector<StepKind> kinds;
+  for (const auto& entry : kStepKindNames)
+    if (r.has(entry.name)) kinds.push_back(entry.value);
+  if (kinds.size() != 1)
+    throw InputError(file, pointer,
+                     std::string(kinds.empty() ? "is not a step" : "is more than one step") +
+                         ": a step is an object with exactly one of " + listNames(kStepKindNames));
+  step.kind = kinds[0];
+  switch (step.kind) {
+    case StepKind::kTravel:
+      step.travel = readTravel(*r.raw("travel"), file, r.pointerTo("travel"), scene, checker);
+      break;
+    case StepKind::kGesture: {
+      const nlohmann::json& name = *r.raw("gesture");
+      if (!name.is_string() || !tryParseName(kGestureNames, name.get<std::string>(), step.gesture))
+        r.fail("gesture", "unknown gesture " + name.dump() + "; expected one of " + listNames(kGestureNames));
+      if (step.gesture == Gesture::kBow) step.times = static_cast<int>(r.integer("times", 1, 1, kMaxBows));
+      if (step.gesture == Gesture::kLook) step.side = r.name("side", Side::kLeft, kSideNames);
+      step.beats = static_cast<int>(r.integer("beats", defaultBeats(step.gesture, step.times), 1, kMaxBeats));
+      if (step.beats < step.times)
+        r.fail("beats", std::to_string(step.times) + " bows need at least " + std::to_string(step.times) +
+                            " beats (got " + std::to_string(step.beats) + ")");
+      break;
+    }
+    case StepKind::kGreen: {
+      ObjectReader g(*r.raw("green"), file, r.pointerTo("green"));
+      step.green_pole = poleAt(g.required("pole"), file, g.pointerTo("pole"), scene.poles.size());
+      step.green_height = g.number("height", step.green_height, kGreenHeightMin, kGreenHeightMax);
+      g.finish();
+      break;
+    }
+    case StepKind::kHold: {
+      ObjectReader h(*r.raw("hold"), file, r.pointerTo("hold"));
+      step.hold_beats = static_cast<int>(h.integer("beats", step.hold_beats, 1, kMaxHoldBeats));
+      h.finish();
+      break;
+    }
+  }
+  r.finish();
+  return step;
+}
+
+Routine readRoutine(const nlohmann::json& v, const std::string& file, const Scene& scene,
+                    const ConfigurationChecker& checker) {
+  ObjectReader r(v, file, "/routine");
+  Routine routine;
+  routine.tempo_bpm = r.number("tempo_bpm", routine.tempo_bpm, 40.0, 240.0);
+  const nlohmann::json& steps = r.required("steps");
+  if (!steps.is_array() || steps.empty()) r.fail("steps", "must be a non-empty array of steps");
+  for (std::size_t i = 0; i < steps.size(); ++i)
+    routine.steps.push_back(readStep(steps[i], file, childPointer("/routine/steps", i), scene, checker));
+  r.finish();
+  return routine;
+}
+
+nlohmann::json stepToJson(const RoutineStep& step) {
+  switch (step.kind) {
+    case StepKind::kTravel:
+      if (step.travel.head_only)
+        return {{"travel",
+                 {{"head_on", nlohmann::json::array({step.travel.configuration[kHeadLeft],
+                                                     step.travel.configuration[kHeadRight]})}}}};
+      return {{"travel", {{"to", step.travel.configuration}}}};
+    case StepKind::kGesture: {
+      nlohmann::json j = {{"gesture", nameOf(kGestureNames, step.gesture)}, {"beats", step.beats}};
+      if (step.gesture == Gesture::kBow) j["times"] = step.times;
+      if (step.gesture == Gesture::kLook) j["side"] = nameOf(kSideNames, step.side);
+      return j;
+    }
+    case StepKind::kGreen:
+      return {{"green", {{"pole", step.green_pole}, {"height", step.green_height}}}};
+    case StepKind::kHold:
+      return {{"hold", {{"beats", step.hold_beats}}}};
+  }
+  return nullptr;
+}
+
 }  // namespace
 
 DancerLimits DancerLimits::scaledDefaults(double leg_length) {
@@ -247,7 +402,11 @@ Scene parseScene(const nlohmann::json& document, const std::string& file) {
   scene.animation = sectionObject(root, "animation");
   scene.render = sectionObject(root, "render");
   scene.start = configurationFromJson(root.required("start"), file, "/start", scene.poles.size());
-  scene.goal = configurationFromJson(root.required("goal"), file, "/goal", scene.poles.size());
+  // With a routine the goal is optional: its travels say where the lion goes.
+  const nlohmann::json* routine = root.raw("routine");
+  scene.goal = routine && !root.has("goal")
+                   ? scene.start
+                   : configurationFromJson(root.required("goal"), file, "/goal", scene.poles.size());
   root.finish();
 
   const ConfigurationChecker checker(scene);
@@ -255,6 +414,7 @@ Scene parseScene(const nlohmann::json& document, const std::string& file) {
     root.fail("start", "the start configuration is illegal: " + checker.explain(scene.start));
   if (!checker.isLegal(scene.goal))
     root.fail("goal", "the goal configuration is illegal: " + checker.explain(scene.goal));
+  if (routine) scene.routine = readRoutine(*routine, file, scene, checker);
   return scene;
 }
 
@@ -296,19 +456,55 @@ SceneOverride parseSceneOverride(const std::string& text, const std::string& set
 }
 
 void applySceneOverrides(nlohmann::json& document, const std::vector<SceneOverride>& overrides,
-                         const std::string& setting) {
+                         const std::string& setting, const SceneResolver& resolved) {
   for (const SceneOverride& o : overrides) {
-    // Walk the pointer: objects are created where missing; arrays take an
-    // index inside them or "-"/their size to append; anything else cannot hold a field.
+    // Walk the pointer: a field left out (or null) on the way is filled with
+    // its default first; arrays take an index inside them or "-"/their size
+    // to append; anything else cannot hold a field.
     nlohmann::json* at = &document;
     std::string walked;
     const nlohmann::json::json_pointer pointer(o.pointer);
     std::vector<std::string> tokens;
     for (nlohmann::json::json_pointer p = pointer; !p.empty(); p.pop_back())
       tokens.insert(tokens.begin(), p.back());
+    // The defaults: the document as it is before this override, resolved,
+    // and only where the path passes through a field the document leaves out.
+    nlohmann::json defaults;
+    if (resolved) {
+      const nlohmann::json* look = &document;
+      for (std::size_t i = 0; i + 1 < tokens.size() && look; ++i) {
+        const nlohmann::json* next = nullptr;
+        if (look->is_object() && look->contains(tokens[i])) next = &look->at(tokens[i]);
+        if (look->is_array() && tokens[i].find_first_not_of("0123456789") == std::string::npos &&
+            !tokens[i].empty() && tokens[i].size() <= 9 && std::stoul(tokens[i]) < look->size())
+          next = &look->at(std::stoul(tokens[i]));
+        if (!next) {
+          defaults = resolved(document);
+          break;
+        }
+        if (next->is_null()) {  // resolved as if left out
+          nlohmann::json copy = document;
+          nlohmann::json::json_pointer at_null;
+          for (std::size_t k = 0; k <= i; ++k) at_null /= tokens[k];
+          if (look->is_object()) copy.at(at_null.parent_pointer()).erase(tokens[i]);
+          defaults = resolved(copy);
+          break;
+        }
+        look = next;
+      }
+    }
+    nlohmann::json::json_pointer where;  // the path walked so far
     for (const std::string& token : tokens) {
       walked += "/" + token;
-      if (at->is_null()) *at = nlohmann::json::object();
+      if (at->is_null()) {
+        // An object starts empty (its fields stay defaulted); an array gets
+        // its resolved value; a number or string too, which then cannot
+        // hold the next field.
+        const bool fill = defaults.is_object() && !where.empty() && defaults.contains(where) &&
+                          !defaults.at(where).is_object() && !defaults.at(where).is_null();
+        *at = fill ? defaults.at(where) : nlohmann::json::object();
+      }
+      where /= token;
       if (at->is_object()) {
         at = &(*at)[token];
       } else if (at->is_array()) {
@@ -332,9 +528,19 @@ void applySceneOverrides(nlohmann::json& document, const std::vector<SceneOverri
   }
 }
 
+SceneResolver plannerSceneResolver(const std::string& file) {
+  return [file](const nlohmann::json& document) -> nlohmann::json {
+    try {
+      return sceneToJson(parseScene(document, file));
+    } catch (const InputError&) {
+      return nullptr;  // the parse of the overridden document names the error
+    }
+  };
+}
+
 Scene parseScene(nlohmann::json document, const std::string& file,
-                 const std::vector<SceneOverride>& overrides) {
-  applySceneOverrides(document, overrides);
+                 const std::vector<SceneOverride>& overrides, const SceneResolver& resolved) {
+  applySceneOverrides(document, overrides, "overrides", resolved ? resolved : plannerSceneResolver(file));
   Scene scene = parseScene(document, file);
   for (const SceneOverride& o : overrides) scene.overrides.push_back(o.text());
   return scene;
@@ -352,6 +558,11 @@ nlohmann::json sceneToJson(const Scene& scene) {
   settingsToJson(kPlannerTable, scene.planner, j["planner"]);
   j["start"] = scene.start;
   j["goal"] = scene.goal;
+  if (scene.routine) {
+    nlohmann::json steps = nlohmann::json::array();
+    for (const RoutineStep& step : scene.routine->steps) steps.push_back(stepToJson(step));
+    j["routine"] = {{"tempo_bpm", scene.routine->tempo_bpm}, {"steps", std::move(steps)}};
+  }
   j["animation"] = scene.animation;
   j["render"] = scene.render;
   return j;

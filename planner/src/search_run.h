@@ -1,7 +1,7 @@
 #pragma once
 // The opening both searches share (search.cpp, fewest_moves.cpp): a Plan from
-// start to goal that records how long the search ran, and the answers known
-// before any search: an illegal start or goal, or a goal already reached.
+// start to a goal (a configuration or a GoalRegion) that records how long the search ran, and the answers
+// known before any search: an illegal start or goal, or a goal already reached.
 
 #include <chrono>
 #include <optional>
@@ -14,9 +14,13 @@ namespace liondance {
 class SearchRun {
  public:
   SearchRun(const Configuration& start, const Configuration& goal)
-      : began_(std::chrono::steady_clock::now()) {
+      : SearchRun(start, GoalRegion::exactly(goal)) {}
+  /// A run to a goal region: the plan's goal is the region's configuration
+  /// (kNoPole for the feet it leaves free).
+  SearchRun(const Configuration& start, const GoalRegion& goal)
+      : began_(std::chrono::steady_clock::now()), goal_(goal) {
     plan_.start = start;
-    plan_.goal = goal;
+    plan_.goal = goal.configuration;
   }
 
   Plan& plan() { return plan_; }
@@ -32,8 +36,10 @@ class SearchRun {
   /// when it is the goal; nothing when there is a search to run.
   std::optional<SearchStatus> settledBeforeSearch(const ConfigurationChecker& checker) {
     if (!checker.isLegal(plan_.start)) return SearchStatus::kInvalidStart;
-    if (!checker.isLegal(plan_.goal)) return SearchStatus::kInvalidGoal;
-    if (plan_.start == plan_.goal) {
+    if (!goal_.head_only && !checker.isLegal(plan_.goal)) return SearchStatus::kInvalidGoal;
+    if (goal_.head_only && !checker.dancerFeetLegal(plan_.goal[kHeadLeft], plan_.goal[kHeadRight]))
+      return SearchStatus::kInvalidGoal;
+    if (goal_.contains(plan_.start)) {
       plan_.configurations.push_back(plan_.start);
       return SearchStatus::kFound;
     }
@@ -42,6 +48,7 @@ class SearchRun {
 
  private:
   std::chrono::steady_clock::time_point began_;
+  GoalRegion goal_;
   Plan plan_;
 };
 

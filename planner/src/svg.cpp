@@ -85,6 +85,23 @@ std::string drawTopView(const Scene& scene, const Plan& plan) {
            colors[where.second] + "\">" + text + "<title>" + feet[where.second] + " in configurations " +
            text + "</title></text>\n";
   }
+  // A failed travel: the configuration it got closest to, a dashed ring
+  // round each of its four poles in the foot's colour.
+  if (plan.failure) {
+    const PlanFailure& f = *plan.failure;
+    static const char* feet[4] = {"HL", "HR", "TL", "TR"};
+    const std::string where = f.pointer.empty() ? std::string("the travel") : f.pointer;
+    svg += "<g id=\"closest\"><title>" + where + ": no path; closest configuration " +
+           formatFixed(100.0 * f.progress, 0) + "% of the way</title>\n";
+    for (std::size_t foot = 0; foot < 4; ++foot) {
+      const Pole& p = scene.poles[static_cast<std::size_t>(f.closest[foot])];
+      svg += "<circle cx=\"" + sx(p.x) + "\" cy=\"" + sy(p.y) + "\" r=\"" + num(p.radius * scale + 6.0) +
+             "\" fill=\"none\" stroke=\"" + colors[foot] +
+             "\" stroke-width=\"2.5\" stroke-dasharray=\"6 4\">" + "<title>closest: " + feet[foot] +
+             " on pole " + std::to_string(f.closest[foot]) + "</title></circle>\n";
+    }
+    svg += "</g>\n";
+  }
   svg += "</svg>\n";
   return svg;
 }

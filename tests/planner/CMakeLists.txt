@@ -11,7 +11,8 @@ add_executable(planner_tests
   plan_test.cpp
   geometry_test.cpp
   layout_test.cpp
-  svg_test.cpp)
+  svg_test.cpp
+  routine_test.cpp)
 target_link_libraries(planner_tests PRIVATE liondance_planner_internal GTest::gtest_main liondance_warnings)
 target_compile_definitions(planner_tests PRIVATE LIONDANCE_SCENES_DIR="${LIONDANCE_SCENES_DIR}"
                                                  LIONDANCE_README="${PROJECT_SOURCE_DIR}/README.md")

@@ -269,6 +269,93 @@ TEST(FewestMoves, EqualsAnIndependentBreadthFirstSearchOnRandomLayouts) {
               shorter_than_best_first, no_path);
 }
 
+// Whether `plan` found `fewest` moves (counted in `found`), or, for
+// fewest < 0, has no path as it should (counted in `no_path`).
+bool hasTheFewestMoves(const Plan& plan, int fewest, const std::string& label, int& found, int& no_path) {
+  if (fewest < 0) {
+    ++no_path;
+    EXPECT_EQ(plan.status, SearchStatus::kNoPath) << label;
+    return false;
+  }
+  ++found;
+  EXPECT_EQ(plan.status, SearchStatus::kFound) << label;
+  EXPECT_EQ(moveCount(plan), fewest) << label;
+  return plan.status == SearchStatus::kFound;
+}
+
+TEST(FewestMoves, EqualsTheBreadthFirstSearchOnWalkOnlyLayouts) {
+  // The same random layouts with jumps off: the search's hard case, where a
+  // lion that may not walk backwards needs more moves than its feet's links.
+  int found = 0, no_path = 0;
+  for (std::uint64_t seed = 1; seed < 400 && found < 40; ++seed) {
+    Scene scene = randomLayout(seed);
+    scene.moves.jumps = false;
+    const IndependentBfs bfs(sceneToJson(scene));
+    const auto legal = bfs.legalConfigurations();
+    if (legal.size() < 2) continue;
+    Random r{seed * 104729};
+    const auto start = legal[static_cast<std::size_t>(r.below(static_cast<int>(legal.size())))];
+    const std::vector<int> d = bfs.distances(start);
+    const auto goal = legal[static_cast<std::size_t>(r.below(static_cast<int>(legal.size())))];
+    if (goal == start) continue;
+    scene.start = {start[0], start[1], start[2], start[3]};
+    scene.goal = {goal[0], goal[1], goal[2], goal[3]};
+    const int fewest = d[static_cast<std::size_t>(bfs.encode(goal))];
+    const Plan plan = planScene(scene);
+    const std::string label = "seed " + std::to_string(seed) + ", expected " + std::to_string(fewest);
+    if (!hasTheFewestMoves(plan, fewest, label, found, no_path)) continue;
+    for (const Move& m : plan.moves) EXPECT_EQ(m.type, MoveType::kWalk) << label;
+  }
+  EXPECT_GE(found, 30);
+  EXPECT_GT(no_path, 0);
+}
+
+TEST(FewestMoves, AGoalRegionCostsTheFewestMovesToAnyOfItsConfigurations) {
+  // head_on: the head's two poles given, the tail free. The fewest moves to
+  // the region are the least breadth-first distance to any legal
+  // configuration in it, and the plan ends in it.
+  int found = 0, no_path = 0;
+  for (std::uint64_t seed = 1; seed < 400 && found < 40; ++seed) {
+    Scene scene = randomLayout(seed);
+    if (seed % 2 == 0) scene.moves.jumps = false;
+    const IndependentBfs bfs(sceneToJson(scene));
+    const auto legal = bfs.legalConfigurations();
+    if (legal.size() < 2) continue;
+    Random r{seed * 15485863};
+    const auto start = legal[static_cast<std::size_t>(r.below(static_cast<int>(legal.size())))];
+    const auto target = legal[static_cast<std::size_t>(r.below(static_cast<int>(legal.size())))];
+    const GoalRegion region = GoalRegion::headOn(target[0], target[1]);
+    const std::vector<int> d = bfs.distances(start);
+    int fewest = -1;
+    for (const auto& q : legal)
+      if (q[0] == target[0] && q[1] == target[1]) {
+        const int k = d[static_cast<std::size_t>(bfs.encode(q))];
+        if (k >= 0 && (fewest < 0 || k < fewest)) fewest = k;
+      }
+    scene.start = {start[0], start[1], start[2], start[3]};
+    scene.goal = {target[0], target[1], target[2], target[3]};
+    const PoleGraph graph(scene);
+    const ConfigurationChecker checker(scene);
+    const MoveGenerator moves(scene, graph, checker);
+    std::array<PotentialField, 4> fields;
+    for (std::size_t f = 0; f < 4; ++f)
+      fields[f] = PotentialField::spread(scene, graph, scene.goal[f], PotentialMetric::kDistance);
+    const CostModel cost(scene, fields, scene.start, scene.goal);
+    const MoveDistance distance(graph, region);
+    EXPECT_EQ(distance.hops(kTailLeft, scene.start[kTailLeft]), 0u);
+    const Plan plan = fewestMovesSearch(checker, moves, cost, distance, scene.start, region, 2'000'000);
+    const std::string label = "seed " + std::to_string(seed) + ", expected " + std::to_string(fewest);
+    if (!hasTheFewestMoves(plan, fewest, label, found, no_path)) continue;
+    ASSERT_FALSE(plan.configurations.empty());
+    EXPECT_TRUE(region.contains(plan.configurations.back())) << label;
+    EXPECT_EQ(plan.goal, plan.configurations.back()) << label;
+    for (std::size_t k = 0; k < plan.moves.size(); ++k)
+      EXPECT_TRUE(moves.isLegalMove(plan.configurations[k], plan.moves[k], plan.configurations[k + 1]))
+          << label;
+  }
+  EXPECT_GE(found, 30);
+}
+
 TEST(FewestMoves, AnytimeSolutionsKeepTheirBound) {
   const std::vector<Case> cases = randomCases(30);
   int improved = 0;
@@ -305,7 +392,7 @@ TEST(FewestMoves, AnytimeSolutionsKeepTheirBound) {
   std::printf("%d of the layouts improved after the first anytime solution\n", improved);
 
   // On the demo scene the first solution is longer than the last.
-  Scene scene = loadScene(test::scenePath("default.json"));
+  Scene scene = loadScene(test::scenePath("travel.json"));
   scene.planner.search = SearchKind::kFewestMoves;
   const Plan fewest = planScene(scene);
   scene.planner.epsilon = 3.0;
@@ -401,7 +488,7 @@ TEST(FewestMoves, HeuristicNeverExceedsTheTrueRemainingMoves) {
 }
 
 TEST(FewestMoves, ShippedScenesAreLegalAndNoLongerThanBestFirst) {
-  for (const char* file : {"default.json", "competition21.json", "lane.json", "grid.json", "gap.json",
+  for (const char* file : {"travel.json", "competition21.json", "lane.json", "grid.json", "gap.json",
                            "curve.json", "ring.json"}) {
     Scene scene = loadScene(test::scenePath(file));
     const Plan best = planScene(scene);

@@ -27,6 +27,7 @@ class Checker {
  public:
   /// `scene`: the resolved scene (liondance scene --resolved).
   explicit Checker(const nlohmann::json& scene) {
+    if (scene.contains("routine")) routine_ = scene["routine"]["steps"];
     for (const auto& p : scene["poles"])
       poles_.push_back({p["x"].get<double>(), p["y"].get<double>(), p["height"].get<double>()});
     const auto& d = scene["dancer"];
@@ -168,7 +169,22 @@ class Checker {
     const auto& cs = plan["configurations"];
     const auto& ms = plan["moves"];
     if (cs.empty()) return "no configurations";
-    if (cs.front() != plan["start"] || cs.back() != plan["goal"]) return "does not run from start to goal";
+    if (routine_.is_null()) {
+      if (cs.front() != plan["start"] || cs.back() != plan["goal"]) return "does not run from start to goal";
+    } else {
+      // A routine: from the start, each travel ending where its step says.
+      if (cs.front() != plan["start"]) return "does not run from the start";
+      if (!plan.contains("steps") || plan["steps"].size() != routine_.size()) return "not one step per routine step";
+      for (const auto& step : plan["steps"]) {
+        const auto& wanted = routine_.at(step["step"].get<std::size_t>());
+        if (!wanted.contains("travel")) continue;
+        const auto& end = cs.at(step["configuration"].get<std::size_t>() + step["move_count"].get<std::size_t>());
+        const auto& travel = wanted["travel"];
+        if (travel.contains("to") ? end != travel["to"]
+                                  : (end[0] != travel["head_on"][0] || end[1] != travel["head_on"][1]))
+          return "travel step " + step["step"].dump() + " does not end where the routine says";
+      }
+    }
     if (ms.size() + 1 != cs.size()) return "moves and configurations disagree";
     for (std::size_t k = 0; k < cs.size(); ++k)
       if (auto e = configuration(cs[k].get<std::array<int, 4>>()); !e.empty())
@@ -181,6 +197,7 @@ class Checker {
   }
 
  private:
+  nlohmann::json routine_;  // the resolved scene's routine steps; null without a routine
   P3 at(int i) const { return poles_.at(static_cast<std::size_t>(i)); }
   static double dist(const P3& a, const P3& b) {
     return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) + (a.z - b.z) * (a.z - b.z));

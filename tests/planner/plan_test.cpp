@@ -13,7 +13,7 @@ namespace liondance {
 namespace {
 
 struct Loaded {
-  Scene scene = loadScene(test::scenePath("default.json"));
+  Scene scene = loadScene(test::scenePath("travel.json"));
   Plan plan = planScene(scene);
   nlohmann::json json = planToJson(plan, false);
 };
@@ -32,7 +32,7 @@ TEST(PlanFile, ContractKeys) {
   const nlohmann::json& j = l.json;
   EXPECT_EQ(j["format"], "liondance-plan/1.2");
   EXPECT_EQ(j["search"], nlohmann::json({{"kind", "best_first"}}));
-  EXPECT_EQ(j["scene"], "default");
+  EXPECT_EQ(j["scene"], "travel");
   EXPECT_EQ(j["program"], std::string("liondance ") + kVersion);
   EXPECT_EQ(j["overrides"], nlohmann::json::array());
   EXPECT_EQ(j["status"], "found");
@@ -66,8 +66,8 @@ TEST(PlanFile, ReadsVersionOneZeroWithItsOwnKeys) {
   EXPECT_NE(errorOf(j, l.scene).find("p.json: /program: unknown key"), std::string::npos)
       << errorOf(j, l.scene);
   j = l.json;
-  j["format"] = "liondance-plan/1.3";
-  EXPECT_NE(errorOf(j, l.scene).find("version 1.3 is newer than this program reads (1.2)"),
+  j["format"] = "liondance-plan/1.4";
+  EXPECT_NE(errorOf(j, l.scene).find("version 1.4 is newer than this program reads (1.3)"),
             std::string::npos);
 }
 
@@ -88,7 +88,7 @@ TEST(PlanFile, ReadsVersionOneOneWithItsOwnKeys) {
 }
 
 TEST(PlanFile, RecordsWhichSearchMadeIt) {
-  Scene scene = loadScene(test::scenePath("default.json"));
+  Scene scene = loadScene(test::scenePath("travel.json"));
   scene.planner.search = SearchKind::kFewestMoves;
   scene.planner.epsilon = 3.0;
   const Plan plan = planScene(scene);
@@ -110,9 +110,9 @@ TEST(PlanFile, RecordsWhichSearchMadeIt) {
 }
 
 TEST(PlanFile, RecordsTheOverridesOfItsScene) {
-  nlohmann::json doc = readJsonFile(test::scenePath("default.json"));
+  nlohmann::json doc = readJsonFile(test::scenePath("travel.json"));
   const Scene scene =
-      parseScene(doc, "default.json",
+      parseScene(doc, "travel.json",
                  {parseSceneOverride("/moves/turn_threshold_deg=30"), parseSceneOverride("/name=demo")});
   const nlohmann::json j = planToJson(planScene(scene), false);
   EXPECT_EQ(j["overrides"], nlohmann::json({"/moves/turn_threshold_deg=30", "/name=\"demo\""}));
@@ -132,7 +132,7 @@ TEST(PlanFile, RejectsWhatDoesNotFitTheScene) {
   j["format"] = "liondance-plan/0";
   EXPECT_EQ(errorOf(j, l.scene),
             "p.json: /format: version 0.0 of \"liondance-plan/0\" is not one this program reads (it reads "
-            "versions 1.0 to 1.2)");
+            "versions 1.0 to 1.3)");
   j = l.json;
   j["configurations"][1][0] = 99;
   EXPECT_EQ(errorOf(j, l.scene),

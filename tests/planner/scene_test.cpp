@@ -2,12 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
 #include "liondance/base/json.h"
 #include "liondance/planner/geometry.h"
+#include "liondance/planner/plan.h"
+#include "liondance/planner/search.h"
 #include "test_scenes.h"
 
 namespace liondance {
@@ -322,6 +325,65 @@ TEST(SceneOverride, SetsFieldsInOrderAndRecordsThem) {
   EXPECT_EQ(scene.render["width"], 320);
   EXPECT_EQ(scene.overrides.size(), 6u);
   EXPECT_EQ(scene.overrides[4], "/name=\"demo\"");
+}
+
+Scene withOverrides(const std::string& name, const std::vector<std::string>& sets) {
+  std::vector<SceneOverride> overrides;
+  for (const std::string& t : sets) overrides.push_back(parseSceneOverride(t));
+  return parseScene(readJsonFile(test::scenePath(name)), name, overrides);
+}
+
+TEST(SceneOverride, AnArrayTheFileLeavesOutIsFilledWithItsDefaultFirst) {
+  // default.json writes no planner section: the weights are [1, 1, 1, 4].
+  ASSERT_FALSE(readJsonFile(test::scenePath("default.json")).contains("planner"));
+  const Scene one = withOverrides("default.json", {"/planner/weights/3=8"});
+  const Scene all = withOverrides("default.json", {"/planner/weights=[1, 1, 1, 8]"});
+  EXPECT_EQ(one.planner.weights, (std::array<double, 4>{1, 1, 1, 8}));
+  EXPECT_EQ(sceneToJson(one), sceneToJson(all));
+  EXPECT_EQ(one.overrides, std::vector<std::string>{"/planner/weights/3=8"});  // recorded as given
+  nlohmann::json a = planToJson(planScene(one), false), b = planToJson(planScene(all), false);
+  a.erase("overrides");
+  b.erase("overrides");
+  EXPECT_EQ(a, b);
+  // Later overrides see the earlier ones: the second index refines the first's fill.
+  EXPECT_EQ(withOverrides("default.json", {"/planner/weights/0=2", "/planner/weights/3=8"}).planner.weights,
+            (std::array<double, 4>{2, 1, 1, 8}));
+  // A null in the file is left out too.
+  nlohmann::json doc = readJsonFile(test::scenePath("default.json"));
+  doc["planner"] = {{"weights", nullptr}};
+  EXPECT_EQ(parseScene(doc, "default.json", {parseSceneOverride("/planner/weights/1=3")}).planner.weights,
+            (std::array<double, 4>{1, 3, 1, 4}));
+}
+
+TEST(SceneOverride, WhatTheFileWritesStaysAsWritten) {
+  // A generator is not expanded: its fields are overridden in place.
+  const Scene grid = withOverrides("grid.json", {"/poles/0/rows=9"});
+  EXPECT_EQ(grid.poles.size(), 9u * 8u);
+  // An object the file leaves out starts empty, so the dancer's proportions
+  // still follow an overridden leg length.
+  const Scene longer = withOverrides("default.json", {"/dancer/leg_length=1.1"});
+  nlohmann::json doc = readJsonFile(test::scenePath("default.json"));
+  doc["dancer"] = {{"leg_length", 1.1}};
+  EXPECT_EQ(sceneToJson(longer), sceneToJson(parseScene(doc, "default.json")));
+  // A one-value base list (the old workaround) still works and still counts.
+  EXPECT_NE(
+      overrideError({"/planner/weights=[1]", "/planner/weights/3=8"}).find("past the end of an array of 1"),
+      std::string::npos);
+}
+
+TEST(SceneOverride, ImpossiblePathsAreStillErrors) {
+  EXPECT_NE(
+      overrideError({"/planner/weights/9=1"}).find("/planner/weights/9 is past the end of an array of 4"),
+      std::string::npos)
+      << overrideError({"/planner/weights/9=1"});
+  EXPECT_NE(overrideError({"/planner/weights/x=1"}).find("indexes an array with \"x\""), std::string::npos);
+  EXPECT_NE(overrideError({"/planner/max_expansions/0=1"})
+                .find("/planner/max_expansions is number, not an object or array"),
+            std::string::npos)
+      << overrideError({"/planner/max_expansions/0=1"});
+  // A section nobody knows gets no defaults: checked like the file.
+  EXPECT_NE(overrideError({"/plannr/weights/3=8"}).find("unknown key \"plannr\""), std::string::npos)
+      << overrideError({"/plannr/weights/3=8"});
 }
 
 }  // namespace

@@ -43,7 +43,10 @@ TEST_P(ScenePlans, StatusAndIndependentRecheck) {
 
 INSTANTIATE_TEST_SUITE_P(
     Scenes, ScenePlans,
-    ::testing::Values(SceneExpectation{"default.json", SearchStatus::kFound, 1, 1, 1},
+    ::testing::Values(SceneExpectation{"default.json", SearchStatus::kFound, 5, 2, 2},
+                      SceneExpectation{"travel.json", SearchStatus::kFound, 1, 1, 1},
+                      SceneExpectation{"routine_competition.json", SearchStatus::kFound, 0, 2, 1},
+                      SceneExpectation{"routine_walk.json", SearchStatus::kFound, 10, 0, 2},
                       SceneExpectation{"competition21.json", SearchStatus::kFound, 0, 1, 0},
                       SceneExpectation{"lane.json", SearchStatus::kFound, 5, 0, 0},
                       SceneExpectation{"grid.json", SearchStatus::kFound, 0, 0, 0},
@@ -141,7 +144,7 @@ TEST(Search, FollowsTheCheapestConfigurationFirst) {
 }
 
 TEST(Search, IsDeterministic) {
-  for (const char* file : {"default.json", "grid.json", "curve.json"}) {
+  for (const char* file : {"default.json", "travel.json", "grid.json", "curve.json"}) {
     const Scene scene = loadScene(test::scenePath(file));
     EXPECT_EQ(planToJson(planScene(scene), false).dump(), planToJson(planScene(scene), false).dump()) << file;
   }

@@ -97,8 +97,8 @@ const std::map<std::string, int> kExpected = {
     {"square6400/walks fewest_moves", 235},
     {"competition21 best_first", 3},
     {"competition21 fewest_moves", 3},
-    {"default best_first", 7},
-    {"default fewest_moves", 5},
+    {"travel best_first", 7},
+    {"travel fewest_moves", 5},
     {"ring best_first", 9},
     {"ring fewest_moves", 5},
 };
@@ -223,7 +223,7 @@ BENCHMARK_CAPTURE(BM_SceneFile, competition21, "competition21.json")
     ->Arg(1)
     ->ArgName("search")
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_SceneFile, default, "default.json")
+BENCHMARK_CAPTURE(BM_SceneFile, travel, "travel.json")
     ->Arg(0)
     ->Arg(1)
     ->ArgName("search")

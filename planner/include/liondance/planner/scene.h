@@ -5,6 +5,8 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,6 +14,7 @@
 
 #include "liondance/base/settings_table.h"
 #include "liondance/planner/configuration.h"
+#include "liondance/planner/routine.h"
 #include "liondance/planner/search_kind.h"
 
 namespace liondance {
@@ -105,7 +108,12 @@ struct Scene {
   MoveLimits moves;
   PlannerSettings planner;
   Configuration start{};
+  /// The goal of a scene without a routine. With a routine `goal` is optional
+  /// in the file; when absent here it is the start (the routine's travels
+  /// say where the lion goes).
   Configuration goal{};
+  /// The performance (README "The routine"); absent: one travel start → goal.
+  std::optional<Routine> routine;
   /// Sections owned by later stages, kept raw (always JSON objects) and
   /// parsed by those stages with the same error conventions.
   nlohmann::json animation = nlohmann::json::object();
@@ -140,15 +148,30 @@ struct SceneOverride {
 /// Parses "POINTER=VALUE"; InputError naming the setting `setting` (the
 /// command line maps "overrides" to --set) when it is not one.
 SceneOverride parseSceneOverride(const std::string& text, const std::string& setting = "overrides");
-/// Sets each override's field in `document` (creating missing objects on the
-/// way). InputError naming `setting` and the override when its path cannot
-/// exist (through a number or a string, past an array's end).
+/// The document as `liondance scene --resolved` writes it, for a document as
+/// written (null when it cannot be resolved): where overrides find the
+/// defaults of what a file leaves out.
+using SceneResolver = std::function<nlohmann::json(const nlohmann::json& document)>;
+/// Sets each override's field in `document`. Where the path passes through
+/// a field the document leaves out (or null), that field is filled with its
+/// default first: an array with its resolved value (so `/planner/weights/3`
+/// works on a scene that writes no weights), an object as an empty one (its
+/// fields stay defaulted, so defaults that follow other fields still do);
+/// `resolved` (called at most once an override, and only then) gives the
+/// defaults, none without it. Nothing else changes (generators stay
+/// generators). InputError naming `setting` and the override when its path
+/// cannot exist (through a number or a string, past an array's end).
 void applySceneOverrides(nlohmann::json& document, const std::vector<SceneOverride>& overrides,
-                         const std::string& setting = "overrides");
+                         const std::string& setting = "overrides", const SceneResolver& resolved = nullptr);
 /// Parses `document` with `overrides` applied, checked exactly like the file;
-/// the scene records the overrides.
+/// the scene records the overrides. The defaults that overrides fill in come
+/// from `resolved` (default: the planner's sections, sceneToJson; the command
+/// line adds the animation and render sections).
 Scene parseScene(nlohmann::json document, const std::string& file,
-                 const std::vector<SceneOverride>& overrides);
+                 const std::vector<SceneOverride>& overrides, const SceneResolver& resolved = nullptr);
+/// The resolver of `file`'s documents by the planner's own sections
+/// (sceneToJson of the parsed document); null where it does not parse.
+SceneResolver plannerSceneResolver(const std::string& file);
 /// The scene with generators expanded and every default filled in; parsing
 /// it again gives the same scene.
 nlohmann::json sceneToJson(const Scene& scene);

@@ -24,11 +24,20 @@ Motion animate(const Scene& scene, const Plan& plan, const AnimationSettings& se
   motion.scene = scene.name;
   motion.overrides = scene.overrides;
   motion.fps = settings.fps;
-  int last_move = -1;
-  for (const Segment& seg : timeline.segments) {
-    if (seg.turn && seg.move != last_move) motion.events.push_back({seg.first_frame, seg.move, "turn", 0});
-    last_move = seg.move;
-    motion.events.push_back({seg.first_frame, seg.move, eventType(seg), seg.phase});
+  if (timeline.beat > 0.0) {
+    // A routine: every event on its beat, at the frame nearest the beat's time.
+    motion.tempo_bpm = timeline.tempo_bpm;
+    for (const TimelineEvent& e : timeline.events)
+      motion.events.push_back({nearestFrame(timeline, e.time), e.move, e.type, e.phase, e.beat, e.name});
+    if (timeline.green) motion.green_rod = timeline.green->rod;
+  } else {
+    int last_move = -1;
+    for (const Segment& seg : timeline.segments) {
+      if (seg.turn && seg.move != last_move)
+        motion.events.push_back({seg.first_frame, seg.move, "turn", 0, -1, ""});
+      last_move = seg.move;
+      motion.events.push_back({seg.first_frame, seg.move, eventType(seg), seg.phase, -1, ""});
+    }
   }
   motion.frames.reserve(static_cast<std::size_t>(timeline.frame_count));
   for (int i = 0; i < timeline.frame_count; ++i) motion.frames.push_back(sampleFrame(rig, timeline, i));

@@ -4,11 +4,13 @@
 
 #include "expression.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
 #include "curves.h"
 #include "liondance/base/split_mix64.h"
+#include "segment_drive.h"
 
 namespace liondance {
 
@@ -28,8 +30,75 @@ double jitter(std::uint64_t k) {
 
 /// The head dancer's take-off and landing in a jump segment (s).
 void jumpTimes(const AnimationSettings& a, const Segment& seg, double& takeoff, double& landing) {
-  takeoff = seg.start + seg.jump[0].delay + a.jump_crouch_duration + a.jump_push_duration;
+  takeoff = seg.start + seg.jump[0].delay + seg.crouch_duration + a.jump_push_duration;
   landing = takeoff + seg.flight;
+}
+
+/// A gesture's expression: the jaw it asks for and how much (jaw_weight),
+/// eyelids likewise, and whether the eyes stay wide open (no blinks).
+struct GestureFace {
+  double jaw = 0.0, jaw_weight = 0.0;
+  double eyelids = 0.0, eyelid_weight = 0.0;
+  double wide = 0.0;
+};
+
+GestureFace gestureFace(const Timeline& timeline, const Segment& seg, double t) {
+  GestureFace f;
+  if (seg.kind != SegmentKind::kGesture || seg.duration <= 0) return f;
+  const double tau = std::clamp(t - seg.start, 0.0, seg.duration);
+  const double u = tau / seg.duration;
+  const double beat = timeline.beat > 0 ? timeline.beat : 0.5;
+  const double beats = seg.duration / beat;
+  const double e = envelope(u, 0.15, 0.15);
+  switch (seg.act) {
+    case Act::kBow:
+      f = {0.12, e, 0.0, 0.0, 0.0};
+      break;
+    case Act::kShake:
+      f = {0.5 + 0.4 * std::sin(2 * kPi * 2 * beats * u), e, 0.0, 0.0, e};
+      break;
+    case Act::kLook:
+      f = {0.35, e, 0.0, 0.0, e};
+      break;
+    case Act::kLick:
+      f = {0.6 + 0.3 * std::sin(2 * kPi * 2 * beats * u), e, 0.0, 0.0, 0.0};
+      break;
+    case Act::kSleep: {
+      const double shut = seg.times == 1 ? smoothstep(u / 0.25) : envelope(u, 0.25, 0.25);
+      f = {0.08, shut, 1.0, shut, shut};
+      break;
+    }
+    case Act::kWake: {
+      // The eyes open (from sleep), then flash wide through the shiver.
+      const double shut = seg.times == 1 ? 1.0 - smoothstep(u / 0.3) : 0.0;
+      const double snap = u > 0.35 ? 0.3 + 0.3 * std::sin(2 * kPi * 7.0 * tau) : 0.08;
+      f = {snap, envelope(u, 0.05, 0.2), 1.0, shut, envelope(u, 0.3, 0.2)};
+      break;
+    }
+    case Act::kRise:
+      f = {0.6, e, 0.0, 0.0, e};
+      break;
+    case Act::kGreenRise:
+      // Opens wide towards the bunch.
+      f = {0.95, smoothstep(u / 0.4), 0.0, 0.0, smoothstep(u / 0.4)};
+      break;
+    case Act::kPull:
+      // The bite: snaps shut on the bunch (60 ms) and holds it.
+      f = {0.95 - 0.83 * clamp01(tau / 0.06), 1.0, 0.0, 0.0, 1.0};
+      break;
+    case Act::kChew:
+      f = {0.12 + 0.3 * (0.5 - 0.5 * std::cos(2 * kPi * 2 * beats * u)), 1.0, 0.0, 0.0, 0.0};
+      break;
+    case Act::kSpit:
+      // Gapes at the spit, then eases back to work.
+      f = {0.12 + 0.88 * std::sin(kPi * std::min(1.0, u / 0.5)), 1.0 - smoothstep((u - 0.5) / 0.5), 0.0, 0.0,
+           0.0};
+      if (u > 0.5) f.jaw = 0.12;
+      break;
+    case Act::kNone:
+      break;
+  }
+  return f;
 }
 
 }  // namespace
@@ -81,6 +150,18 @@ LionExpression expressionAt(const Timeline& timeline, double t) {
     blink = std::max(blink, pulse(t - centre, 0.5 * a.blink_duration));
   }
   LionExpression e;
+  if (timeline.beat > 0.0) {
+    const Segment& seg = timeline.segmentAtTime(t);
+    if (seg.kind == SegmentKind::kGesture) {
+      const GestureFace g = gestureFace(timeline, seg, t);
+      jaw += (g.jaw - jaw) * g.jaw_weight;
+      eyes_wide = std::max(eyes_wide, g.wide);
+      e.jaw = clamp01(jaw);
+      const double lids = std::max(blink * (1.0 - eyes_wide), impact);
+      e.eyelids = clamp01(lids + (g.eyelids - lids) * g.eyelid_weight);
+      return e;
+    }
+  }
   e.jaw = clamp01(jaw);
   e.eyelids = clamp01(std::max(blink * (1.0 - eyes_wide), impact));
   return e;

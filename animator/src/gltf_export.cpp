@@ -1,8 +1,11 @@
 #include "liondance/animator/gltf_export.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -131,7 +134,192 @@ void push(std::vector<float>& out, const glm::dquat& q) {
   for (double c : {q.x, q.y, q.z, q.w}) out.push_back(static_cast<float>(c));
 }
 
+/// The cylinder from `a` to `b` of `radius`: rotation from z, hemisphere kept by `previous`.
+Trs segment(const glm::dvec3& a, const glm::dvec3& b, double radius, const glm::dquat& previous) {
+  const glm::dvec3 v = b - a;
+  const double l = glm::length(v);
+  Trs t;
+  t.translation = a;
+  t.rotation = l > 0.0 ? rotationFromZ(v / l, previous) : previous;
+  t.scale = {radius, radius, l};
+  return t;
+}
+
+/// The green's nodes (gltf_export.h): the stand, the cord, the bunch and the leaves.
+void exportGreen(GlbBuilder& b, const Motion& motion, const GreenLook& look,
+                 const std::function<void(int, const char*, const std::vector<float>&, int)>& channel,
+                 std::vector<int>& children) {
+  GlbWriter& w = b.writer();
+  const auto placed = [&](const std::string& name, const Trs& t) {
+    const int n = b.node(name, -1, glm::dvec3(1.0));
+    GlbNode& node = w.node(n);
+    node.translation = {t.translation.x, t.translation.y, t.translation.z};
+    const glm::dquat q = glm::normalize(t.rotation);
+    if (q != glm::dquat(1.0, 0.0, 0.0, 0.0)) node.rotation = {q.x, q.y, q.z, q.w};
+    if (t.scale != glm::dvec3(1.0)) node.scale = {t.scale.x, t.scale.y, t.scale.z};
+    children.push_back(n);
+    return n;
+  };
+  // Meshes are made on first use: the validator warns of unused ones.
+  std::vector<int> rod_meshes, ring_meshes, cord_meshes, bunch_meshes, leaf_meshes;
+  const auto meshes = [&](std::vector<int>& made, const Model& model) -> const std::vector<int>& {
+    if (made.empty() && !model.parts.empty()) made = b.meshes(model, glm::vec3(0.0f), glm::vec4(1.0f), "");
+    return made;
+  };
+
+  if (motion.green_rod) {
+    int rings = 0;
+    for (const GreenStandPiece& piece : greenStand(*motion.green_rod, look)) {
+      const bool ring = piece.kind == GreenStandPiece::kRing;
+      const std::string name = piece.kind == GreenStandPiece::kRod ? "green_rod"
+                               : ring ? "green_rod.ring." + std::to_string(rings++)
+                                      : "green_rod.arm";
+      const int n = placed(name, piece.trs);
+      const Model& model = ring ? look.ring : look.rod;
+      b.attach(n, model, meshes(ring ? ring_meshes : rod_meshes, model), name + "/");
+    }
+  }
+
+  bool any_green = false, any_cord = false;
+  std::size_t leaves = 0;
+  for (const MotionFrame& f : motion.frames) {
+    if (f.green) {
+      any_green = true;
+      any_cord = any_cord || (motion.green_rod && f.green->on_rod);
+    }
+    leaves = std::max(leaves, f.leaves.size());
+  }
+
+  // Animated TRS of a node over the frames: `at(f)` the frame's transform, or
+  // none where the piece is absent, there drawn at scale 0 with the nearest
+  // pose it has (the last one before, else the first one after).
+  const auto animated = [&](const std::string& name,
+                            const std::function<std::optional<Trs>(std::size_t)>& at) {
+    const std::size_t frames = motion.frames.size();
+    std::vector<std::optional<Trs>> poses(frames);
+    std::optional<Trs> first;
+    for (std::size_t i = 0; i < frames; ++i) {
+      poses[i] = at(i);
+      if (poses[i] && !first) first = poses[i];
+    }
+    std::vector<float> t, r, sc;
+    Trs last = first.value_or(Trs{});
+    glm::dquat previous(1.0, 0.0, 0.0, 0.0);
+    for (std::size_t i = 0; i < frames; ++i) {
+      Trs now = last;
+      if (poses[i]) {
+        now = *poses[i];
+        last = now;
+      } else {
+        now.scale = glm::dvec3(0.0);
+      }
+      glm::dquat q = glm::normalize(now.rotation);
+      if (glm::dot(q, previous) < 0) q = -q;
+      previous = q;
+      push(t, now.translation);
+      push(r, q);
+      push(sc, now.scale);
+    }
+    const int n = b.node(name, -1, glm::dvec3(1.0));
+    channel(n, "translation", t, 3);
+    channel(n, "rotation", r, 4);
+    channel(n, "scale", sc, 3);
+    children.push_back(n);
+    return n;
+  };
+
+  if (any_cord) {
+    glm::dquat previous(1.0, 0.0, 0.0, 0.0);
+    const int n = animated("green_cord", [&](std::size_t i) -> std::optional<Trs> {
+      const MotionFrame& f = motion.frames[i];
+      const Trs cord = greenCord(*motion.green_rod, f.green ? &*f.green : nullptr, look, previous);
+      previous = cord.rotation;
+      return cord;
+    });
+    b.attach(n, look.cord, meshes(cord_meshes, look.cord), "green_cord/");
+  }
+  if (any_green) {
+    const int n = animated("green", [&](std::size_t i) -> std::optional<Trs> {
+      const MotionFrame& f = motion.frames[i];
+      if (!f.green) return std::nullopt;
+      return greenBunch(*f.green);
+    });
+    b.attach(n, look.bunch, meshes(bunch_meshes, look.bunch), "green/");
+  }
+  for (std::size_t k = 0; k < leaves; ++k) {
+    const std::string name = "green.leaf." + std::to_string(k);
+    const int n = animated(name, [&](std::size_t i) -> std::optional<Trs> {
+      const MotionFrame& f = motion.frames[i];
+      if (k >= f.leaves.size()) return std::nullopt;
+      return greenLeaf(f.leaves[k]);
+    });
+    b.attach(n, look.leaf, meshes(leaf_meshes, look.leaf), name + "/");
+  }
+}
+
 }  // namespace
+
+glm::dmat4 Trs::matrix() const {
+  return glm::scale(glm::translate(glm::dmat4(1.0), translation) * glm::mat4_cast(rotation), scale);
+}
+
+std::vector<GreenStandPiece> greenStand(const GreenRod& rod, const GreenLook& look) {
+  std::vector<GreenStandPiece> out;
+  const glm::dvec3 axis = rod.tip - rod.base;
+  const double length = glm::length(axis);
+  if (length < 1e-6) return out;
+  const glm::dquat identity(1.0, 0.0, 0.0, 0.0);
+  out.push_back({GreenStandPiece::kRod, segment(rod.base, rod.tip, look.rod_radius, identity)});
+  if (look.ring_spacing > 0.0) {
+    const glm::dvec3 along = axis / length;
+    for (double s = look.ring_spacing; s < length - 0.5 * look.ring_spacing; s += look.ring_spacing) {
+      const glm::dvec3 c = rod.base + s * along;
+      out.push_back(
+          {GreenStandPiece::kRing, segment(c - 0.5 * look.ring_length * along,
+                                           c + 0.5 * look.ring_length * along, look.ring_radius, identity)});
+    }
+  }
+  const glm::dvec3 top = greenCordTop(rod);
+  if (top != rod.tip)
+    out.push_back({GreenStandPiece::kArm, segment(rod.tip, top, look.arm_radius, identity)});
+  return out;
+}
+
+glm::dvec3 greenCordTop(const GreenRod& rod) {
+  const glm::dvec3 above(rod.hang.x, rod.hang.y, rod.tip.z);
+  return glm::length(above - rod.tip) > 0.02 ? above : rod.tip;
+}
+
+Trs greenCord(const GreenRod& rod, const GreenPose* green, const GreenLook& look,
+              const glm::dquat& previous) {
+  if (!green || !green->on_rod) {
+    Trs none;
+    none.translation = greenCordTop(rod);
+    none.rotation = previous;
+    none.scale = glm::dvec3(0.0);
+    return none;
+  }
+  const glm::dvec3 tied =
+      green->position + green->rotation * glm::dvec3(0.0, 0.0, look.bunch_top * green->scale);
+  Trs cord = segment(greenCordTop(rod), tied, look.cord_radius, previous);
+  if (cord.scale.z < 1e-6) cord.scale = glm::dvec3(0.0);
+  return cord;
+}
+
+Trs greenBunch(const GreenPose& green) {
+  Trs t;
+  t.translation = green.position;
+  t.rotation = glm::normalize(green.rotation);
+  t.scale = glm::dvec3(std::max(green.scale, 0.0));
+  return t;
+}
+
+Trs greenLeaf(const LeafPose& leaf) {
+  Trs t;
+  t.translation = leaf.position;
+  t.rotation = glm::normalize(leaf.rotation);
+  return t;
+}
 
 void exportGlb(const std::string& path, const Scene& scene, const Motion& motion, const ExportLook& look) {
   if (motion.frames.empty()) throw std::runtime_error("cannot export a motion without frames to " + path);
@@ -338,6 +526,8 @@ void exportGlb(const std::string& path, const Scene& scene, const Motion& motion
       scene_nodes.push_back(w.addNode(node));
     }
   }
+
+  exportGreen(b, motion, look.green, channel, children);
 
   w.node(root_node).children = children;
   w.addScene(motion.scene, scene_nodes);

@@ -54,6 +54,17 @@ class FrameWriter {
     number(p.z, 5);
     out_ += ']';
   }
+  void quaternion(const glm::dquat& q) {
+    out_ += '[';
+    number(q.x, 7);
+    out_ += ',';
+    number(q.y, 7);
+    out_ += ',';
+    number(q.z, 7);
+    out_ += ',';
+    number(q.w, 7);
+    out_ += ']';
+  }
   void contact(PoleIndex pole) { out_ += pole == kNoPole ? std::string("null") : std::to_string(pole); }
   void dancer(const DancerPose& pose) {
     out_ += "{\"joints\":[";
@@ -67,7 +78,8 @@ class FrameWriter {
     contact(pose.contact_right);
     out_ += "}}";
   }
-  void frame(const MotionFrame& f) {
+  /// `routine`: the 1.3 keys (the green and the leaves) are written.
+  void frame(const MotionFrame& f, bool routine) {
     out_ += "{\"time\":";
     number(f.time, 9);
     out_ += ",\"head\":";
@@ -94,7 +106,29 @@ class FrameWriter {
       if (i) out_ += ',';
       point(f.body[i]);
     }
-    out_ += "]}";
+    out_ += ']';
+    if (routine && f.green) {
+      out_ += ",\"green\":{\"position\":";
+      point(f.green->position);
+      out_ += ",\"rotation\":";
+      quaternion(f.green->rotation);
+      out_ += ",\"scale\":";
+      number(f.green->scale, 5);
+      out_ += f.green->on_rod ? ",\"on_rod\":true}" : ",\"on_rod\":false}";
+    }
+    if (routine && !f.leaves.empty()) {
+      out_ += ",\"leaves\":[";
+      for (std::size_t i = 0; i < f.leaves.size(); ++i) {
+        if (i) out_ += ',';
+        out_ += "{\"position\":";
+        point(f.leaves[i].position);
+        out_ += ",\"rotation\":";
+        quaternion(f.leaves[i].rotation);
+        out_ += '}';
+      }
+      out_ += ']';
+    }
+    out_ += '}';
   }
 
  private:
@@ -117,8 +151,9 @@ class MotionReader {
     if (!document.is_object()) throw InputError(file_, "", "a motion document must be a JSON object");
     ObjectReader root(document, file_, "");
     root.required("format");
-    version_ = parseFormat(root.string("format", ""), "motion",
-                           {kMotionFormat10, kMotionFormat11, kMotionFormat}, file_, "/format");
+    version_ =
+        parseFormat(root.string("format", ""), "motion",
+                    {kMotionFormat10, kMotionFormat11, kMotionFormat12, kMotionFormat13}, file_, "/format");
 
     Motion m;
     root.required("scene");
@@ -129,6 +164,11 @@ class MotionReader {
     }
     root.required("fps");
     m.fps = root.positive("fps", 0.0);
+    if (kMotionFormat13 <= version_) {  // 1.3: a routine's beat and green
+      root.required("tempo_bpm");
+      m.tempo_bpm = root.number("tempo_bpm", 0.0, 1.0, 1000.0);
+      if (const nlohmann::json* rod = root.raw("green_rod")) m.green_rod = readRod(*rod);
+    }
     root.number("duration", 0.0, 0.0);
     readJoints(root.required("joints"));
     if (const nlohmann::json* bones = root.raw("bones")) readBones(*bones);
@@ -204,10 +244,64 @@ class MotionReader {
     for (const char* key : {"frame", "move", "type", "phase"}) r.required(key);
     e.frame = static_cast<int>(r.integer("frame", 0, 0, INT_MAX));
     e.move = static_cast<int>(r.integer("move", 0, -1, INT_MAX));
-    e.type = r.string("type", "", {"hold", "walk", "jump", "turn"});
+    if (kMotionFormat13 <= version_) {  // 1.3: a routine's events, each on its beat
+      e.type = r.string("type", "",
+                        {"hold", "walk", "jump", "turn", "takeoff", "landing", "gesture", "green", "bite",
+                         "pull", "chew", "spit"});
+      r.required("beat");
+      e.beat = static_cast<int>(r.integer("beat", -1, -1, INT_MAX));
+      e.name = r.string("name", "");
+    } else {
+      e.type = r.string("type", "", {"hold", "walk", "jump", "turn"});
+    }
     e.phase = static_cast<int>(r.integer("phase", 0, 0, 2));
     r.finish();
     return e;
+  }
+
+  glm::dquat quaternion(ObjectReader& r, const char* key) const {
+    const auto q = numbers<4>(r.required(key), r.pointer(), std::string(key), "a quaternion [x, y, z, w]");
+    return glm::dquat(q[3], q[0], q[1], q[2]);
+  }
+
+  GreenRod readRod(const nlohmann::json& v) const {
+    ObjectReader r(v, file_, "/green_rod");
+    GreenRod rod;
+    r.required("pole");
+    rod.pole = static_cast<PoleIndex>(r.integer("pole", 0, 0, INT32_MAX));
+    rod.base = point(r.required("base"), r.pointer(), std::string("base"));
+    rod.tip = point(r.required("tip"), r.pointer(), std::string("tip"));
+    rod.hang = point(r.required("hang"), r.pointer(), std::string("hang"));
+    r.finish();
+    return rod;
+  }
+
+  GreenPose readGreen(const nlohmann::json& v, const std::string& pointer) const {
+    ObjectReader r(v, file_, pointer);
+    GreenPose g;
+    g.position = point(r.required("position"), pointer, std::string("position"));
+    g.rotation = quaternion(r, "rotation");
+    r.required("scale");
+    g.scale = r.number("scale", 1.0, 0.0, 1.0);
+    r.required("on_rod");
+    g.on_rod = r.boolean("on_rod", true);
+    r.finish();
+    return g;
+  }
+
+  std::vector<LeafPose> readLeaves(const nlohmann::json& v, const std::string& pointer) const {
+    if (!v.is_array()) throw InputError(file_, pointer, "must be an array of leaves");
+    std::vector<LeafPose> leaves;
+    leaves.reserve(v.size());
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      ObjectReader r(v[i], file_, childPointer(pointer, i));
+      LeafPose leaf;
+      leaf.position = point(r.required("position"), r.pointer(), std::string("position"));
+      leaf.rotation = quaternion(r, "rotation");
+      r.finish();
+      leaves.push_back(leaf);
+    }
+    return leaves;
   }
 
   PoleIndex contact(ObjectReader& r, const char* key) const {
@@ -248,7 +342,7 @@ class MotionReader {
     const auto q = numbers<4>(lion.required("rotation"), lion.pointer(), std::string("rotation"),
                               "a quaternion [x, y, z, w]");
     frame.lion_head.rotation = glm::dquat(q[3], q[0], q[1], q[2]);
-    if (kMotionFormat <= version_) {  // 1.2: the expression
+    if (kMotionFormat12 <= version_) {  // 1.2: the expression
       lion.required("jaw");
       frame.lion_head.jaw = lion.number("jaw", 0.0, 0.0, 1.0);
       lion.required("eyelids");
@@ -261,6 +355,11 @@ class MotionReader {
     if (!body.is_array()) throw InputError(file_, bp, "must be an array of points");
     frame.body.reserve(body.size());
     for (std::size_t k = 0; k < body.size(); ++k) frame.body.push_back(point(body[k], bp, k));
+    if (kMotionFormat13 <= version_) {  // 1.3: the green and the spat leaves
+      if (const nlohmann::json* green = r.raw("green")) frame.green = readGreen(*green, r.pointerTo("green"));
+      if (const nlohmann::json* leaves = r.raw("leaves"))
+        frame.leaves = readLeaves(*leaves, r.pointerTo("leaves"));
+    }
     r.finish();
     return frame;
   }
@@ -284,11 +383,13 @@ std::string motionToText(const Motion& motion) {
   const auto line = [&text](const char* key, const nlohmann::ordered_json& value) {
     text += std::string("  \"") + key + "\": " + value.dump() + ",\n";
   };
-  line("format", formatString("motion", kMotionFormat));
+  line("format", formatString("motion", motion.tempo_bpm > 0.0 ? kMotionFormat : kMotionFormat12));
   line("scene", motion.scene);
   line("program", motion.program.empty() ? std::string("liondance ") + kVersion : motion.program);
   line("overrides", motion.overrides);
+  const bool routine = motion.tempo_bpm > 0.0;
   line("fps", motion.fps);
+  if (routine) line("tempo_bpm", motion.tempo_bpm);
   line("frame_count", motion.frames.size());
   line("duration", motion.frames.empty() ? 0.0 : rounded(motion.frames.back().time, 1e9));
   nlohmann::ordered_json joints = nlohmann::ordered_json::array();
@@ -305,16 +406,32 @@ std::string motionToText(const Motion& motion) {
     event["move"] = e.move;
     event["type"] = e.type;
     event["phase"] = e.phase;
+    if (routine) {
+      event["beat"] = e.beat;
+      if (!e.name.empty()) event["name"] = e.name;
+    }
     events.push_back(std::move(event));
   }
   line("events", events);
+  if (routine && motion.green_rod) {
+    const GreenRod& rod = *motion.green_rod;
+    const auto at = [](const glm::dvec3& p) {
+      return nlohmann::ordered_json::array({rounded(p.x, 1e5), rounded(p.y, 1e5), rounded(p.z, 1e5)});
+    };
+    nlohmann::ordered_json j = nlohmann::ordered_json::object();
+    j["pole"] = rod.pole;
+    j["base"] = at(rod.base);
+    j["tip"] = at(rod.tip);
+    j["hang"] = at(rod.hang);
+    line("green_rod", j);
+  }
 
   text.reserve(text.size() + motion.frames.size() * 2000);
   text += "  \"frames\": [";
   FrameWriter writer(text);
   for (std::size_t i = 0; i < motion.frames.size(); ++i) {
     text += i ? ",\n    " : "\n    ";
-    writer.frame(motion.frames[i]);
+    writer.frame(motion.frames[i], routine);
   }
   text += motion.frames.empty() ? "]\n}\n" : "\n  ]\n}\n";
   return text;

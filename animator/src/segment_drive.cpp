@@ -78,9 +78,86 @@ FootDrive swingFoot(const Timeline& timeline, const Segment& seg, int foot, doub
   return {p, lerpAngle(seg.foot_yaw_from[foot], seg.foot_yaw_to[foot], h), kNoPole};
 }
 
-double jumpTotal(const AnimationSettings& a, const Segment& seg) {
-  return a.jump_crouch_duration + a.jump_push_duration + seg.flight + a.jump_landing_duration +
-         a.jump_recovery_duration;
+double jumpTotal(const AnimationSettings& a, const Segment& seg, int dancer) {
+  return seg.crouch_duration + a.jump_push_duration + seg.flight + a.jump_landing_duration +
+         seg.recovery_duration[dancer];
+}
+
+double envelope(double u, double in, double out) {
+  return smoothstep(u / in) * (1.0 - smoothstep((u - (1.0 - out)) / out));
+}
+
+double riseLevel(const Segment& seg, double tau) {
+  const double u = seg.duration > 0 ? clamp01(tau / seg.duration) : 1.0;
+  switch (seg.act) {
+    case Act::kRise:
+      return envelope(u, 0.35, 0.3);
+    case Act::kGreenRise:
+      return smoothstep(u);
+    case Act::kPull:
+      return 1.0 - smoothstep(u);
+    default:
+      return 0.0;
+  }
+}
+
+DancerDrive gestureDrive(const Timeline& timeline, const Segment& seg, int dancer, double tau) {
+  DancerDrive d = restDrive(timeline, dancer, seg.from, seg.rest_from[dancer], seg.foot_yaw_from);
+  const AnimationSettings& a = timeline.settings;
+  const double u = seg.duration > 0 ? clamp01(tau / seg.duration) : 1.0;
+  const double beat = timeline.beat > 0 ? timeline.beat : 0.5;
+  double crouch = 0.0;
+  // How much of the crouch the pelvis sinks (the rest is the torso's slump).
+  double sink = 1.0;
+  switch (seg.act) {
+    case Act::kBow:
+      // Each bow a dip and back up: both dancers crouch with the lion's head.
+      crouch = 0.8 * std::pow(std::sin(kPi * seg.times * u), 2);
+      break;
+    case Act::kSleep: {
+      // Slumps (and stays slumped when a wake follows), breathing slowly: one breath in two beats.
+      const double e = seg.times == 1 ? smoothstep(u / 0.25) : envelope(u, 0.25, 0.25);
+      const double breath = 0.5 - 0.5 * std::cos(2 * kPi * tau / (2 * beat));
+      crouch = e * (0.35 + 0.1 * breath);
+      // Before a wake the dancers straighten their legs under the sleeping
+      // lion over its last quarter, slumped still, the head down: the wake
+      // begins with both standing at rest (eq. 4.10), like every step.
+      if (seg.times == 1) sink = 1.0 - smoothstep((u - 0.75) / 0.25);
+      break;
+    }
+    case Act::kWake:
+      // From sleep: the slump straightens as the head lifts, the legs already straight.
+      if (seg.times == 1) crouch = 0.35 * (1.0 - smoothstep(u / 0.3));
+      sink = 0.0;
+      break;
+    case Act::kRise:
+    case Act::kGreenRise:
+    case Act::kPull: {
+      const double e = riseLevel(seg, tau);
+      if (dancer == 0) {
+        const double lift = seg.rise * e;
+        d.pelvis.z += lift;
+        // Knees straight, the tail dancer lifts him off the poles.
+        const double feet_up = lift - seg.slack[0];
+        if (feet_up > 1e-9)
+          for (FootDrive& f : d.feet) {
+            f.ankle.z += feet_up;
+            f.pole = kNoPole;
+          }
+      } else {
+        // The tail dancer dips under him, then pushes up to straight knees.
+        const double dip = std::sin(kPi * e);
+        d.pelvis.z += seg.tail_push * e - 0.5 * a.jump_crouch_depth * dip;
+        d.crouch = 0.5 * dip;
+      }
+      return d;
+    }
+    default:
+      break;
+  }
+  d.pelvis.z -= a.jump_crouch_depth * crouch * sink;
+  d.crouch = crouch;
+  return d;
 }
 
 DancerDrive jumpDrive(const Timeline& timeline, const Segment& seg, int dancer, double tau) {
@@ -93,13 +170,13 @@ DancerDrive jumpDrive(const Timeline& timeline, const Segment& seg, int dancer, 
   DancerDrive d = restDrive(timeline, dancer, seg.from, r0, seg.foot_yaw_from);
   const glm::dvec3 zero(0.0);
   if (t <= 0) return d;
-  if (t < a.jump_crouch_duration) {
-    const double s = smoothstep(t / a.jump_crouch_duration);
+  if (t < seg.crouch_duration) {
+    const double s = smoothstep(t / seg.crouch_duration);
     d.pelvis = r0.pelvis + (j.crouch0 - r0.pelvis) * s;
     d.crouch = s;
     return d;
   }
-  t -= a.jump_crouch_duration;
+  t -= seg.crouch_duration;
   if (t < a.jump_push_duration) {
     const double s = t / a.jump_push_duration;
     d.pelvis = hermite(j.crouch0, zero, j.takeoff, j.v_takeoff, a.jump_push_duration, s);
@@ -131,8 +208,8 @@ DancerDrive jumpDrive(const Timeline& timeline, const Segment& seg, int dancer, 
     return d;
   }
   t -= a.jump_landing_duration;
-  if (t < a.jump_recovery_duration) {
-    const double s = smoothstep(t / a.jump_recovery_duration);
+  if (t < seg.recovery_duration[dancer]) {
+    const double s = smoothstep(t / seg.recovery_duration[dancer]);
     d.pelvis = j.crouch1 + (r1.pelvis - j.crouch1) * s;
     d.crouch = 1.0 - s;
   }
@@ -148,6 +225,8 @@ DancerDrive segmentDrive(const Timeline& timeline, const Segment& seg, int dance
       return walkDrive(timeline, seg, dancer, seg.duration > 0 ? tau / seg.duration : 1.0);
     case SegmentKind::kJump:
       return jumpDrive(timeline, seg, dancer, tau);
+    case SegmentKind::kGesture:
+      return gestureDrive(timeline, seg, dancer, tau);
   }
   return {};
 }
@@ -171,8 +250,10 @@ const Segment& Timeline::segmentAtTime(double t) const {
   return segmentAtFrame(std::min(frame, frame_count - 1));
 }
 
-const std::array<EnumName<SegmentKind>, 3> kSegmentEventNames{
-    {{SegmentKind::kHold, "hold"}, {SegmentKind::kWalkPhase, "walk"}, {SegmentKind::kJump, "jump"}}};
+const std::array<EnumName<SegmentKind>, 4> kSegmentEventNames{{{SegmentKind::kHold, "hold"},
+                                                               {SegmentKind::kWalkPhase, "walk"},
+                                                               {SegmentKind::kJump, "jump"},
+                                                               {SegmentKind::kGesture, "gesture"}}};
 
 const char* eventType(const Segment& seg) { return nameOf(kSegmentEventNames, seg.kind); }
 

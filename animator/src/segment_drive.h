@@ -29,6 +29,18 @@ FootDrive swingFoot(const Timeline& timeline, const Segment& seg, int foot, doub
 DancerDrive jumpDrive(const Timeline& timeline, const Segment& seg, int dancer, double tau);
 
 /// s from the start of a dancer's crouch to the end of its recovery.
-double jumpTotal(const AnimationSettings& settings, const Segment& seg);
+double jumpTotal(const AnimationSettings& settings, const Segment& seg, int dancer = 0);
+
+/// A dancer in a gesture segment at `tau` s from the segment's start: a
+/// bow's crouches, sleep's slump and breathing, a rise's lift (the head
+/// dancer's pelvis up, his feet leaving the poles once his knees are
+/// straight; the tail dancer dipping, then pushing up to straight knees).
+DancerDrive gestureDrive(const Timeline& timeline, const Segment& seg, int dancer, double tau);
+
+/// 0..1: how far a rise, the green's rise or its pull is up at `tau` s of `seg`.
+double riseLevel(const Segment& seg, double tau);
+
+/// 0..1: a bump that eases in over the first `in` and out over the last `out` of u.
+double envelope(double u, double in, double out);
 
 }  // namespace liondance

@@ -5,6 +5,8 @@
 // "drive" the poser builds the skeletons on). Every segment lasts a whole
 // number of frames. Metres, seconds, radians; world space, z up.
 
+#include <cmath>
+#include <optional>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -51,7 +53,11 @@ struct DancerJump {
   glm::dvec3 offset0[2]{}, offset1[2]{};  ///< ankle minus pelvis at take-off and landing [left, right]
 };
 
-enum class SegmentKind { kHold, kWalkPhase, kJump };
+enum class SegmentKind { kHold, kWalkPhase, kJump, kGesture };
+
+/// What a gesture segment plays in place: a routine's gestures and the acts
+/// of the green (its rise to the bunch, the pull down, the chewing, the spit).
+enum class Act { kNone, kBow, kShake, kLook, kLick, kSleep, kWake, kRise, kGreenRise, kPull, kChew, kSpit };
 
 struct Segment {
   SegmentKind kind = SegmentKind::kHold;
@@ -71,6 +77,45 @@ struct Segment {
   // jump
   double flight = 0.0;  ///< s, shared by both dancers
   DancerJump jump[2];   ///< [head, tail]
+  /// s of the crouch before the push (AnimationSettings::jump_crouch_duration;
+  /// a routine stretches it so that the take-off falls on a beat).
+  double crouch_duration = 0.0;
+  /// s each dancer [head, tail] stands up after the landing
+  /// (jump_recovery_duration; a routine stretches it to the next beat).
+  double recovery_duration[2] = {0, 0};
+
+  // gesture (kGesture)
+  Act act = Act::kNone;
+  int times = 1;             ///< bows in a bow; 1 when a wake follows a sleep (the eyes start shut)
+  double side = 1.0;         ///< look: +1 to the lion's left, -1 to its right
+  double rise = 0.0;         ///< m the head dancer's pelvis rises at the top of a rise
+  double slack[2] = {0, 0};  ///< m a dancer's pelvis can rise with both feet planted (knees straight)
+  double tail_push = 0.0;    ///< m the tail dancer's pelvis rises at the top of a rise
+
+  // routine (Timeline::beat > 0)
+  int beat = -1;  ///< the beat the segment starts on
+  int step = -1;  ///< the routine step it belongs to (-1: the holds at the start and the end)
+};
+
+/// The green (採青) of a routine's first green step, and the times of its life.
+struct TimelineGreen {
+  GreenRod rod;
+  double rise_start = 0.0;  ///< s: the lion rises to the bunch
+  double bite = 0.0;        ///< s: the jaw shuts on it; it leaves the rod
+  double chew_start = 0.0;  ///< s: it starts to shrink
+  double chew_end = 0.0;    ///< s: eaten (gone)
+  double spit = 0.0;        ///< s: the leaves leave the mouth
+  int rise_segment = -1;    ///< index of the green's rise segment
+};
+
+/// A routine's event (Timeline::events), on its beat.
+struct TimelineEvent {
+  int beat = 0;
+  double time = 0.0;  ///< s, the exact beat time (beat × 60 / tempo)
+  int move = -1;
+  const char* type = "hold";
+  int phase = 0;
+  const char* name = "";
 };
 
 struct Timeline {
@@ -82,6 +127,15 @@ struct Timeline {
   /// Per pole of the scene: where the ankle of a foot planted on it sits
   /// (the pole-top centre raised by settings.ankle_height).
   std::vector<glm::dvec3> planted_ankles;
+  /// The scene's poles (the spat leaves come down on them or on the floor).
+  std::vector<Pole> poles;
+  /// A routine's beat: s per beat (60 / tempo_bpm); 0 without a routine.
+  double beat = 0.0;
+  double tempo_bpm = 0.0;
+  /// A routine's events in time order, each on its beat (empty without a routine).
+  std::vector<TimelineEvent> events;
+  /// The green of the routine's first green step, if it has one.
+  std::optional<TimelineGreen> green;
 
   double duration() const { return (frame_count - 1) / fps; }
   /// The segment that frame `frame` lies in (the last one for the final frame).
@@ -105,6 +159,11 @@ inline DancerDrive driveAt(const Timeline& timeline, int dancer, double t) {
 /// The same at frame `frame`, t = frame / fps.
 inline DancerDrive driveAtFrame(const Timeline& timeline, int dancer, int frame) {
   return segmentDrive(timeline, timeline.segmentAtFrame(frame), dancer, frame / timeline.fps);
+}
+
+/// The frame nearest to time `t` (s).
+inline int nearestFrame(const Timeline& timeline, double t) {
+  return static_cast<int>(std::lround(t * timeline.fps));
 }
 
 /// The "type" a segment's motion event names: "hold", "walk" or "jump".

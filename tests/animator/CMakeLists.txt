@@ -12,16 +12,19 @@ add_executable(liondance_animator_tests
   animate_test.cpp
   scenes_test.cpp
   gltf_export_test.cpp
+  gltf_green_test.cpp
   lion_skin_test.cpp
   lion_parts_test.cpp
   motion_test.cpp
   skeleton_test.cpp
   segment_drive_test.cpp
   cloth_test.cpp
-  lion_head_test.cpp)
+  lion_head_test.cpp
+  routine_test.cpp)
 # The export's tests read the shipped meshes (scenes/assets) with the renderer's loader.
 target_link_libraries(liondance_animator_tests PRIVATE liondance_animator_internal liondance_planner_internal liondance_offscreen liondance::gltf GTest::gtest_main liondance_warnings)
-target_compile_definitions(liondance_animator_tests PRIVATE LIONDANCE_SCENES_DIR="${LIONDANCE_SCENES_DIR}")
+target_compile_definitions(liondance_animator_tests PRIVATE LIONDANCE_SCENES_DIR="${LIONDANCE_SCENES_DIR}"
+                           LIONDANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(liondance_animator_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 if(TARGET liondance)
@@ -35,7 +38,7 @@ if(TARGET liondance)
 
   # `liondance animate` as a user runs it: exit codes and messages.
   add_test(NAME animator.cli_animate_default
-           COMMAND bash -c "\"$1\" animate \"$2\" -o \"$3/default.motion.json\" && grep -q '\"format\": \"liondance-motion/1.2\"' \"$3/default.motion.json\""
+           COMMAND bash -c "\"$1\" animate \"$2\" -o \"$3/default.motion.json\" && grep -q '\"format\": \"liondance-motion/1.3\"' \"$3/default.motion.json\""
                    _ ${cli} ${LIONDANCE_SCENES_DIR}/default.json ${work})
   add_test(NAME animator.cli_animate_with_plan
            COMMAND bash -c "\"$1\" plan \"$2\" -o \"$3/lane.plan.json\" && \"$1\" animate \"$2\" --plan \"$3/lane.plan.json\" -o \"$3/lane.motion.json\" && test -s \"$3/lane.motion.json\""

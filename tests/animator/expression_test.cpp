@@ -15,7 +15,7 @@ namespace liondance {
 namespace {
 
 struct AnimatorExpressionDefault : ::testing::Test {
-  Scene scene = loadScene(std::string(LIONDANCE_SCENES_DIR) + "/default.json");
+  Scene scene = loadScene(std::string(LIONDANCE_SCENES_DIR) + "/travel.json");
   Plan plan = planScene(scene);
   AnimationSettings settings = parseAnimationSettings(scene);
   Rig rig = buildRig(scene, plan, settings);

@@ -19,6 +19,7 @@
 #include "liondance/animator/animator.h"
 #include "liondance/planner/scene.h"
 #include "liondance/planner/search.h"
+#include "routine_fixture.h"
 #include "test_scenes.h"
 
 namespace liondance {
@@ -247,6 +248,32 @@ INSTANTIATE_TEST_SUITE_P(Scenes, ClothOnEveryScene, ::testing::ValuesIn(sceneFil
                            std::replace(name.begin(), name.end(), '-', '_');
                            return name;
                          });
+
+// The same through a routine's gestures and the green: bows, the sleep's
+// slump, the rise (the head dancer lifted high), the reach for the bunch.
+TEST(ClothOnARoutine, CoversTheTorsosAndNeverCutsThroughThem) {
+  const Scene scene = test::routineScene();
+  const Motion motion = animate(scene, test::routinePlan(scene), AnimationSettings{});
+  const Clearance c = clothClearance(motion, 1.0);
+  std::printf("routine: %zu frames, least clearance %.4f m (%s, frame %d); %d frame(s) uncovered (%s)\n",
+              motion.frames.size(), c.least, c.what.c_str(), c.frame, c.uncovered, c.uncovered_what.c_str());
+  EXPECT_GE(c.least, kClothMargin) << c.what << " at frame " << c.frame;
+  EXPECT_EQ(c.uncovered, 0) << c.uncovered_what;
+}
+
+// A bunch hung over the head dancer's own left pole, beside and behind the
+// lion's head (as routine_competition hangs it): reaching back for it the
+// lion's head must not fold the cloth's front onto the dancers.
+TEST(ClothOnARoutine, StaysClearWhenTheGreenHangsBesideTheHead) {
+  Scene scene = test::routineScene(120.0, 1.5);
+  scene.routine->steps[9].green_pole = test::leftPole(7);  // the head dancer's left foot at the green
+  const Motion motion = animate(scene, test::routinePlan(scene), AnimationSettings{});
+  const Clearance c = clothClearance(motion, 1.0);
+  std::printf("green beside the head: least clearance %.4f m (%s, frame %d)\n", c.least, c.what.c_str(),
+              c.frame);
+  EXPECT_GE(c.least, kClothMargin) << c.what << " at frame " << c.frame;
+  EXPECT_EQ(c.uncovered, 0) << c.uncovered_what;
+}
 
 // The check can fail: the same cloth made narrower cuts through the dancers
 // on the default scene.

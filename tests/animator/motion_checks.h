@@ -197,7 +197,12 @@ inline double restPelvisError(const Scene& scene, const Motion& m) {
       worst = std::max(worst, glm::length(p.joints[kPelvis] - s.pelvis));
     }
   };
-  for (const MotionEvent& e : m.events) check(m.frames.at(static_cast<std::size_t>(e.frame)));
+  // Where a step or a walk phase begins the dancers stand at rest; a
+  // routine's events inside an action (a take-off, a landing, the bite, the
+  // chew, the spit) come mid-move.
+  for (const MotionEvent& e : m.events)
+    if (e.type == "walk" || e.type == "jump" || e.type == "turn" || e.type == "hold" || e.type == "gesture")
+      check(m.frames.at(static_cast<std::size_t>(e.frame)));
   check(m.frames.back());
   return worst;
 }

@@ -108,16 +108,16 @@ TEST(MotionIoValidity, RejectsUnknownKeysAtEveryLevelSuggestingTheNearest) {
 
 TEST(MotionIoValidity, RefusesANewerVersionNamingBoth) {
   nlohmann::json j = documentOf(smallMotion());
-  j["format"] = "liondance-motion/1.3";
+  j["format"] = "liondance-motion/1.4";
   EXPECT_EQ(errorOf(j),
-            "m.json: /format: version 1.3 is newer than this program reads (1.2): upgrade liondance to read "
-            "\"liondance-motion/1.3\"");
+            "m.json: /format: version 1.4 is newer than this program reads (1.3): upgrade liondance to read "
+            "\"liondance-motion/1.4\"");
   j["format"] = "liondance-motion/2";
   EXPECT_EQ(errorOf(j),
-            "m.json: /format: version 2.0 is newer than this program reads (1.2): upgrade liondance to read "
+            "m.json: /format: version 2.0 is newer than this program reads (1.3): upgrade liondance to read "
             "\"liondance-motion/2\"");
   j["format"] = "liondance-plan/1";
-  EXPECT_NE(errorOf(j).find("m.json: /format: must be \"liondance-motion/1.2\""), std::string::npos);
+  EXPECT_NE(errorOf(j).find("m.json: /format: must be \"liondance-motion/1.3\""), std::string::npos);
   j.erase("format");
   EXPECT_EQ(errorOf(j), "m.json: missing required key \"format\"");
 }
@@ -175,8 +175,8 @@ TEST(MotionIo, VersionOneOneRecordsTheProgramAndTheOverrides) {
 
 TEST(MotionIo, WritesTheFormatWithTheVersioningRule) {
   const std::string text = motionToText(smallMotion());
-  EXPECT_EQ(text.rfind("{\n  \"format\": \"" + formatString("motion", kMotionFormat) + "\",\n", 0), 0u);
-  EXPECT_EQ(formatString("motion", kMotionFormat), "liondance-motion/1.2");
+  EXPECT_EQ(text.rfind("{\n  \"format\": \"" + formatString("motion", kMotionFormat12) + "\",\n", 0), 0u);
+  EXPECT_EQ(formatString("motion", kMotionFormat12), "liondance-motion/1.2");
 }
 
 TEST(MotionIo, DocumentFollowsTheContract) {

@@ -70,7 +70,7 @@ TEST(Motion, LimbsAreChainsOnTheirOwnSide) {
 }
 
 TEST(Motion, FormatVersionsAndDefaults) {
-  EXPECT_EQ(kMotionFormat, (FormatVersion{1, 2}));  // jaw and eyelids
+  EXPECT_EQ(kMotionFormat12, (FormatVersion{1, 2}));  // jaw and eyelids
   EXPECT_EQ(kMotionFormat11, (FormatVersion{1, 1}));
   EXPECT_EQ(kMotionFormat10, (FormatVersion{1, 0}));
   const DancerPose pose;

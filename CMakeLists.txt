@@ -47,6 +47,8 @@ add_subdirectory(farm)
 add_subdirectory(planner)
 add_subdirectory(animator)
 add_subdirectory(offscreen)
+# The drums (liondance audio): after the stages, linked only into the program.
+add_subdirectory(audio)
 add_subdirectory(cli)
 # liondance-compare, the helper behind `liondance compare`: after cli, beside whose program it is built.
 add_subdirectory(compare)

@@ -9,9 +9,9 @@ add_custom_command(
   COMMENT "Building scenes/default.json into the program" VERBATIM)
 
 add_executable(liondance main.cpp flags.cpp dance.cpp scene_input.cpp ${default_scene_cpp} cmd_scene.cpp cmd_plan.cpp cmd_animate.cpp
-                         cmd_render.cpp cmd_batch.cpp)
+                         cmd_render.cpp cmd_batch.cpp cmd_audio.cpp)
 target_include_directories(liondance PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(liondance PRIVATE liondance::farm liondance::planner liondance::animator liondance::offscreen CLI11::CLI11
+target_link_libraries(liondance PRIVATE liondance::farm liondance::planner liondance::animator liondance::offscreen liondance::audio CLI11::CLI11
                                         liondance_warnings)
 
 # The default assets beside the program, in the installed layout

@@ -21,6 +21,7 @@ CommandRun addAnimateCommand(CLI::App& app);
 CommandRun addRenderCommand(CLI::App& app);
 CommandRun addCompareCommand(CLI::App& app);  // execs liondance-compare; its own exit codes, 0..6
 CommandRun addBatchCommand(CLI::App& app);
+CommandRun addAudioCommand(CLI::App& app);
 
 /// Prints `text` on stdout and flushes it, checked: std::runtime_error
 /// "cannot write standard output: <the system's reason>" (a full disk, a

@@ -48,6 +48,7 @@ int main(int argc, char** argv) {
   add(addRenderCommand(app));
   add(addCompareCommand(app));
   add(addBatchCommand(app));
+  add(addAudioCommand(app));
 
   try {
     app.parse(argc, argv);

@@ -366,7 +366,109 @@ Model makeLionHead() {
   return model;
 }
 
+// The green (採青, ../shared/LOOK.md: a head of lettuce with a red envelope,
+// hung at the highest point), its rod of bamboo and the leaves it is spat out as.
+const glm::vec4 kBamboo{0.50f, 0.38f, 0.12f, 1.0f};
+const glm::vec4 kBambooNode{0.30f, 0.22f, 0.06f, 1.0f};
+const glm::vec4 kCordRed{0.55f, 0.02f, 0.02f, 1.0f};
+const glm::vec4 kLeafDark{0.06f, 0.28f, 0.03f, 1.0f};   ///< the bunch's outer leaves
+const glm::vec4 kLeafHeart{0.28f, 0.52f, 0.08f, 1.0f};  ///< its pale heart
+const glm::vec4 kLeafSpat{0.10f, 0.38f, 0.04f, 1.0f};   ///< a leaf of the spray
+const glm::vec4 kEnvelopeRed{0.75f, 0.02f, 0.02f, 1.0f};
+const glm::vec4 kEnvelopeGold{0.85f, 0.58f, 0.10f, 1.0f};
+
+/// A unit cylinder (radius 1, z from 0 to 1) with both ends closed.
+MeshPart closedCylinder(const std::string& name, int segments, glm::vec4 colour) {
+  MeshPart part = cylinderSide(name, segments, colour);
+  addDisc(part, {0.0f, 0.0f, 1.0f}, {0.0f, 0.0f, 1.0f}, 1.0f, segments);
+  addDisc(part, {0.0f, 0.0f, 0.0f}, {0.0f, 0.0f, -1.0f}, 1.0f, segments);
+  return part;
+}
+
+/// The fractional part of k × step: a fixed, irregular spread per leaf.
+float spread(int k, float step) { return std::fmod(step * static_cast<float>(k), 1.0f); }
+
+/// The bunch around its centre at scale 1 (about 0.2 m across): a pale heart
+/// of lettuce cupped by ruffled dark outer leaves that open out at the top,
+/// and the red envelope with a gold diamond on each face tucked into its
+/// bottom, hanging below it (facing ±y).
+Model makeGreenBunch() {
+  MeshPart heart;
+  heart.name = "green.heart";
+  heart.base_color = kLeafHeart;
+  addEllipsoid(heart, {0.0f, 0.0f, 0.0f}, {0.07f, 0.07f, 0.085f}, 8, 5);
+  MeshPart leaves;
+  leaves.name = "green.leaves";
+  leaves.base_color = kLeafDark;
+  leaves.double_sided = true;  // open at the top: their insides show
+  constexpr int kOuterLeaves = 8;
+  for (int k = 0; k < kOuterLeaves; ++k) {
+    const float centre =
+        2.0f * kPi * static_cast<float>(k) / kOuterLeaves + 0.25f * std::sin(2.3f * static_cast<float>(k));
+    const float radius = 0.095f + 0.012f * spread(k, 0.37f);
+    const float e0 = -1.25f, e1 = 0.75f + 0.3f * spread(k, 0.61f);
+    addSurface(leaves, 3, 4, [&](float u, float v, glm::vec3& p, glm::vec3& n) {
+      const float across = 2.0f * u - 1.0f;
+      const float width = 0.45f + 0.55f * std::sin(kPi * (0.15f + 0.85f * v));
+      const float a = centre + 0.62f * across * width, e = e0 + (e1 - e0) * v;
+      const glm::vec3 d(std::cos(e) * std::cos(a), std::cos(e) * std::sin(a), std::sin(e));
+      const float open = std::max(0.0f, v - 0.55f);
+      const float r = radius * (1.0f + 0.9f * open * open + 0.05f * std::sin(9.0f * across) * v * v);
+      p = r * d - glm::vec3(0.0f, 0.0f, 0.01f);
+      n = d;
+    });
+  }
+  MeshPart envelope;
+  envelope.name = "green.envelope";
+  envelope.base_color = kEnvelopeRed;
+  const float x = 0.045f, y = 0.005f, z0 = -0.23f, z1 = -0.06f;
+  addQuad(envelope, {-x, -y, z0}, {x, -y, z0}, {x, -y, z1}, {-x, -y, z1});  // front (-y)
+  addQuad(envelope, {x, y, z0}, {-x, y, z0}, {-x, y, z1}, {x, y, z1});      // back (+y)
+  addQuad(envelope, {x, -y, z0}, {x, y, z0}, {x, y, z1}, {x, -y, z1});      // +x side
+  addQuad(envelope, {-x, y, z0}, {-x, -y, z0}, {-x, -y, z1}, {-x, y, z1});  // -x side
+  addQuad(envelope, {-x, y, z0}, {x, y, z0}, {x, -y, z0}, {-x, -y, z0});    // bottom
+  MeshPart gold;
+  gold.name = "green.envelope.gold";
+  gold.base_color = kEnvelopeGold;
+  const float d = 0.028f, zc = -0.16f, g = y + 0.0008f;
+  addQuad(gold, {0.0f, -g, zc - d}, {d, -g, zc}, {0.0f, -g, zc + d}, {-d, -g, zc});
+  addQuad(gold, {0.0f, g, zc - d}, {-d, g, zc}, {0.0f, g, zc + d}, {d, g, zc});
+  return Model{{heart, leaves, envelope, gold}};
+}
+
+/// One leaf of the spray around its centre, 9 cm long (along x) and 5 cm
+/// wide, lying in the x-y plane with its edges curled up: unturned, its
+/// midrib is 2 mm above its position and its edges 8 mm, so a leaf whose
+/// position is on the floor lies on it without fighting it for depth.
+Model makeGreenLeaf() {
+  MeshPart leaf;
+  leaf.name = "green.leaf";
+  leaf.base_color = kLeafSpat;
+  leaf.double_sided = true;  // a sheet, seen from both sides as it tumbles
+  constexpr float kLength = 0.09f, kWidth = 0.05f;
+  addSurface(leaf, 2, 2, [&](float u, float v, glm::vec3& p, glm::vec3& n) {
+    const float s = 2.0f * v - 1.0f;
+    const float half = 0.5f * kWidth * std::pow(std::max(0.0f, std::sin(kPi * u)), 0.7f);
+    // The curl goes to nothing at the tips, which are points.
+    p = {kLength * (u - 0.5f), s * half, 0.002f + 0.006f * s * s * half / (0.5f * kWidth)};
+    n = {0.0f, -0.5f * s, 1.0f};
+  });
+  return Model{{leaf}};
+}
+
 }  // namespace
+
+GreenLook makeGreenLook() {
+  GreenLook look;
+  look.rod = Model{{closedCylinder("green_rod", 8, kBamboo)}};
+  // A node's ends are a 6 mm step round the rod: too small to need caps, and
+  // every triangle counts on llvmpipe.
+  look.ring = Model{{cylinderSide("green_rod.ring", 6, kBambooNode)}};
+  look.cord = Model{{cylinderSide("green_cord", 6, kCordRed)}};
+  look.bunch = makeGreenBunch();
+  look.leaf = makeGreenLeaf();
+  return look;
+}
 
 Model makePoleMesh(int segments) {
   // The post: red with gold bands at the foot and under the plate (heights

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "liondance/animator/gltf_export.h"
 #include "liondance/animator/lion_parts.h"
 #include "liondance/offscreen/model.h"
 
@@ -61,6 +62,12 @@ float plateImpostorRadius(int corners);
 /// A floor tile without seams, the boards' colour: the far floor's level of
 /// detail (where a seam would be under half a pixel wide).
 Model makeGroundCoarse();
+
+/// The green's meshes and sizes (採青: gltf_export.h's GreenLook), built in
+/// code and not shipped as files: the rod and its node rings (bamboo), the
+/// cord (red), the bunch (green.heart, green.leaves, green.envelope,
+/// green.envelope.gold) and a leaf of the spray (green.leaf, double-sided).
+GreenLook makeGreenLook();
 
 /// Every default asset, in a fixed order.
 const std::vector<DefaultAsset>& defaultAssets();

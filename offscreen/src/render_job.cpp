@@ -134,7 +134,7 @@ RenderReport renderSequence(const Scene& scene, const RenderSettings& settings, 
         std::find(options.formats.begin(), options.formats.end(), ImageFormat::kPng) != options.formats.end();
     outputs.linear = with_depth;
     FrameRenderer renderer(*context, settings.width, settings.height, settings.samples, outputs);
-    const SceneModels models = loadSceneModels(renderer, settings.assets);
+    const SceneModels models = loadSceneModels(renderer, settings.assets, motion && motion->green_rod);
     // After the meshes load: a bad asset leaves no render.json behind either.
     writeRenderInfo(scene, motion, settings, available, naming.directory());
     // Every frame's camera from the whole motion, whichever frames this run draws.
@@ -163,8 +163,9 @@ RenderReport renderSequence(const Scene& scene, const RenderSettings& settings, 
         if (stopSignal() != 0) break;
         if (run.keep(f, complete)) continue;
         const MotionFrame* frame = motion ? &motion->frames[static_cast<std::size_t>(f)] : nullptr;
-        const FrameScene view =
-            buildFrame(scene, settings, models, frame, cameras[motion ? static_cast<std::size_t>(f) : 0]);
+        const GreenRod* rod = motion && motion->green_rod ? &*motion->green_rod : nullptr;
+        const FrameScene view = buildFrame(scene, settings, models, frame,
+                                           cameras[motion ? static_cast<std::size_t>(f) : 0], rod);
         FramePixels* pixels = queue.acquire();
         FrameTimings timings;
         renderer.render(view, with_depth, *pixels, &timings);

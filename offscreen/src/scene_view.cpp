@@ -122,6 +122,27 @@ void addPoles(const Scene& scene, const RenderSettings& settings, const SceneMod
   }
 }
 
+/// The green (採青), as the glTF export places it (gltf_export.h): the rod's
+/// stand, the cord while the bunch hangs, the bunch, the spat-out leaves.
+void addGreen(const SceneModels& models, const MotionFrame* frame, const GreenRod* rod,
+              std::vector<DrawItem>& items) {
+  const GreenPose* green = frame && frame->green ? &*frame->green : nullptr;
+  if (!rod && !green && (!frame || frame->leaves.empty())) return;  // no green in this motion
+  const GreenLook& look = greenLook();
+  const auto add = [&](int model, const Trs& trs) {
+    if (model >= 0) items.push_back({model, glm::mat4(trs.matrix()), glm::vec4(1.0f)});
+  };
+  if (rod) {
+    for (const GreenStandPiece& piece : greenStand(*rod, look))
+      add(piece.kind == GreenStandPiece::kRing ? models.green_ring : models.green_rod, piece.trs);
+    const Trs cord = greenCord(*rod, green, look);
+    if (cord.scale.z > 0.0) add(models.green_cord, cord);
+  }
+  if (green && green->scale >= 1e-3) add(models.green_bunch, greenBunch(*green));
+  if (frame)
+    for (const LeafPose& leaf : frame->leaves) add(models.green_leaf, greenLeaf(leaf));
+}
+
 /// The stage: the poles, then the floor under them (drawn after the poles,
 /// so the floor behind them fails the depth test before it is shaded).
 void addStage(const Scene& scene, const RenderSettings& settings, const SceneModels& models,
@@ -134,12 +155,17 @@ void addStage(const Scene& scene, const RenderSettings& settings, const SceneMod
 
 }  // namespace
 
+const GreenLook& greenLook() {
+  static const GreenLook look = makeGreenLook();
+  return look;
+}
+
 glm::vec4 lionFurColor(const AssetSettings& assets) {
   const Model body = loadModel(assets.body_material.empty() ? assets.lion_body : assets.body_material);
   return body.parts.empty() ? glm::vec4(1.0f) : body.parts.front().base_color;
 }
 
-SceneModels loadSceneModels(FrameRenderer& renderer, const AssetSettings& assets) {
+SceneModels loadSceneModels(FrameRenderer& renderer, const AssetSettings& assets, bool green) {
   SceneModels m;
   m.ground = renderer.addModel(loadModel(assets.ground));
   m.pole = renderer.addModel(loadModel(assets.pole));
@@ -170,6 +196,15 @@ SceneModels loadSceneModels(FrameRenderer& renderer, const AssetSettings& assets
     lion.parts.push_back(part);
   }
   m.lion_body = renderer.addModel(lion);
+  // The green's, last and only where there is one: a motion without one
+  // uploads and draws what it did before.
+  if (!green) return m;
+  const GreenLook& look = greenLook();
+  m.green_rod = renderer.addModel(look.rod);
+  m.green_ring = renderer.addModel(look.ring);
+  m.green_cord = renderer.addModel(look.cord);
+  m.green_bunch = renderer.addModel(look.bunch);
+  m.green_leaf = renderer.addModel(look.leaf);
   return m;
 }
 
@@ -332,7 +367,7 @@ glm::mat4 segmentTransform(const glm::dvec3& a, const glm::dvec3& b, double radi
 }
 
 FrameScene buildFrame(const Scene& scene, const RenderSettings& settings, const SceneModels& models,
-                      const MotionFrame* frame, const Camera& camera) {
+                      const MotionFrame* frame, const Camera& camera, const GreenRod* rod) {
   FrameScene out;
   out.camera = camera;
   out.lighting.direction = glm::vec3(settings.light.direction);
@@ -346,7 +381,10 @@ FrameScene buildFrame(const Scene& scene, const RenderSettings& settings, const 
   out.lighting.exposure = static_cast<float>(settings.light.exposure);
 
   addStage(scene, settings, models, camera, out.items);
-  if (!frame) return out;
+  if (!frame) {
+    addGreen(models, frame, rod, out.items);
+    return out;
+  }
 
   addDancer(frame->head, models, kHeadDancerTint, out.items);
   addDancer(frame->tail, models, kTailDancerTint, out.items);
@@ -377,6 +415,7 @@ FrameScene buildFrame(const Scene& scene, const RenderSettings& settings, const 
     out.updates.push_back(std::move(update));
     out.items.push_back({models.lion_body, glm::mat4(1.0f), glm::vec4(1.0f)});
   }
+  addGreen(models, frame, rod, out.items);
   return out;
 }
 

@@ -44,6 +44,7 @@ add_executable(liondance_offscreen_gltests
   reference_image_test.cpp
   shadow_gltest.cpp
   lion_head_gltest.cpp
+  green_gltest.cpp
   shaders_gltest.cpp
   texture_gltest.cpp)
 add_dependencies(liondance_offscreen_gltests liondance liondance_assets)
@@ -56,5 +57,13 @@ foreach(suite liondance_offscreen_tests liondance_offscreen_gltests)
   target_compile_definitions(${suite} PRIVATE ${offscreen_test_definitions})
   # Each test runs in its own process (llvmpipe starts its threads per
   # context); under ASan a rendering test takes a few seconds.
-  gtest_discover_tests(${suite} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  set(suite_properties TIMEOUT 300)
+  if(LIONDANCE_SANITIZE AND suite STREQUAL "liondance_offscreen_gltests")
+    # LeakSanitizer's tracer crashes (signal 11) at the exit of some of these
+    # OSMesa processes, which tests pass or not by memory layout alone
+    # (llvmpipe's threads). ASan and UBSan still check every GL test; the
+    # leak check of the rendering path is the CLI's render tests under LSan.
+    list(APPEND suite_properties ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  endif()
+  gtest_discover_tests(${suite} DISCOVERY_TIMEOUT 60 PROPERTIES ${suite_properties})
 endforeach()

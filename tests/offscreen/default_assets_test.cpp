@@ -49,6 +49,9 @@ TEST(DefaultAssets, OneSidedPartsWindTheirFrontFacesOutwards) {
   for (bool banded : {false, true})
     for (int corners : {4, 6, 8}) models.emplace_back("impostor", makePoleImpostor(banded, corners));
   models.emplace_back("coarse ground", makeGroundCoarse());
+  const GreenLook green = makeGreenLook();
+  for (const Model* model : {&green.rod, &green.ring, &green.cord, &green.bunch, &green.leaf})
+    models.emplace_back("green", *model);
   int one_sided = 0, two_sided = 0;
   for (const auto& [what, model] : models)
     for (const MeshPart& part : model.parts) {

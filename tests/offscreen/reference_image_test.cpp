@@ -1,5 +1,5 @@
 // Regression images: the tiny scene (still), the made-up sliding lion and three shots of the demo
-// (scenes/default.json as the program plans and animates it, through the side, front and top camera
+// (scenes/travel.json as the program plans and animates it, through the side, front and top camera
 // presets at 640x360) against the reviewed reference set "offscreen" (tests/reference/offscreen, listed
 // in tests/reference/manifest.json, whose thresholds every reference check shares). A failing run writes
 // the actual image and a diff (|actual - reference|, x8) under the build tree's

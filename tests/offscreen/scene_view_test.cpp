@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "../green_fixture.h"
 #include "../shipped_scenes.h"
 #include "default_assets.h"
 #include "frame_renderer.h"
@@ -398,6 +399,115 @@ TEST(LionHead, MovingPartsTurnAboutTheirHinges) {
   const glm::vec3 top = at(lid, kLionEyeLeft + glm::vec3(0.0f, 0.0f, 0.1f)) - at(lid, kLionEyeLeft);
   EXPECT_GT(top.y, 0.09f);  // half shut: the lid's top has come forward
   EXPECT_EQ(itemsOf(5).size(), 1u);
+}
+
+// The green's items (buildFrame): the stand in every frame, the cord while
+// the bunch hangs, the bunch until eaten (not at scale 0), the leaves once
+// spat; none for a frame without a green, and a frame's items are then the
+// same as before the green's models were loaded.
+TEST(Green, ItemsFollowTheGreensLife) {
+  const Scene scene = test::tinyScene();
+  const RenderSettings s = parseRenderSettings(scene);
+  Motion motion = test::slidingLion();
+  const MotionFrame plain = motion.frames[0];
+  while (motion.frames.size() < 30) motion.frames.push_back(motion.frames.back());
+  const test::GreenFixture green = test::addGreen(motion, 0.0, 0.0, 2.5, 12, {1.0, -1.0});
+  SceneModels models;
+  models.bone = 0;
+  models.lion_body = 1;
+  models.lion_head = 2;
+  const Camera camera = cameraTrack(s, nullptr)[0];
+  const FrameScene before = buildFrame(scene, s, models, &plain, camera);
+  models.green_rod = 10;
+  models.green_ring = 11;
+  models.green_cord = 12;
+  models.green_bunch = 13;
+  models.green_leaf = 14;
+  const FrameScene after = buildFrame(scene, s, models, &plain, camera);
+  ASSERT_EQ(before.items.size(), after.items.size());
+  for (std::size_t i = 0; i < before.items.size(); ++i) {
+    EXPECT_EQ(before.items[i].model, after.items[i].model);
+    EXPECT_EQ(before.items[i].transform, after.items[i].transform);
+  }
+  const GreenRod& rod = *motion.green_rod;
+  auto countOf = [&](std::size_t f, int model, const GreenRod* r) {
+    std::size_t n = 0;
+    for (const DrawItem& item : buildFrame(scene, s, models, &motion.frames[f], camera, r).items)
+      if (item.model == model) {
+        ++n;
+        EXPECT_TRUE(item.casts_shadow && item.drawn);
+      }
+    return n;
+  };
+  // The rod is 2.9 m long: rings every 0.4 m up to 2.4 m (none within 0.2 m
+  // of the tip), and the arm across to above the hang point.
+  for (std::size_t f : {std::size_t{0}, green.bite, green.spit, motion.frames.size() - 1}) {
+    EXPECT_EQ(countOf(f, 10, &rod), 2u) << f;  // the rod and its arm
+    EXPECT_EQ(countOf(f, 11, &rod), 6u) << f;
+    EXPECT_EQ(countOf(f, 10, nullptr), 0u) << f;
+  }
+  EXPECT_EQ(countOf(0, 12, &rod), 1u);
+  EXPECT_EQ(countOf(green.bite, 12, &rod), 0u);
+  EXPECT_EQ(countOf(0, 13, &rod), 1u);
+  EXPECT_EQ(countOf(green.spit - 1, 13, &rod), 1u);
+  EXPECT_EQ(countOf(green.spit, 13, &rod), 0u);
+  EXPECT_EQ(countOf(green.spit - 1, 14, &rod), 0u);
+  EXPECT_EQ(countOf(green.spit, 14, &rod), 12u);
+  // At scale 0 the bunch is not drawn, though the frame has it.
+  motion.frames[0].green->scale = 0.0;
+  EXPECT_EQ(countOf(0, 13, &rod), 0u);
+  // The cord runs from above the hang point down to where the bunch is tied.
+  motion.frames[0].green->scale = 1.0;
+  const Trs cord = greenCord(rod, &*motion.frames[0].green, greenLook());
+  const glm::dmat4 m = cord.matrix();
+  EXPECT_LT(glm::length(glm::dvec3(m * glm::dvec4(0, 0, 0, 1)) - glm::dvec3(0.0, 0.0, rod.tip.z)), 1e-9);
+  EXPECT_LT(glm::length(glm::dvec3(m * glm::dvec4(0, 0, 1, 1)) -
+                        (green.hang + glm::dvec3(0.0, 0.0, greenLook().bunch_top))),
+            1e-9);
+}
+
+// The green's meshes: every part has triangles and normals, closed ones wind
+// outwards; the bunch is about 0.2 m across with its envelope below, a leaf
+// 9 cm long, and the cord is tied inside the bunch's top.
+TEST(Green, MeshesHaveTheirSizes) {
+  const GreenLook& look = greenLook();
+  for (const Model* model : {&look.rod, &look.ring, &look.cord, &look.bunch, &look.leaf})
+    for (const MeshPart& part : model->parts) {
+      EXPECT_GT(part.triangleCount(), 0u) << part.name;
+      EXPECT_EQ(part.normals.size(), part.positions.size()) << part.name;
+      for (std::size_t i = 0; i < part.positions.size(); ++i) {
+        ASSERT_TRUE(std::isfinite(part.positions[i].x) && std::isfinite(part.positions[i].y) &&
+                    std::isfinite(part.positions[i].z))
+            << part.name << " vertex " << i;
+        ASSERT_NEAR(glm::length(part.normals[i]), 1.0f, 1e-4f) << part.name << " vertex " << i;
+      }
+    }
+  auto box = [](const Model& model, const std::string& prefix) {
+    glm::vec3 lo(1e9f), hi(-1e9f);
+    for (const MeshPart& part : model.parts)
+      if (part.name.rfind(prefix, 0) == 0)
+        for (const glm::vec3& p : part.positions) {
+          lo = glm::min(lo, p);
+          hi = glm::max(hi, p);
+        }
+    return std::make_pair(lo, hi);
+  };
+  const auto [leaves_lo, leaves_hi] = box(look.bunch, "green.leaves");
+  EXPECT_NEAR(leaves_hi.x - leaves_lo.x, 0.22, 0.04);
+  // The cord is tied into the heart, inside the outer leaves' crown.
+  EXPECT_GT(leaves_hi.z, look.bunch_top);
+  EXPECT_GT(box(look.bunch, "green.heart").second.z, look.bunch_top);
+  const auto [envelope_lo, envelope_hi] = box(look.bunch, "green.envelope");
+  EXPECT_LT(envelope_lo.z, leaves_lo.z - 0.1f);
+  const auto [leaf_lo, leaf_hi] = box(look.leaf, "green.leaf");
+  EXPECT_NEAR(leaf_hi.x - leaf_lo.x, 0.09, 1e-6);
+  EXPECT_GE(leaf_lo.z, 0.0f);
+  std::size_t triangles = 0;
+  for (const MeshPart& part : look.bunch.parts) triangles += part.triangleCount();
+  // Drawn every frame it hangs and 40 times over for the spray: llvmpipe pays
+  // per triangle (offscreen/README.md, "The green": the cost measured).
+  EXPECT_EQ(triangles, 270u);
+  EXPECT_EQ(look.leaf.parts.at(0).triangleCount(), 4u);
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// Shadows fall: on the demo (scenes/default.json, its follow camera, 640x360),
+// Shadows fall: on the demo (scenes/travel.json, its follow camera, 640x360),
 // the floor where the lion's shadow must lie is darker than open floor near
 // it. Where the shadow lies is found without the renderer: the lion's head
 // and cloth body (their centres, so the samples sit inside the shadow, clear

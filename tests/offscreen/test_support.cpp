@@ -10,7 +10,7 @@
 
 namespace liondance::test {
 
-Scene demoScene() { return loadScene(std::string(LIONDANCE_SCENES_DIR) + "/default.json"); }
+Scene demoScene() { return loadScene(std::string(LIONDANCE_SCENES_DIR) + "/travel.json"); }
 
 const Motion& demoMotion() {
   static const Motion motion = [] {

@@ -23,7 +23,7 @@ Scene tinyScene();
 /// +x over the tiny scene's pole A: independent of the planner and animator.
 Motion slidingLion();
 
-/// The demo: scenes/default.json, and its motion as the program makes it
+/// The demo: scenes/travel.json, and its motion as the program makes it
 /// (planned and animated once per test process).
 Scene demoScene();
 const Motion& demoMotion();

@@ -9,6 +9,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "liondance/animator/gltf_export.h"
 #include "liondance/animator/motion.h"
 #include "liondance/offscreen/render_settings.h"
 #include "liondance/planner/scene.h"
@@ -30,10 +31,13 @@ class FrameRenderer;
 /// the whole head, drawn as one piece). `lion_body` is the lion's skinned
 /// meshes (lion_skin.h: cloth, fringe, trousers, shoes), reshaped every frame;
 /// the cloth and the trousers take the colour of the scene's body material.
+/// The green's (greenLook()) are always loaded, and drawn only for a motion
+/// that has a green (-1: not loaded, not drawn).
 struct SceneModels {
   int ground = -1, pole = -1, pole_coarse = -1, bone = -1, lion_head = -1, lion_body = -1;
   int lion_jaw = -1, lion_eyelid_left = -1, lion_eyelid_right = -1;
   int pole_far = -1, ground_coarse = -1, pole_mid = -1, pole_twin = -1;
+  int green_rod = -1, green_ring = -1, green_cord = -1, green_bunch = -1, green_leaf = -1;
 };
 
 /// The poles' levels of detail, by the radius in pixels their plate projects
@@ -67,9 +71,15 @@ constexpr double kFloorSeamBelowPixels = 1.0;
 /// The renderer's and the glTF export's (liondance animate --glb).
 glm::vec4 lionFurColor(const AssetSettings& assets);
 
+/// The green's meshes and sizes (採青), built in code (default_assets.h),
+/// once: what the renderer draws and `animate --glb` exports (ExportLook::green).
+const GreenLook& greenLook();
+
 /// Loads the assets named by `settings` (InputError naming a bad file) and
-/// uploads them, with the coarse pole when the pole is the default asset.
-SceneModels loadSceneModels(FrameRenderer& renderer, const AssetSettings& assets);
+/// uploads them, with the coarse pole when the pole is the default asset,
+/// and the green's meshes only when `green` (a motion with a green's rod):
+/// a renderer without a green holds what it held before the routine.
+SceneModels loadSceneModels(FrameRenderer& renderer, const AssetSettings& assets, bool green = false);
 
 /// The floor's tiles as the renderer lays them (every level of detail alike):
 /// the model matrix, translate · scale, of each ground tile ([-1, 1]^2 at
@@ -100,9 +110,14 @@ std::vector<Camera> cameraTrack(const RenderSettings& settings, const Motion* mo
 /// ground and poles. With a frame, the lion's skinned meshes posed for it
 /// (lionSkin, lionJointTransforms, poseLionSkin: what the cloth tests check)
 /// are the scene's update of `models.lion_body`; the dancers' legs below the
-/// hips are those meshes, not bones.
+/// hips are those meshes, not bones. The green (motion 1.3), after the lion:
+/// with `rod` (Motion::green_rod) its stand (greenStand) and, while the
+/// frame's green is on the rod, the cord (greenCord); the frame's green
+/// (greenBunch) unless its scale is under 1e-3; each leaf of its spray
+/// (greenLeaf). All cast and receive shadows. Without any, the items are
+/// those of a motion before 1.3.
 FrameScene buildFrame(const Scene& scene, const RenderSettings& settings, const SceneModels& models,
-                      const MotionFrame* frame, const Camera& camera);
+                      const MotionFrame* frame, const Camera& camera, const GreenRod* rod = nullptr);
 
 /// Model matrix placing the unit cylinder (radius 1, z from 0 to 1) of the
 /// default assets between `a` and `b` with `radius`; metres, world space.

@@ -44,7 +44,7 @@ class SceneCache {
     if (v.path.empty()) return loadSceneInput(SceneInput{"", v.sets});
     auto it = documents_.find(v.path);
     if (it == documents_.end()) it = documents_.emplace(v.path, readJsonFile(v.path)).first;
-    return parseScene(it->second, v.path, overrides);
+    return parseScene(it->second, v.path, overrides, sceneResolver(v.path));
   }
 
  private:
@@ -81,6 +81,7 @@ void renderFrames(const Scene& scene, const Motion& motion, const RenderRequest&
   std::ostringstream log;
   const RenderReport report = renderSequence(scene, settings, &motion, options, &log);
   result.stopped_by = report.stopped_by;
+  result.rendered = true;
   result.frames = report.frames;
   result.render_s = report.wall;
   result.fps = report.fps();
@@ -94,6 +95,7 @@ void runStages(const Variant& v, const fs::path& dir, SceneCache& scenes, Varian
     DanceRequest request;
     request.motion = v.render.has_value();
     request.planned = [&](const Plan& plan, double plan_ms) {
+      r.planned = true;
       r.plan_ms = plan_ms;
       r.status = toString(plan.status);
       r.moves = plan.moves.size();
@@ -132,7 +134,7 @@ CommandRun addBatchCommand(CLI::App& app) {
                   "Job (JOB_COMPLETION_INDEX of LIONDANCE_SHARD_COUNT)");
   sub->footer(
       "Each variant gets OUTDIR/ID/result.json with its status (found, no_path, gave_up, bad_input, "
-      "failed).\n"
+      "failed) and what was measured (no key for what was not: a no_path variant's moves, say).\n"
       "Exit codes: 0 every variant ran (whatever its status, bad_input included), 2 a malformed variants "
       "file "
       "or option, 3 a write failed or a back end did not start, 143 / 130 stopped by SIGTERM / SIGINT (the "

@@ -1,10 +1,11 @@
 // liondance compare A B [--fail T] [--failpercent P] [--warn T] [--warnpercent P] [--hardfail T]
-//   [--diff OUT] [--json report.json]
+//   [--diff OUT] [--json report.json] [--report DIR]
 // Runs the helper program liondance-compare (compare/) with the same
 // arguments: only the helper links OpenImageIO, so this program stays lean.
 // The helper is found beside this program's executable (the build tree and
 // the installed bin/ folder alike). Its exit codes are compare's own: 0 pass,
-// 1 warn, 2 fail, 3 different sizes, 4 a file missing or unreadable, 5 usage.
+// 1 warn, 2 fail, 3 different sizes, 4 a file missing or unreadable, 5 usage,
+// 6 an output (--diff, --json, the --report page) not written.
 
 #include <unistd.h>
 

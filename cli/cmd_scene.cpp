@@ -77,12 +77,8 @@ CommandRun addSceneCommand(CLI::App& app) {
     const Scene scene = loadSceneInput(o->input);
     // Each stage checks its own section, so a bad "render" field is caught
     // here and not only when rendering starts.
-    const AnimationSettings animation = parseAnimationSettings(scene);
-    const RenderSettings render = parseRenderSettings(scene);
+    const nlohmann::json resolved = resolvedSceneJson(scene);
     if (o->resolved) {
-      nlohmann::json resolved = sceneToJson(scene);
-      resolved["animation"] = animationSettingsToJson(animation);
-      resolved["render"] = renderSettingsToJson(render);
       writeStandardOutput(formatJson(resolved));
     } else {
       std::printf("%s: valid scene \"%s\" with %zu poles\n", sceneLabel(o->input).c_str(), scene.name.c_str(),

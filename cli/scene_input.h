@@ -23,6 +23,14 @@ void addSceneInput(CLI::App& sub, SceneInput& input, bool optional, const std::s
 /// Reads the scene, applies the overrides, validates. InputError otherwise.
 Scene loadSceneInput(const SceneInput& input);
 
+/// The scene as `liondance scene --resolved` writes it: every section
+/// (animation and render too) with its defaults filled in. InputError for a
+/// section that is wrong.
+nlohmann::json resolvedSceneJson(const Scene& scene);
+/// The defaults overrides fill in (SceneResolver): `file`'s document, parsed
+/// and resolved section by section (a section that does not parse gives none).
+SceneResolver sceneResolver(const std::string& file);
+
 /// What errors and messages call the scene: its path, or the built-in's name.
 std::string sceneLabel(const SceneInput& input);
 

@@ -19,7 +19,7 @@ foreach(oiio_target OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)
   endif()
 endforeach()
 
-add_executable(liondance-compare main.cpp frame_pairs.cpp verdict.cpp image_compare.cpp report.cpp)
+add_executable(liondance-compare main.cpp frame_pairs.cpp verdict.cpp image_compare.cpp report.cpp html_report.cpp)
 target_link_libraries(liondance-compare PRIVATE liondance::base OpenImageIO::OpenImageIO CLI11::CLI11
                                                 liondance_warnings)
 set_target_properties(liondance-compare PROPERTIES RUNTIME_OUTPUT_DIRECTORY $<TARGET_FILE_DIR:liondance>)

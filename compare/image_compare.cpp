@@ -1,6 +1,8 @@
 #include "image_compare.h"
 
 #include <algorithm>
+#include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -18,6 +20,21 @@
 
 namespace liondance::cli {
 namespace {
+
+std::string lowercase(std::string text) {
+  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return text;
+}
+
+/// A file inside the --report folder's temporary: written and checked (a
+/// full disk is an error), not fsync'ed one by one: the folder appears
+/// whole by its rename, and 300 fsyncs would triple the report's time.
+void writeFileChecked(const std::string& path, const std::vector<unsigned char>& bytes) {
+  std::ofstream file(path, std::ios::binary | std::ios::trunc);
+  file.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  file.close();
+  if (!file) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
+}
 
 /// OpenImageIO's messages, which may span lines, on one line.
 std::string oneLine(std::string text) {
@@ -81,7 +98,7 @@ std::string shape(const OIIO::ImageSpec& spec) {
 /// single failing pixel shows beside a much larger maximum; non-finite
 /// differences (NaN, inf) are white.
 void writeHeatMap(const OIIO::ImageBuf& a, const OIIO::ImageBuf& b, const Metrics& metrics,
-                  const Thresholds& thresholds, const std::string& path) {
+                  const Thresholds& thresholds, const std::string& path, bool durable) {
   const OIIO::ImageSpec& spec = a.spec();
   const std::size_t pixels = static_cast<std::size_t>(spec.image_pixels());
   const std::size_t channels = static_cast<std::size_t>(spec.nchannels);
@@ -121,12 +138,36 @@ void writeHeatMap(const OIIO::ImageBuf& a, const OIIO::ImageBuf& b, const Metric
   if (!output->set_ioproxy(&memory) || !output->open(path, file_spec) ||
       !output->write_image(OIIO::TypeFloat, heat.localpixels()) || !output->close())
     throw std::runtime_error("cannot write " + path + ": " + oneLine(output->geterror()));
-  writeFileAtomically(path, bytes.data(), bytes.size());
+  if (durable)
+    writeFileAtomically(path, bytes.data(), bytes.size());
+  else
+    writeFileChecked(path, bytes);
 }
 
 }  // namespace
 
-PairResult comparePair(const FramePair& pair, const Thresholds& thresholds, const std::string& diff_path) {
+void writePreviewPng(const std::string& source, const std::string& target) {
+  OIIO::ImageBuf image;
+  if (const auto error = readWhole(source, image))
+    throw std::runtime_error("cannot read " + source + ": " + *error);
+  const int channels = std::min(image.spec().nchannels, image.spec().nchannels >= 3 ? 4 : 1);
+  OIIO::ImageBuf shown = OIIO::ImageBufAlgo::channels(image, channels, {});
+  const std::string format = lowercase(image.spec().get_string_attribute("oiio:ColorSpace", "linear"));
+  if (channels >= 3 && format.find("srgb") == std::string::npos)
+    shown = OIIO::ImageBufAlgo::colorconvert(shown, "linear", "sRGB");
+  std::vector<unsigned char> bytes;
+  OIIO::Filesystem::IOVecOutput memory(bytes);
+  auto output = OIIO::ImageOutput::create(target);
+  OIIO::ImageSpec spec(shown.spec().width, shown.spec().height, channels, OIIO::TypeUInt8);
+  if (!output || !output->set_ioproxy(&memory) || !output->open(target, spec) ||
+      !output->write_image(OIIO::TypeFloat, shown.localpixels()) || !output->close())
+    throw std::runtime_error("cannot write " + target + ": " +
+                             oneLine(output ? output->geterror() : OIIO::geterror()));
+  writeFileChecked(target, bytes);
+}
+
+PairResult comparePair(const FramePair& pair, const Thresholds& thresholds, const std::string& diff_path,
+                       const std::string& report_diff_path) {
   PairResult result;
   result.pair = pair;
   if (!pair.a_exists || !pair.b_exists) {
@@ -142,6 +183,7 @@ PairResult comparePair(const FramePair& pair, const Thresholds& thresholds, cons
   for (auto [path, buffer] : {std::pair{&pair.a, &a}, std::pair{&pair.b, &b}})
     if (const auto error = readWhole(*path, *buffer)) {
       result.verdict = Verdict::kUnreadable;
+      result.unreadable_side = path == &pair.a ? 1 : 2;
       result.reason = *path + ": cannot read the image: " + *error;
       return result;
     }
@@ -181,9 +223,10 @@ PairResult comparePair(const FramePair& pair, const Thresholds& thresholds, cons
   result.verdict = judge(m, thresholds);
   result.metrics = m;
   if (!diff_path.empty()) {
-    writeHeatMap(a, b, m, thresholds, diff_path);
+    writeHeatMap(a, b, m, thresholds, diff_path, true);
     result.diff = diff_path;
   }
+  if (!report_diff_path.empty()) writeHeatMap(a, b, m, thresholds, report_diff_path, false);
   return result;
 }
 

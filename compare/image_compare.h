@@ -18,13 +18,22 @@ struct PairResult {
   std::string reason;              ///< why it could not be compared (missing, unreadable, mismatch)
   std::optional<Metrics> metrics;  ///< when it could
   std::string diff;                ///< the heat map written, if any
+  int unreadable_side = 0;         ///< unreadable: 1 when A could not be read, 2 when B (A was)
 };
 
 /// Reads both images whole (a truncated or damaged file is unreadable, not
 /// half compared), compares them with ImageBufAlgo::compare and judges the
 /// result. When `diff_path` is not empty and the sizes match, writes the heat
 /// map there through a temporary file; a failed write throws
-/// std::runtime_error naming `diff_path`.
-PairResult comparePair(const FramePair& pair, const Thresholds& thresholds, const std::string& diff_path);
+/// std::runtime_error naming `diff_path`. `report_diff_path`, when not
+/// empty, is a second heat map, always PNG (the --report page's).
+PairResult comparePair(const FramePair& pair, const Thresholds& thresholds, const std::string& diff_path,
+                       const std::string& report_diff_path = std::string());
+
+/// Writes `source` (any image OpenImageIO reads, an EXR's linear values
+/// converted to sRGB) as an 8-bit PNG of at most 4 channels at `target`,
+/// for a browser (a file of the --report folder: checked, not fsync'ed);
+/// throws std::runtime_error naming the file that failed.
+void writePreviewPng(const std::string& source, const std::string& target);
 
 }  // namespace liondance::cli

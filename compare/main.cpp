@@ -6,7 +6,8 @@
 // Exit codes (compare's own; the worst pair wins, 4 > 3 > 2 > 1 > 0):
 // 0 pass, 1 warn, 2 fail, 3 different sizes or channel counts, 4 a file
 // missing on one side, truncated or unreadable, 5 a usage error, 6 a --diff
-// or --json output (or the report on stdout) that could not be written.
+// or --json output, the --report page (or the report on stdout) that could
+// not be written.
 
 #include <cerrno>
 #include <cstdio>
@@ -15,6 +16,7 @@
 #include <filesystem>
 #include <iostream>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -22,6 +24,7 @@
 #include <CLI/CLI.hpp>
 
 #include "frame_pairs.h"
+#include "html_report.h"
 #include "image_compare.h"
 #include "liondance/base/atomic_file.h"
 #include "liondance/base/input_error.h"
@@ -57,7 +60,7 @@ int main(int argc, char** argv) {
       "or two frame patterns (out/lion_####.png, every frame number in either)",
       program};
   app.set_version_flag("--version", std::string("liondance ") + kVersion);
-  std::string a, b, diff, json;
+  std::string a, b, diff, json, report_dir;
   Thresholds thresholds;
   app.add_option("A", a, "Image, folder or frame pattern (the reference)")->required();
   app.add_option("B", b, "Image, folder or frame pattern of the same kind")->required();
@@ -72,9 +75,13 @@ int main(int argc, char** argv) {
                  "Heat map of the differences: OUT.png for two images, a folder for folders and patterns "
                  "(one per frame, named as the frame)");
   app.add_option("--json", json, "Write a machine-readable report (liondance-compare/1)");
+  app.add_option("--report", report_dir,
+                 "Write an HTML page, DIR/index.html, with the images beside it: the pairs worst first, "
+                 "reference, new and heat map side by side (open it in a browser; no network)");
   app.footer(
       "Exit codes: 0 pass, 1 warn, 2 fail, 3 different sizes or channel counts, 4 a file missing, "
-      "truncated or unreadable (the worst pair wins), 5 usage error, 6 an output could not be written.\n"
+      "truncated or unreadable (the worst pair wins), 5 usage error, 6 an output (--diff, --json, --report) "
+      "could not be written.\n"
       "Differences are absolute per channel (PNG values 0..1).");
   try {
     app.parse(argc, argv);
@@ -100,6 +107,8 @@ int main(int argc, char** argv) {
   }
 
   try {
+    std::unique_ptr<HtmlReport> report;
+    if (!report_dir.empty()) report = std::make_unique<HtmlReport>(report_dir);
     if (!diff.empty() && frames.kind != InputKind::kImages) {
       std::error_code error;
       std::filesystem::create_directories(diff, error);
@@ -112,7 +121,7 @@ int main(int argc, char** argv) {
                                     : frames.kind == InputKind::kImages
                                         ? diff
                                         : (std::filesystem::path(diff) / pair.name).string();
-      results.push_back(comparePair(pair, thresholds, diff_path));
+      results.push_back(comparePair(pair, thresholds, diff_path, report ? report->diffPathFor(pair) : ""));
       printPair(std::cout, results.back(), thresholds);
     }
     if (frames.pairs.empty())
@@ -122,6 +131,10 @@ int main(int argc, char** argv) {
     printSummary(std::cout, results);
     if (!json.empty())
       writeFileAtomically(json, formatJson(reportJson(a, b, frames.kind, thresholds, results)));
+    if (report) {
+      report->commit(a, b, frames.kind, thresholds, results);
+      std::cout << "report: " << report_dir << "/index.html\n";
+    }
     // The report itself: a full disk or a closed pipe is a failed write too.
     errno = 0;
     if (!std::cout.flush() || std::fflush(stdout) != 0 || std::ferror(stdout)) {

@@ -19,11 +19,13 @@ packages=(
   libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri
   libglm-dev libtinygltf-dev libstb-dev nlohmann-json3-dev libcli11-dev
   libopenimageio-dev openimageio-tools libopenexr-dev libpng-dev libdeflate-dev time
-  python3 python3-glad python3-jsonschema
+  python3 python3-glad python3-jsonschema python3-matplotlib
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
   nodejs ffmpeg parallel
+  libsndfile1-dev aubio-tools
   imagemagick fonts-dejavu-core
+  chromium
   munge slurmctld slurmd slurm-client
 )
 # Debian ships npm apart from nodejs; NodeSource's nodejs bundles it and

@@ -48,6 +48,11 @@ echo "== release build and tests"
 run_suite build/release "${release_options[@]}"
 echo "== the demo clip, compared with the golden frames"
 bash .ci/demo.sh build/release/cli/liondance build/ci-artifacts
+# The release suite's browser screenshots of the HTML reports (tests/reports)
+# go with the demo's artifacts.
+mkdir -p build/ci-artifacts/reports
+cp build/release/tests/reports/out/*.png build/ci-artifacts/reports/ 2>/dev/null ||
+  echo "(no report screenshots: the browser checks were skipped)"
 echo "== sanitizer build and tests (ASan + UBSan)"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 LSAN_OPTIONS=suppressions=$root/tests/lsan.supp UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   run_suite build/sanitize "${sanitize_options[@]}"
@@ -57,4 +62,4 @@ if [ "${CI:-}" = true ]; then
   echo "== fuzzing the readers (libFuzzer, ASan + UBSan), 20 s per target"
   bash scripts/dev/fuzz.sh 20
 fi
-echo "== done: the demo clip and any golden-frame diffs are in $root/build/ci-artifacts"
+echo "== done: the demo clip, any golden-frame diffs and the reports' screenshots are in $root/build/ci-artifacts"

@@ -140,21 +140,27 @@ std::vector<const Variant*> selectVariants(const std::vector<Variant>& variants,
 
 nlohmann::json variantResultToJson(const Variant& v, const VariantResult& r) {
   nlohmann::json j;
-  j["format"] = formatString("result", FormatVersion{1, 0});
+  j["format"] = formatString("result", FormatVersion{1, 1});
   j["id"] = v.id;
   j["scene"] = v.scene;
   j["overrides"] = v.sets;
   j["status"] = r.status;
   if (!r.message.empty()) j["message"] = r.message;
-  j["moves"] = r.moves;
-  j["walks"] = r.walks;
-  j["jumps"] = r.jumps;
-  j["turns"] = r.turns;
-  j["expanded"] = r.expanded;
-  j["plan_ms"] = r.plan_ms;
-  j["frames"] = r.frames;
-  j["render_s"] = r.render_s;
-  j["fps"] = r.fps;
+  if (r.planned && r.status == "found") {
+    j["moves"] = r.moves;
+    j["walks"] = r.walks;
+    j["jumps"] = r.jumps;
+    j["turns"] = r.turns;
+  }
+  if (r.planned) {
+    j["expanded"] = r.expanded;
+    j["plan_ms"] = r.plan_ms;
+  }
+  if (r.rendered) {
+    j["frames"] = r.frames;
+    j["render_s"] = r.render_s;
+    j["fps"] = r.fps;
+  }
   if (!r.backend.empty()) j["backend"] = r.backend;
   return j;
 }

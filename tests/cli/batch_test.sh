@@ -26,10 +26,19 @@ want = {"v0": "found", "v1": "found", "v2": "bad_input", "v3": "no_path", "v4": 
 for vid, status in want.items():
     r = json.load(open(os.path.join(out, vid, "result.json")))
     assert r["id"] == vid and r["status"] == status, (vid, r)
-    for k in ("scene", "overrides", "moves", "walks", "jumps", "turns", "expanded", "plan_ms", "frames",
-              "render_s", "fps"):
+    assert r["format"] == "liondance-result/1.1", r
+    # Only what was measured: the moves of a found plan, the search of a
+    # planned one, the frames of a rendered one; nothing for bad_input.
+    rendered = vid == "v4"
+    measured = {"found": ["moves", "walks", "jumps", "turns", "expanded", "plan_ms"],
+                "no_path": ["expanded", "plan_ms"], "bad_input": ["expanded", "plan_ms"] if vid == "v5" else []}
+    keys = ["scene", "overrides"] + measured[status] + (["frames", "render_s", "fps"] if rendered else [])
+    for k in keys:
         assert k in r, (vid, k)
-    assert r["moves"] == r["walks"] + r["jumps"], r
+    for k in {"moves", "walks", "jumps", "turns", "expanded", "plan_ms", "frames", "render_s", "fps"} - set(keys):
+        assert k not in r, (vid, k, r)
+    if status == "found":
+        assert r["moves"] == r["walks"] + r["jumps"], r
     assert os.path.exists(os.path.join(out, vid, "plan.json")) == (vid not in ("v2",)), vid
 r = json.load(open(os.path.join(out, "v2", "result.json")))
 assert "/dancer/leg_lenght: unknown key" in r["message"], r

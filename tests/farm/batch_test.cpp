@@ -69,7 +69,7 @@ TEST(Batch, SelectsByIdThenShard) {
 TEST(Batch, RecordsEachResultAndTallies) {
   const fs::path dir = scratch("run");
   const std::string file =
-      writeVariants(dir, "{\"id\": \"good\"}\n{\"id\": \"bad\"}\n{\"id\": \"broken\"}\n");
+      writeVariants(dir, "{\"id\": \"good\"}\n{\"id\": \"bad\"}\n{\"id\": \"broken\"}\n{\"id\": \"none\"}\n");
   const std::vector<Variant> v = readVariants(file);
   std::vector<const Variant*> all;
   for (const Variant& x : v) all.push_back(&x);
@@ -79,13 +79,15 @@ TEST(Batch, RecordsEachResultAndTallies) {
       [](const Variant& x, const std::string&, VariantResult& r) {
         if (x.id == "bad") throw InputError("f.json", "/poles", "is empty");
         if (x.id == "broken") throw std::runtime_error("disk full");
-        r.status = "found";
+        r.status = x.id == "none" ? "no_path" : "found";
+        r.planned = true;
         r.moves = 3;
+        r.expanded = 7;
       },
       log);
   std::fclose(log);
   EXPECT_FALSE(s.ok);  // a failed variant
-  EXPECT_EQ(s.done, 3u);
+  EXPECT_EQ(s.done, 4u);
   EXPECT_EQ(s.counts.at("found"), 1);
   EXPECT_EQ(s.counts.at("bad_input"), 1);
   EXPECT_EQ(s.counts.at("failed"), 1);
@@ -94,6 +96,19 @@ TEST(Batch, RecordsEachResultAndTallies) {
   EXPECT_EQ(good["moves"], 3);
   const nlohmann::json bad = readJsonFile((dir / "out" / "bad" / "result.json").string());
   EXPECT_EQ(bad["message"], "f.json: /poles: is empty");
+  EXPECT_EQ(good["format"], "liondance-result/1.1");
+  // Only what was measured: no zeros for what a variant never reached.
+  EXPECT_FALSE(good.contains("frames"));
+  EXPECT_FALSE(good.contains("fps"));
+  for (const char* key :
+       {"moves", "walks", "jumps", "turns", "expanded", "plan_ms", "frames", "render_s", "fps"})
+    EXPECT_FALSE(bad.contains(key)) << key;
+  const nlohmann::json none = readJsonFile((dir / "out" / "none" / "result.json").string());
+  EXPECT_EQ(none["status"], "no_path");
+  EXPECT_EQ(none["expanded"], 7);
+  EXPECT_TRUE(none.contains("plan_ms"));
+  for (const char* key : {"moves", "walks", "jumps", "turns", "frames", "render_s", "fps"})
+    EXPECT_FALSE(none.contains(key)) << key;
 }
 
 }  // namespace

@@ -48,10 +48,14 @@ std::vector<const Variant*> selectVariants(const std::vector<Variant>& variants,
                                            const std::vector<std::string>& only,
                                            const std::string& shard_text, const std::string& file);
 
-/// What one variant gave: result.json's fields.
+/// What one variant gave: result.json's fields. Only what was measured is
+/// written: expanded and plan_ms once it was planned, the move counts for a
+/// found plan, frames, render_s and fps once it was rendered.
 struct VariantResult {
   std::string status = "bad_input";  ///< found, no_path, gave_up, bad_input, failed
   std::string message;
+  bool planned = false;   ///< the planner ran: expanded, plan_ms (moves when found)
+  bool rendered = false;  ///< frames were drawn: frames, render_s, fps
   std::size_t moves = 0, walks = 0, jumps = 0, turns = 0;
   std::uint64_t expanded = 0;
   double plan_ms = 0.0;
@@ -61,7 +65,8 @@ struct VariantResult {
   int stopped_by = 0;  ///< the signal that stopped its render
 };
 
-/// result.json (liondance-result/1.0).
+/// result.json (liondance-result/1.1: 1.1 leaves out what was not measured,
+/// where 1.0 wrote zeros).
 nlohmann::json variantResultToJson(const Variant& variant, const VariantResult& result);
 
 /// The stage work of one variant in its folder `dir` (made, and emptied of

@@ -45,6 +45,7 @@ ExportLook loadExportLook(const Scene& scene, const std::vector<std::string>& as
   look.ground = loadModel(settings.assets.ground);
   for (const glm::dmat4& m : floorTiles(scene, settings))  // translate · scale
     look.ground_tiles.push_back({glm::dvec2(m[3]), glm::dvec2(m[0][0], m[1][1])});
+  look.green = greenLook();  // the green (採青), drawn when the motion has one
   return look;
 }
 

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Installs what is needed, builds liondance and runs the whole job on the
-# default scene (scenes/default.json): plan, animate, render. Outputs go to
-# out/: plan.json, plan.svg, motion.json, lion.glb, frames/frame_0000.png ...
-# and the clip out/demo.mp4 (with a GIF preview, out/demo.gif).
+# default scene (scenes/default.json): plan, animate, render, and its drums.
+# Outputs go to out/: plan.json, plan.svg, motion.json, lion.glb,
+# frames/frame_0000.png ..., drums.wav and the clip out/demo.mp4 with the
+# drums as its sound (and a GIF preview, out/demo.gif).
 #   scripts/demo.sh [SCENE]
 #   scripts/demo.sh --configure-only    configure build/release and stop (no
 #                                       install, no build: tests/scripts checks it)
@@ -37,5 +38,6 @@ mkdir -p out/frames
 "$bin" plan "$scene" -o out/plan.json --svg out/plan.svg
 "$bin" animate "$scene" --plan out/plan.json -o out/motion.json --glb out/lion.glb
 "$bin" render "$scene" --motion out/motion.json -o out/frames
-bash scripts/clip out/frames out/demo.mp4
-echo "demo: out/plan.json out/plan.svg out/motion.json out/lion.glb out/frames/ out/demo.mp4 out/demo.gif"
+"$bin" audio "$scene" --motion out/motion.json -o out/drums.wav
+bash scripts/clip out/frames out/demo.mp4 --audio out/drums.wav
+echo "demo: out/plan.json out/plan.svg out/motion.json out/lion.glb out/frames/ out/drums.wav out/demo.mp4 out/demo.gif"

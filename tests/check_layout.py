@@ -3,8 +3,8 @@
 `<stage>/include/liondance/<stage>/`; its private headers live in `<stage>/src/`.
 
 - A stage includes base, its own headers, and only headers under the include/
-  folder of an earlier stage (order: base, farm, planner, animator, offscreen;
-  a folder that does not exist is skipped). base includes no stage.
+  folder of an earlier stage (order: base, farm, planner, animator, offscreen,
+  audio; a folder that does not exist is skipped). base includes no stage.
 - A public header includes no private one (a quoted include that is not
   `liondance/...`), so the installed include/ stands alone.
 - Nothing outside a stage reaches into its src/: no other folder includes a
@@ -20,7 +20,7 @@ import re
 import sys
 
 root = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else '.').resolve()
-order = [s for s in ['base', 'farm', 'planner', 'animator', 'offscreen'] if (root / s).is_dir()]
+order = [s for s in ['base', 'farm', 'planner', 'animator', 'offscreen', 'audio'] if (root / s).is_dir()]
 # Folders that may reach into a stage's src/ (through the internal targets)
 # and whose includes do not make a header part of the contract.
 tool_folders = {'tests', 'tools'}

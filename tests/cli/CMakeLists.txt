@@ -36,7 +36,7 @@ cli_test(plan_body_distance_beyond_reach 2
          -- ${bin} plan ${scenes}/default.json --set /dancer/body_distance=[0.6,1.6] -o ${out}/reach.plan.json)
 cli_test(plan_body_distance_with_longer_arms 0 "status: found"
          -- ${bin} plan ${scenes}/default.json --set /dancer/body_distance=[0.6,1.6] --set /dancer/arm_length=1.0408)
-cli_test(scene_valid 0 "valid scene \"default\" with 21 poles" -- ${bin} scene ${scenes}/default.json)
+cli_test(scene_valid 0 "valid scene \"default\" with 35 poles" -- ${bin} scene ${scenes}/default.json)
 cli_test(scene_resolved 0 "\"jump_policy\": \"when_needed\"" -- ${bin} scene --resolved ${scenes}/default.json)
 cli_test(scene_bad 2 "unknown_key.json: /dancer/leg_lenght" -- ${bin} scene ${data}/unknown_key.json)
 # The settings listing, from the tables that parse the sections; the READMEs'
@@ -61,6 +61,34 @@ add_test(NAME cli.plan_search_recorded
 cli_test(plan_search_unknown 2 "--search: dijkstra not in" -- ${bin} plan ${scenes}/ring.json --search dijkstra)
 cli_test(plan_search_bad_field 2 "/planner/search: must be one of \"best_first\", \"fewest_moves\" \\(got \"bfs\"\\)"
          -- ${bin} plan ${scenes}/ring.json --set /planner/search=bfs)
+# The routine (issue 22): planned step by step; bad steps are exit 2 naming
+# their pointer; a travel or green with no path is exit 1 saying why.
+cli_test(plan_routine 0 "routine: 6 of 6 steps planned, 100 bpm" -- ${bin} plan ${data}/routine_lane.json)
+cli_test(plan_routine_fewest 0 "routine: 6 of 6 steps planned" -- ${bin} plan ${data}/routine_lane.json --search fewest_moves)
+add_test(NAME cli.plan_routine_file
+         COMMAND bash -c "set -e; ${bin} plan ${data}/routine_lane.json -o ${out}/routine.plan.json; grep -q '\"format\": \"liondance-plan/1.3\"' ${out}/routine.plan.json; grep -q '\"kind\": \"green\"' ${out}/routine.plan.json; ! grep -q '\"failure\"' ${out}/routine.plan.json")
+add_test(NAME cli.plan_routine_resolved_roundtrip
+         COMMAND bash -c "set -e; ${bin} scene --resolved ${data}/routine_lane.json > ${out}/routine.resolved.json; ${bin} plan ${out}/routine.resolved.json -o ${out}/rr.json; ${bin} plan ${data}/routine_lane.json -o ${out}/rd.json; sed 's/\"scene\": \"[^\"]*\"//' ${out}/rr.json > ${out}/rr2; sed 's/\"scene\": \"[^\"]*\"//' ${out}/rd.json > ${out}/rd2; cmp ${out}/rr2 ${out}/rd2; ${bin} scene --resolved ${out}/routine.resolved.json | cmp - ${out}/routine.resolved.json")
+cli_test(plan_routine_unknown_gesture 2 "routine_lane.json: /routine/steps/0/gesture: unknown gesture \"dance\". expected one of \"bow\", \"shake\""
+         --absent ${out}/bad_gesture.plan.json
+         -- ${bin} plan ${data}/routine_lane.json --set /routine/steps/0/gesture=dance -o ${out}/bad_gesture.plan.json)
+cli_test(plan_routine_green_no_pole 2 "/routine/steps/5/green/pole: pole 99 does not exist: the scene has 24 poles"
+         -- ${bin} plan ${data}/routine_lane.json --set /routine/steps/5/green/pole=99)
+cli_test(plan_routine_tempo 2 "/routine/tempo_bpm: must be in \\[40, 240\\] \\(got 300\\)"
+         -- ${bin} plan ${data}/routine_lane.json --set /routine/tempo_bpm=300)
+cli_test(plan_routine_illegal_to 2 "/routine/steps/4/travel/to: the configuration is illegal: rule 2 \\(tail behind head\\)"
+         -- ${bin} plan ${data}/routine_lane.json --set /routine/steps/4/travel/to=[17,16,12,13])
+cli_test(plan_routine_no_path 1 "/routine/steps/1 \\(travel head on \\[20, 21\\]\\): from \\[4, 5, 0, 1\\] the closest configuration reached is \\[10, 11, 6, 7\\], 34% of the way"
+         --present ${out}/stuck.plan.json --present ${out}/stuck.svg
+         -- ${bin} plan ${data}/routine_stuck.json -o ${out}/stuck.plan.json --svg ${out}/stuck.svg)
+add_test(NAME cli.plan_routine_no_path_recorded
+         COMMAND bash -c "set -e; ${bin} plan ${data}/routine_stuck.json -o ${out}/stuck2.plan.json || test $? -eq 1; grep -q '\"pointer\": \"/routine/steps/1\"' ${out}/stuck2.plan.json; grep -q '\"level_feet\": [1-9]' ${out}/stuck2.plan.json; ${bin} plan ${data}/routine_stuck.json --svg ${out}/stuck2.svg >/dev/null 2>&1 || test $? -eq 1; grep -q 'id=\"closest\"' ${out}/stuck2.svg")
+cli_test(plan_routine_no_path_rules 1 "its candidate moves: 0 legal \\(to configurations no closer\\). rejected: .*level feet [1-9]"
+         -- ${bin} plan ${data}/routine_stuck.json)
+cli_test(plan_routine_green_unreachable 1 "/routine/steps/0 \\(green\\): no pair of poles puts the lion's mouth within 0.5 m of pole 24"
+         -- ${bin} plan ${data}/routine_stuck.json "--set=/routine/steps/0={\"green\":{\"pole\":24}}")
+cli_test(plan_no_path_says_why 1 "not linked to its goal pole by any steps or jumps: HL, HR, TL, TR"
+         -- ${bin} plan ${scenes}/unreachable.json)
 # The same scene twice gives byte-identical plans.
 add_test(NAME cli.plan_deterministic
          COMMAND bash -c "set -e; ${bin} plan ${scenes}/grid.json -o ${out}/a.json; ${bin} plan ${scenes}/grid.json -o ${out}/b.json; cmp ${out}/a.json ${out}/b.json")
@@ -70,9 +98,12 @@ add_test(NAME cli.resolved_roundtrip
 # Every scene file validates against scenes/scene.schema.json (python3-jsonschema).
 find_program(LIONDANCE_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 add_test(NAME cli.schema COMMAND ${LIONDANCE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_schema.py ${scenes})
+add_test(NAME cli.routine_schema
+         COMMAND ${LIONDANCE_SYSTEM_PYTHON} -c "import json, sys, jsonschema; s = json.load(open(sys.argv[1])); [jsonschema.validate(json.load(open(f)), s, cls=jsonschema.Draft202012Validator) for f in sys.argv[2:]]"
+                 ${scenes}/scene.schema.json ${data}/routine_lane.json ${data}/routine_stuck.json)
 # The top view: one circle per pole, goal poles white, every configuration labelled.
 add_test(NAME cli.plan_svg
-         COMMAND bash -c "set -e; ${bin} plan ${scenes}/default.json -o ${out}/svg.plan.json --svg ${out}/top.svg; ${LIONDANCE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_svg.py ${out}/top.svg ${out}/svg.plan.json 21")
+         COMMAND bash -c "set -e; ${bin} plan ${scenes}/travel.json -o ${out}/svg.plan.json --svg ${out}/top.svg; ${LIONDANCE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_svg.py ${out}/top.svg ${out}/svg.plan.json 21")
 # `scene` checks the later stages' sections too.
 cli_test(scene_bad_render 2 "bad_render.json: /render/camra: unknown key" -- ${bin} scene ${data}/bad_render.json)
 cli_test(scene_bad_animation 2 "bad_animation.json: /animation/fps" -- ${bin} scene ${data}/bad_animation.json)
@@ -95,6 +126,21 @@ cli_test(scene_utf16 2 "error: .*/utf16\\.json: is not UTF-8 at byte 0 .*it star
          -- ${bin} scene ${data}/utf16.json)
 cli_test(scene_number_overflow 2 "error: .*/overflow\\.json: /dancer/leg_length: the number 1e999 at line 2, column 27 is too large for a double"
          -- ${bin} scene ${data}/overflow.json)
+# An override through a field the scene leaves out starts from its default
+# (issue 23): an array as resolved, in every section; impossible paths stay errors.
+cli_test(set_defaulted_weights 0 "\"weights\": \\[1.0, 1.0, 1.0, 8.0\\]"
+         -- ${bin} scene --resolved --set /planner/weights/3=8)
+cli_test(set_defaulted_render 0 "\"target\": \\[0.0, 2.5, 1.25\\]"
+         -- ${bin} scene --resolved --set /render/camera/target/2=1.25)
+cli_test(set_defaulted_light 0 "\"ambient\": \\[0.5, 0.4, 0.5\\]"
+         -- ${bin} scene --resolved --set /render/light/ambient/0=0.5)
+cli_test(set_defaulted_animation 0 "\"fps\": 24.0"
+         -- ${bin} scene --resolved --set /animation/fps=24)
+cli_test(set_defaulted_past_end 2 "--set: /planner/weights/9=1: /planner/weights/9 is past the end of an array of 4"
+         -- ${bin} scene --set /planner/weights/9=1)
+cli_test(set_generator_rows 0 "valid scene \"grid\" with 72 poles" -- ${bin} scene ${scenes}/grid.json --set /poles/0/rows=9)
+add_test(NAME cli.set_defaulted_same_plan
+         COMMAND bash -c "set -e; ${bin} plan --set /planner/weights/3=8 -o ${out}/wd_one.plan.json; ${bin} plan --set /planner/weights=[1,1,1,8] -o ${out}/wd_all.plan.json; python3 -c 'import json,sys; a,b=(json.load(open(f)) for f in sys.argv[1:]); assert a.pop(\"overrides\")==[\"/planner/weights/3=8\"], a; b.pop(\"overrides\"); assert a==b' ${out}/wd_one.plan.json ${out}/wd_all.plan.json")
 cli_test(set_number_overflow 2 "error: --set: \"/dancer/leg_length=1e999\": the number 1e999 is too large for a double"
          -- ${bin} scene --set /dancer/leg_length=1e999)
 cli_test(animate_plan_is_a_directory 2 "error: .*/data: is a directory, not a file" --absent ${out}/dir.motion.json
@@ -261,8 +307,8 @@ set_tests_properties(cli.clip PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 # The pipeline: frame specs, shards, resume, progress, camera presets, --set, the built-in scene.
 cli_test(render_frames_bad_step 2 "error: --frames: \"5-1x0\": the step must be at least 1"
          -- ${bin} render --frames 5-1x0 -o ${out}/frames_bad)
-cli_test(render_frames_past_the_end 2 "error: --frames: \"0-400\": frame 400 is past the last frame \\([0-9]+\\)"
-         -- ${bin} render --frames 0-400 -o ${out}/frames_bad)
+cli_test(render_frames_past_the_end 2 "error: --frames: \"0-4000\": frame 4000 is past the last frame \\([0-9]+\\)"
+         -- ${bin} render --frames 0-4000 -o ${out}/frames_bad)
 cli_test(render_frames_interleave 2 "OpenCue's interleave A-B:N is not supported"
          -- ${bin} render --frames 0-10:2 -o ${out}/frames_bad)
 cli_test(render_frames_grammar 0 "rendered 3 frame" --present ${out}/frames_good/frame_0000.png
@@ -291,7 +337,7 @@ foreach(case shards shard_auto resume progress camera)
 endforeach()
 add_test(NAME cli.scene_default_is_the_file
          COMMAND bash -c "set -e; ${bin} scene --default > ${out}/default_printed.json; cmp ${out}/default_printed.json ${scenes}/default.json")
-cli_test(scene_without_file 0 "\\(built-in\\) default.json: valid scene \"default\" with 21 poles" -- ${bin} scene)
+cli_test(scene_without_file 0 "\\(built-in\\) default.json: valid scene \"default\" with 35 poles" -- ${bin} scene)
 add_test(NAME cli.plan_records_overrides
          COMMAND bash -c "set -e; ${bin} plan --set /moves/jumps=false --set /name=nojumps -o ${out}/ov.plan.json || test $? -eq 1; grep -q '\"/moves/jumps=false\"' ${out}/ov.plan.json; grep -q '\"scene\": \"nojumps\"' ${out}/ov.plan.json; grep -q '\"program\": \"liondance ' ${out}/ov.plan.json")
 
@@ -384,6 +430,8 @@ cli_test(batch_unwritable 3 "cannot create .*batch\\.jsonl/out: Not a directory"
          -- ${bin} batch ${data}/batch.jsonl ${data}/batch.jsonl/out)
 add_test(NAME cli.batch COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batch_test.sh ${bin} ${data} ${out}/batch)
 add_test(NAME cli.sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_test.sh ${bin} ${scenes} ${out}/sweep)
+add_test(NAME cli.sweep_cells COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_cells_test.sh ${bin} ${scenes} ${out}/sweep_cells)
 set_tests_properties(cli.sweep PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
+set_tests_properties(cli.sweep_cells PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 90)
 add_test(NAME cli.sweep_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh ${bin} ${out}/slurm)
 set_tests_properties(cli.sweep_slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)

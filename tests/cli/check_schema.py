@@ -29,6 +29,9 @@ broken = [
     {"poles": [{"generator": "spiral"}], "start": [0, 1, 2, 3], "goal": [0, 1, 2, 3]},
     {"poles": [{"generator": "grid"}], "start": [0, 1, 2], "goal": [0, 1, 2, 3]},
     {"poles": [{"generator": "grid"}], "start": [0, 1, 2, 3], "goal": [0, 1, 2, 3], "dancr": {}},
+    {"poles": [{"generator": "grid"}], "start": [0, 1, 2, 3]},
+    {"poles": [{"generator": "grid"}], "start": [0, 1, 2, 3], "routine": {"steps": [{"gesture": "dance"}]}},
+    {"poles": [{"generator": "grid"}], "start": [0, 1, 2, 3], "routine": {"tempo_bpm": 300, "steps": [{"hold": {}}]}},
 ]
 for scene in broken:
     if validator.is_valid(scene):

@@ -2,8 +2,10 @@
 # Golden-frame regression test: the whole pipeline (plan, animate, render)
 # against the reviewed frames of the reference set "golden"
 # (tests/reference/golden/, listed in tests/reference/manifest.json), through
-# `liondance compare`. The actual frames, one heat map per frame and the JSON
-# report are written to OUT (the build tree); a failure prints where they are.
+# `liondance compare`. The actual frames, one heat map per frame, the JSON
+# report and the HTML page (OUT/report/index.html: reference, new and heat
+# map side by side, worst first) are written to OUT (the build tree); a
+# failure prints where they are.
 # To accept reviewed frames as the new references: tests/reference/accept.sh golden.
 #   golden_test.sh LIONDANCE OUT [FRAMES]
 # FRAMES: a folder already holding a render of the default scene at the
@@ -50,7 +52,7 @@ fi
 #   motion change moves far more than either.
 mean_limit=$mean
 "$bin" compare "$here/golden" "$out/actual" --fail "$large" --failpercent "$large_percent" \
-  --diff "$out/diff" --json "$out/report.json"
+  --diff "$out/diff" --json "$out/report.json" --report "$out/report"
 code=$?
 if [ "$code" -le 1 ] && ! /usr/bin/python3 - "$out/report.json" "$mean_limit" <<'PY'; then
 import json, sys
@@ -67,6 +69,7 @@ if [ "$code" -gt 1 ]; then
   echo "  actual frames: $out/actual"
   echo "  heat maps:     $out/diff"
   echo "  report:        $out/report.json"
+  echo "  page:          $out/report/index.html (open it in a browser)"
   echo "if the change is intended, look at them, then run tests/reference/accept.sh golden"
   exit 1
 fi

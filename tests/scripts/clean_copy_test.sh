@@ -131,7 +131,7 @@ fi
 # The demo's job with the built program, on a tiny scene.
 if command -v ffmpeg >/dev/null; then
   if run demo_tiny 0 env LIONDANCE="$bin" bash -c "cd tests && bash ../scripts/demo.sh cli/data/tiny.json"; then
-    for f in out/plan.json out/plan.svg out/motion.json out/lion.glb out/frames/frame_0000.png out/demo.mp4 out/demo.gif; do
+    for f in out/plan.json out/plan.svg out/motion.json out/lion.glb out/frames/frame_0000.png out/drums.wav out/demo.mp4 out/demo.gif; do
       [ -s "$f" ] || fail "demo: $f is missing or empty"
     done
   fi

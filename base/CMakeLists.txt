@@ -11,7 +11,8 @@ add_library(liondance_base
   src/atomic_file.cpp
   src/format_version.cpp
   src/confined_path.cpp
-  src/stop_signal.cpp)
+  src/stop_signal.cpp
+  src/closest_points.cpp)
 add_library(liondance::base ALIAS liondance_base)
 # liondance/base/version.h: the version of project(VERSION).
 configure_file(include/liondance/base/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/liondance/base/version.h @ONLY)

@@ -9,22 +9,7 @@
 #   sweep_cells_test.sh PROGRAM SCENES_DIR WORKDIR
 # Exit 77 (skipped) without GNU parallel or ImageMagick's montage.
 set -euo pipefail
-export LIONDANCE=$1
-scenes=$2
-work=$3
-root=$(cd "$(dirname "$0")/../.." && pwd)
-for tool in parallel montage python3; do
-  command -v "$tool" >/dev/null || {
-    echo "skipped: $tool is missing (bash scripts/setup.sh installs it)"
-    exit 77
-  }
-done
-fail() {
-  echo "FAIL: $*"
-  exit 1
-}
-rm -rf "$work"
-mkdir -p "$work"
+source "$(dirname "$0")/sweep_setup.sh"
 cp "$scenes/default.json" "$scenes/unreachable.json" "$work/"
 
 # The same sweep with and without the workaround.

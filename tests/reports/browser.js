@@ -6,6 +6,7 @@
 //   const { browser, page, problems } = await openPage('/path/index.html');
 //   ... checks on page ...; problems: console errors, page errors, failed
 //   requests (each a line); await browser.close();
+// openPage(path, { warnings: true }) counts console warnings as problems too.
 // CHROMIUM overrides the browser's path (default /usr/bin/chromium).
 'use strict';
 const fs = require('fs');
@@ -32,7 +33,7 @@ function playwright() {
 /// Launches chromium and loads `file` (a path) as file://; waits for the load
 /// event and for the network to be idle. Every console error, uncaught page
 /// error and failed or refused request is collected in `problems`.
-async function openPage(file, { width = 1366, height = 768 } = {}) {
+async function openPage(file, { width = 1366, height = 768, warnings = false } = {}) {
   const { chromium } = playwright();
   const browser = await chromium.launch({
     executablePath: chromiumPath,
@@ -43,7 +44,8 @@ async function openPage(file, { width = 1366, height = 768 } = {}) {
   const page = await browser.newPage({ viewport: { width, height } });
   const problems = [];
   page.on('console', (message) => {
-    if (message.type() === 'error') problems.push(`console error: ${message.text()}`);
+    const type = message.type();
+    if (type === 'error' || (warnings && type === 'warning')) problems.push(`console ${type}: ${message.text()}`);
   });
   page.on('pageerror', (error) => problems.push(`page error: ${error.message}`));
   page.on('requestfailed', (request) =>

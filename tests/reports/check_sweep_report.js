@@ -7,20 +7,18 @@
 // Saves a full-page screenshot and prints the load time.
 //   check_sweep_report.js REPORT.html --rows N --plots N --screenshot PNG
 //                         [--sort COLUMN]... [--expect COLUMN:asc|desc=ID,ID,...]...
-//                         [--chromium PATH]
 // --sort clicks a column's header twice and checks each order is sorted;
 // --expect also names the ids' order after the first (asc) or second (desc)
 // click.
-// Drives the system chromium through playwright-core or puppeteer-core,
-// whichever is installed under the repository's node_modules (scripts/
-// setup-node.sh, or `npm install --no-save playwright-core@VERSION`).
-// Exit 0 pass, 1 fail, 77 skipped (no chromium or no driver package).
+// Opens the page with browser.js (Debian's chromium through the pinned
+// playwright-core; CHROMIUM overrides the browser's path), which collects
+// console errors, page errors and failed or off-folder requests; console
+// warnings fail this check too.
+// Exit 0 pass, 1 fail, 77 skipped (no chromium or no playwright-core).
 'use strict';
 const fs = require('fs');
 const path = require('path');
-const url = require('url');
-
-const root = path.resolve(__dirname, '..', '..');
+const { openPage, missingTool } = require('./browser');
 
 function usage(message) {
   console.error(`check_sweep_report: ${message}`);
@@ -30,7 +28,7 @@ function usage(message) {
 }
 
 function parseArgs(argv) {
-  const a = {sort: [], expect: {}, chromium: process.env.CHROMIUM || '/usr/bin/chromium'};
+  const a = {sort: [], expect: {}};
   for (let i = 0; i < argv.length; i++) {
     const arg = argv[i];
     const next = () => {
@@ -50,9 +48,7 @@ function parseArgs(argv) {
       if (!m) usage('--expect takes COLUMN:asc|desc=ID,ID,...');
       a.expect[`${m[1]}:${m[2]}`] = m[3].split(',').join(' ');
       if (!a.sort.includes(m[1])) a.sort.push(m[1]);
-    } else if (arg === '--chromium')
-      a.chromium = next();
-    else if (!a.report && !arg.startsWith('--'))
+    } else if (!a.report && !arg.startsWith('--'))
       a.report = arg;
     else
       usage(`unknown argument ${arg}`);
@@ -60,52 +56,6 @@ function parseArgs(argv) {
   if (!a.report || !Number.isInteger(a.rows) || !Number.isInteger(a.plots) || !a.screenshot)
     usage('missing arguments');
   return a;
-}
-
-// The driver: playwright-core or puppeteer-core from the repository's node_modules (or a tests/*/node one).
-function findDriver() {
-  const places = [root, path.join(root, 'tests', 'reports', 'node')];
-  for (const dir of fs.readdirSync(path.join(root, 'tests')))
-    places.push(path.join(root, 'tests', dir, 'node'));
-  for (const name of ['playwright-core', 'puppeteer-core']) {
-    for (const place of places) {
-      try {
-        const resolved = require.resolve(name, {paths: [place]});
-        return {name, module: require(resolved)};
-      } catch (e) {
-        // not here
-      }
-    }
-  }
-  return null;
-}
-
-// One small interface over both drivers: open a page, collect errors, evaluate, click, screenshot.
-async function openBrowser(driver, chromium) {
-  const args = ['--no-sandbox', '--headless', '--disable-gpu', '--allow-file-access-from-files'];
-  if (driver.name === 'playwright-core') {
-    const browser = await driver.module.chromium.launch({executablePath: chromium, args, headless: true});
-    const page = await browser.newPage({viewport: {width: 1366, height: 800}});
-    return {
-      page,
-      close: () => browser.close(),
-      onConsole: (f) => page.on('console', (m) => f(m.type(), m.text())),
-      onRequestFailed: (f) => page.on('requestfailed', (r) => f(r.url(), (r.failure() || {}).errorText)),
-      onResponse: (f) => page.on('response', (r) => f(r.url(), r.status())),
-      goto: (u) => page.goto(u, {waitUntil: 'load'}),
-    };
-  }
-  const browser = await driver.module.launch({executablePath: chromium, args, headless: true});
-  const page = await browser.newPage();
-  await page.setViewport({width: 1366, height: 800});
-  return {
-    page,
-    close: () => browser.close(),
-    onConsole: (f) => page.on('console', (m) => f(m.type(), m.text())),
-    onRequestFailed: (f) => page.on('requestfailed', (r) => f(r.url(), (r.failure() || {}).errorText)),
-    onResponse: (f) => page.on('response', (r) => f(r.url(), r.status())),
-    goto: (u) => page.goto(u, {waitUntil: 'load'}),
-  };
 }
 
 // What the page's table holds: header labels and, for each row in shown order, the id and cell texts.
@@ -180,14 +130,9 @@ function checkSorted(rows, column, descending) {
 
 async function main() {
   const a = parseArgs(process.argv.slice(2));
-  if (!fs.existsSync(a.chromium)) {
-    console.log(`skipped: no chromium at ${a.chromium} (apt-get install chromium)`);
-    process.exit(77);
-  }
-  const driver = findDriver();
-  if (!driver) {
-    console.log(
-        'skipped: neither playwright-core nor puppeteer-core is installed (bash scripts/setup-node.sh)');
+  const why = missingTool();
+  if (why) {
+    console.log(`skipped: ${why}`);
     process.exit(77);
   }
   const report = path.resolve(a.report);
@@ -195,26 +140,14 @@ async function main() {
   const failures = [];
   const fail = (m) => failures.push(m);
 
-  const b = await openBrowser(driver, a.chromium);
+  const {browser, page, problems, loadMs} = await openPage(report, {height: 800, warnings: true});
   try {
-    b.onConsole((type, text) => {
-      if (type === 'error' || type === 'warning') fail(`console ${type}: ${text}`);
-    });
-    b.page.on('pageerror', (e) => fail(`page error: ${e.message || e}`));
-    b.onRequestFailed((u, why) => fail(`request failed: ${u} (${why})`));
-    b.onResponse((u, status) => {
-      if (status >= 400) fail(`request ${u}: HTTP ${status}`);
-      if (!u.startsWith('file:') && !u.startsWith('data:')) fail(`request off the page's folder: ${u}`);
-    });
-    const started = Date.now();
-    await b.goto(url.pathToFileURL(report).href);
-    const loaded = Date.now() - started;
-    const timing = await b.page.evaluate(() => {
+    const timing = await page.evaluate(() => {
       const t = performance.getEntriesByType('navigation')[0];
       return t ? {dom: Math.round(t.domContentLoadedEventEnd), load: Math.round(t.loadEventEnd)} : null;
     });
 
-    const first = await b.page.evaluate(readTable);
+    const first = await page.evaluate(readTable);
     if (first.rows.length !== a.rows) fail(`${first.rows.length} rows, expected ${a.rows}`);
     if (first.rows.some((r, i) => r.order !== i)) fail('rows not in id order at first');
 
@@ -226,12 +159,12 @@ async function main() {
         continue;
       }
       for (const descending of [false, true]) {
-        const sortMs = await b.page.evaluate((c) => {
+        const sortMs = await page.evaluate((c) => {
           const t = performance.now();
           document.getElementById('variants').tHead.rows[0].cells[c].click();
           return Math.round(performance.now() - t);
         }, column);
-        const now = await b.page.evaluate(readTable);
+        const now = await page.evaluate(readTable);
         if (now.rows.length !== a.rows) fail(`after sorting by ${name}: ${now.rows.length} rows`);
         for (const p of checkSorted(now.rows, column, descending).slice(0, 5))
           fail(`sorted by ${name} ${descending ? 'descending' : 'ascending'}: ${p}`);
@@ -247,7 +180,7 @@ async function main() {
     }
 
     // Thumbnails: lazy, linked to their frame, which exists and loads; plots load.
-    const images = await b.page.evaluate(loadImages);
+    const images = await page.evaluate(loadImages);
     const thumbs = images.filter((i) => !i.plot);
     const plots = images.filter((i) => i.plot);
     for (const t of thumbs) {
@@ -264,17 +197,17 @@ async function main() {
     }
     const bytes = fs.statSync(report).size;
     fs.mkdirSync(path.dirname(path.resolve(a.screenshot)), {recursive: true});
-    await b.page.screenshot({path: a.screenshot, fullPage: true});
+    await page.screenshot({path: a.screenshot, fullPage: true});
     console.log(
         `report: ${bytes} bytes, ${first.rows.length} rows, ${thumbs.length} thumbnails, ${
             plots.length} plots; ` +
-            `loaded in ${loaded} ms (DOMContentLoaded ${timing && timing.dom} ms, load ${
-                timing && timing.load} ms) ` +
-            `with ${driver.name}; screenshot ${a.screenshot}`,
+            `loaded in ${loadMs} ms (DOMContentLoaded ${timing && timing.dom} ms, load ${
+                timing && timing.load} ms); screenshot ${a.screenshot}`,
     );
   } finally {
-    await b.close();
+    await browser.close();
   }
+  failures.push(...problems);
   if (failures.length) {
     for (const f of failures) console.log(`FAIL: ${f}`);
     process.exit(1);

@@ -8,6 +8,7 @@
 #include <climits>
 #include <cmath>
 #include <cstdint>
+#include <initializer_list>
 #include <string>
 
 #include "liondance/base/atomic_file.h"
@@ -45,26 +46,19 @@ class FrameWriter {
     while (end > buf + 1 && end[-1] == '0' && end[-2] != '.') --end;
     out_.append(buf, end);
   }
-  void point(const glm::dvec3& p) {
+  /// `[v0,v1,...]`, each rounded to `digits` decimals.
+  void numbers(std::initializer_list<double> values, int digits) {
     out_ += '[';
-    number(p.x, 5);
-    out_ += ',';
-    number(p.y, 5);
-    out_ += ',';
-    number(p.z, 5);
+    bool first = true;
+    for (const double v : values) {
+      if (!first) out_ += ',';
+      first = false;
+      number(v, digits);
+    }
     out_ += ']';
   }
-  void quaternion(const glm::dquat& q) {
-    out_ += '[';
-    number(q.x, 7);
-    out_ += ',';
-    number(q.y, 7);
-    out_ += ',';
-    number(q.z, 7);
-    out_ += ',';
-    number(q.w, 7);
-    out_ += ']';
-  }
+  void point(const glm::dvec3& p) { numbers({p.x, p.y, p.z}, 5); }
+  void quaternion(const glm::dquat& q) { numbers({q.x, q.y, q.z, q.w}, 7); }
   void contact(PoleIndex pole) { out_ += pole == kNoPole ? std::string("null") : std::to_string(pole); }
   void dancer(const DancerPose& pose) {
     out_ += "{\"joints\":[";

@@ -16,8 +16,14 @@ cat >"$work/sweep.json" <<'JSON'
  "set": {"/moves/jumps": [true, false], "/moves/turn_threshold_deg": [45]},
  "render": {"size": "64x36", "frames": "0-1"}}
 JSON
+umask 022
 "$root/scripts/sweep" "$work/sweep.json" "$work/out" --jobs 2 --batch 3 >"$work/sweep.log" ||
   fail "sweep exited $? ($(cat "$work/sweep.log"))"
+# What the sweep writes is for others to read: the mode a new file gets under the umask, not mkstemp's 0600.
+for f in summary.csv batches contact.txt report.html; do
+  mode=$(stat -c %a "$work/out/$f")
+  [ "$mode" = 644 ] || fail "$f has mode $mode under umask 022, expected 644"
+done
 grep -q 'sweep: 4 variant(s): 3 found, 1 no_path' "$work/sweep.log" || fail "tally: $(cat "$work/sweep.log")"
 [ "$(wc -l <"$work/out/batches")" -eq 2 ] || fail "4 variants in batches of 3 should make 2 batches"
 python3 - "$work" <<'PY' || fail "summary or contact sheet wrong"

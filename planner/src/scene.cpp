@@ -307,8 +307,17 @@ Routine readRoutine(const nlohmann::json& v, const std::string& file, const Scen
   routine.tempo_bpm = r.number("tempo_bpm", routine.tempo_bpm, 40.0, 240.0);
   const nlohmann::json& steps = r.required("steps");
   if (!steps.is_array() || steps.empty()) r.fail("steps", "must be a non-empty array of steps");
-  for (std::size_t i = 0; i < steps.size(); ++i)
-    routine.steps.push_back(readStep(steps[i], file, childPointer("/routine/steps", i), scene, checker));
+  std::string green;  // the pointer of the routine's green step, once read
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const std::string pointer = childPointer("/routine/steps", i);
+    routine.steps.push_back(readStep(steps[i], file, pointer, scene, checker));
+    if (routine.steps.back().kind != StepKind::kGreen) continue;
+    // The green (採青) is the performance's one climax: the motion carries one
+    // rod and one bunch, so a second would be played with nothing to eat.
+    if (!green.empty())
+      throw InputError(file, pointer + "/green", "a routine has one green; " + green + " is its green");
+    green = pointer;
+  }
   r.finish();
   return routine;
 }

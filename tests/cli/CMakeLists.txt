@@ -74,6 +74,8 @@ cli_test(plan_routine_unknown_gesture 2 "routine_lane.json: /routine/steps/0/ges
          -- ${bin} plan ${data}/routine_lane.json --set /routine/steps/0/gesture=dance -o ${out}/bad_gesture.plan.json)
 cli_test(plan_routine_green_no_pole 2 "/routine/steps/5/green/pole: pole 99 does not exist: the scene has 24 poles"
          -- ${bin} plan ${data}/routine_lane.json --set /routine/steps/5/green/pole=99)
+cli_test(plan_routine_two_greens 2 "/routine/steps/6/green: a routine has one green. /routine/steps/5 is its green"
+         -- ${bin} plan ${data}/routine_lane.json "--set=/routine/steps/-={\"green\":{\"pole\":11}}")
 cli_test(plan_routine_tempo 2 "/routine/tempo_bpm: must be in \\[40, 240\\] \\(got 300\\)"
          -- ${bin} plan ${data}/routine_lane.json --set /routine/tempo_bpm=300)
 cli_test(plan_routine_illegal_to 2 "/routine/steps/4/travel/to: the configuration is illegal: rule 2 \\(tail behind head\\)"

@@ -1,6 +1,7 @@
 #include "liondance/planner/svg.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -21,11 +22,18 @@ std::string num(double v) { return formatFixed(v, 3); }
 std::string drawTopView(const Scene& scene, const Plan& plan) {
   const PoleGraph graph(scene);
   // The head feet's fields; a pole shows the nearer of its two potentials,
-  // so both of the head's goal poles are white.
-  const PotentialField left =
-      PotentialField::spread(scene, graph, scene.goal[kHeadLeft], scene.planner.potential);
-  const PotentialField right =
-      PotentialField::spread(scene, graph, scene.goal[kHeadRight], scene.planner.potential);
+  // so both of the head's goal poles are white. The goal is the scene's; a
+  // routine's is where the lion is headed: the failed travel's goal, else
+  // where the plan ends (its `goal` is only the scene's default there).
+  std::array<PoleIndex, 2> head = {scene.goal[kHeadLeft], scene.goal[kHeadRight]};
+  if (scene.routine) {
+    if (plan.failure && plan.failure->goal.configuration[kHeadLeft] != kNoPole)
+      head = {plan.failure->goal.configuration[kHeadLeft], plan.failure->goal.configuration[kHeadRight]};
+    else if (!plan.configurations.empty())
+      head = {plan.configurations.back()[kHeadLeft], plan.configurations.back()[kHeadRight]};
+  }
+  const PotentialField left = PotentialField::spread(scene, graph, head[0], scene.planner.potential);
+  const PotentialField right = PotentialField::spread(scene, graph, head[1], scene.planner.potential);
   const double top = std::max(std::max(left.maximum(), right.maximum()), 1e-9);
 
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;

@@ -106,6 +106,10 @@ add_test(NAME cli.routine_schema
 # The top view: one circle per pole, goal poles white, every configuration labelled.
 add_test(NAME cli.plan_svg
          COMMAND bash -c "set -e; ${bin} plan ${scenes}/travel.json -o ${out}/svg.plan.json --svg ${out}/top.svg; ${LIONDANCE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_svg.py ${out}/top.svg ${out}/svg.plan.json 21")
+# A routine's top view is shaded toward where the lion is headed: where a
+# found routine ends, a failed travel's goal.
+add_test(NAME cli.plan_svg_routine
+         COMMAND bash -c "set -e; ${bin} plan ${data}/routine_lane.json -o ${out}/svgr.plan.json --svg ${out}/svgr.svg; ${LIONDANCE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_svg.py ${out}/svgr.svg ${out}/svgr.plan.json 24; ${bin} plan ${data}/routine_stuck.json -o ${out}/svgs.plan.json --svg ${out}/svgs.svg || test $? -eq 1; ${LIONDANCE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_svg.py ${out}/svgs.svg ${out}/svgs.plan.json 25")
 # `scene` checks the later stages' sections too.
 cli_test(scene_bad_render 2 "bad_render.json: /render/camra: unknown key" -- ${bin} scene ${data}/bad_render.json)
 cli_test(scene_bad_animation 2 "bad_animation.json: /animation/fps" -- ${bin} scene ${data}/bad_animation.json)

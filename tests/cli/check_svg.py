@@ -1,6 +1,8 @@
 #!/usr/bin/env python3
 """Checks a plan's top view: well-formed SVG, one circle per pole, the goal's
-head poles white (potential 0), every configuration number labelled."""
+head poles white (potential 0), every configuration number labelled. A
+routine's plan (it has "steps") is shaded toward where the lion is headed:
+its failed travel's goal, else its last configuration."""
 import json
 import sys
 import xml.etree.ElementTree as ET
@@ -13,8 +15,14 @@ plan = json.load(open(plan_path))
 problems = []
 if len(circles) != poles:
     problems.append(f"{len(circles)} circles for {poles} poles")
-for foot in (0, 1):
-    goal_pole = plan["goal"][foot]
+head = plan["goal"][:2]
+if "steps" in plan:
+    goal = (plan.get("failure") or {}).get("goal")
+    if goal:
+        head = goal["head_on"] if "head_on" in goal else goal["to"][:2]
+    elif plan["configurations"]:
+        head = plan["configurations"][-1][:2]
+for goal_pole in head:
     if circles[goal_pole].get("fill") != "#ffffff":
         problems.append(f"goal pole {goal_pole} is {circles[goal_pole].get('fill')}, not white")
 labelled = set()

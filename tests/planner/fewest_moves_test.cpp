@@ -16,6 +16,7 @@
 #include "liondance/base/split_mix64.h"
 #include "liondance/planner/scene.h"
 #include "liondance/planner/search.h"
+#include "search_parts.h"
 #include "test_scenes.h"
 
 namespace liondance {
@@ -334,23 +335,18 @@ TEST(FewestMoves, AGoalRegionCostsTheFewestMovesToAnyOfItsConfigurations) {
       }
     scene.start = {start[0], start[1], start[2], start[3]};
     scene.goal = {target[0], target[1], target[2], target[3]};
-    const PoleGraph graph(scene);
-    const ConfigurationChecker checker(scene);
-    const MoveGenerator moves(scene, graph, checker);
-    std::array<PotentialField, 4> fields;
-    for (std::size_t f = 0; f < 4; ++f)
-      fields[f] = PotentialField::spread(scene, graph, scene.goal[f], PotentialMetric::kDistance);
-    const CostModel cost(scene, fields, scene.start, scene.goal);
-    const MoveDistance distance(graph, region);
+    const test::SearchParts parts(scene);
+    const MoveDistance distance(parts.graph, region);
     EXPECT_EQ(distance.hops(kTailLeft, scene.start[kTailLeft]), 0u);
-    const Plan plan = fewestMovesSearch(checker, moves, cost, distance, scene.start, region, 2'000'000);
+    const Plan plan = fewestMovesSearch(parts.checker, parts.moves, parts.costTo(scene.goal), distance,
+                                        scene.start, region, 2'000'000);
     const std::string label = "seed " + std::to_string(seed) + ", expected " + std::to_string(fewest);
     if (!hasTheFewestMoves(plan, fewest, label, found, no_path)) continue;
     ASSERT_FALSE(plan.configurations.empty());
     EXPECT_TRUE(region.contains(plan.configurations.back())) << label;
     EXPECT_EQ(plan.goal, plan.configurations.back()) << label;
     for (std::size_t k = 0; k < plan.moves.size(); ++k)
-      EXPECT_TRUE(moves.isLegalMove(plan.configurations[k], plan.moves[k], plan.configurations[k + 1]))
+      EXPECT_TRUE(parts.moves.isLegalMove(plan.configurations[k], plan.moves[k], plan.configurations[k + 1]))
           << label;
   }
   EXPECT_GE(found, 30);
@@ -539,13 +535,11 @@ TEST(FewestMoves, StatusesMatchTheBestFirstSearch) {
   EXPECT_TRUE(gave_up.configurations.empty());
 
   const Scene lane = test::sceneWith(test::lanePairs(6), {4, 5, 0, 1}, {10, 11, 6, 7});
-  const PoleGraph graph(lane);
-  const ConfigurationChecker checker(lane);
-  const MoveGenerator moves(lane, graph, checker);
-  std::array<PotentialField, 4> fields;
-  for (std::size_t f = 0; f < 4; ++f)
-    fields[f] = PotentialField::spread(lane, graph, lane.goal[f], PotentialMetric::kDistance);
-  const CostModel cost(lane, fields, lane.start, lane.goal);
+  const test::SearchParts parts(lane);
+  const PoleGraph& graph = parts.graph;
+  const ConfigurationChecker& checker = parts.checker;
+  const MoveGenerator& moves = parts.moves;
+  const CostModel cost = parts.costTo(lane.goal);
   const MoveDistance distance(graph, lane.goal);
   EXPECT_EQ(fewestMovesSearch(checker, moves, cost, distance, {0, 0, 1, 2}, lane.goal, 100).status,
             SearchStatus::kInvalidStart);

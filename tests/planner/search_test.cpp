@@ -7,6 +7,7 @@
 #include "liondance/base/json.h"
 #include "liondance/planner/scene.h"
 #include "rules.h"
+#include "search_parts.h"
 #include "test_scenes.h"
 
 namespace liondance {
@@ -115,13 +116,10 @@ TEST(Search, NoPathExhaustsTheOpenList) {
 
 TEST(Search, InvalidStartAndGoal) {
   const Scene scene = test::sceneWith(test::lanePairs(6), {4, 5, 0, 1}, {10, 11, 6, 7});
-  const PoleGraph graph(scene);
-  const ConfigurationChecker checker(scene);
-  const MoveGenerator moves(scene, graph, checker);
-  std::array<PotentialField, 4> fields;
-  for (std::size_t f = 0; f < 4; ++f)
-    fields[f] = PotentialField::spread(scene, graph, scene.goal[f], PotentialMetric::kDistance);
-  const CostModel cost(scene, fields, scene.start, scene.goal);
+  const test::SearchParts parts(scene);
+  const ConfigurationChecker& checker = parts.checker;
+  const MoveGenerator& moves = parts.moves;
+  const CostModel cost = parts.costTo(scene.goal);
   EXPECT_EQ(bestFirstSearch(checker, moves, cost, {0, 0, 1, 2}, scene.goal, {}).status,
             SearchStatus::kInvalidStart);
   EXPECT_EQ(bestFirstSearch(checker, moves, cost, scene.start, {1, 0, 2, 3}, {}).status,

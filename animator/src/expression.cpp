@@ -45,10 +45,7 @@ struct GestureFace {
 GestureFace gestureFace(const Timeline& timeline, const Segment& seg, double t) {
   GestureFace f;
   if (seg.kind != SegmentKind::kGesture || seg.duration <= 0) return f;
-  const double tau = std::clamp(t - seg.start, 0.0, seg.duration);
-  const double u = tau / seg.duration;
-  const double beat = timeline.beat > 0 ? timeline.beat : 0.5;
-  const double beats = seg.duration / beat;
+  const auto [tau, u, beat, beats] = gestureClock(timeline, seg, t);
   const double e = envelope(u, 0.15, 0.15);
   switch (seg.act) {
     case Act::kBow:

@@ -34,10 +34,7 @@ double bob(const AnimationSettings& a, const Segment& seg, double t) {
 GestureHead gestureHead(const Timeline& timeline, const Segment& seg, double t) {
   GestureHead g;
   if (seg.kind != SegmentKind::kGesture || seg.duration <= 0) return g;
-  const double tau = std::clamp(t - seg.start, 0.0, seg.duration);
-  const double u = tau / seg.duration;
-  const double beat = timeline.beat > 0 ? timeline.beat : 0.5;
-  const double beats = seg.duration / beat;
+  const auto [tau, u, beat, beats] = gestureClock(timeline, seg, t);
   switch (seg.act) {
     case Act::kBow: {
       // Dips low, nose down, and comes back up, once per bow.

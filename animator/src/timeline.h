@@ -5,6 +5,7 @@
 // "drive" the poser builds the skeletons on). Every segment lasts a whole
 // number of frames. Metres, seconds, radians; world space, z up.
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <vector>
@@ -143,6 +144,18 @@ struct Timeline {
   /// The segment that time `t` (s, clamped to the motion) lies in.
   const Segment& segmentAtTime(double t) const;
 };
+
+/// Where time `t` falls in a gesture segment, as the head's and the face's
+/// curves read it: `tau` s into it (clamped to it), `u` its share (0..1),
+/// `beat` s per beat (the routine's, else 0.5 s) and `beats` its length in them.
+struct GestureClock {
+  double tau, u, beat, beats;
+};
+inline GestureClock gestureClock(const Timeline& timeline, const Segment& seg, double t) {
+  const double tau = std::clamp(t - seg.start, 0.0, seg.duration);
+  const double beat = timeline.beat > 0 ? timeline.beat : 0.5;
+  return {tau, tau / seg.duration, beat, seg.duration / beat};
+}
 
 /// Builds the timeline. Of `rig` it uses only what does not depend on the
 /// plan (hips and feet), so the rig's legs and tail arms may be fitted after.

@@ -30,7 +30,7 @@ class Travels {
   /// A plan from `from` to `goal` by the scene's search; a no_path plan
   /// carries its failure (step and pointer left for the caller).
   Plan travel(const Configuration& from, const GoalRegion& goal) const {
-    Plan plan = search(from, goal);
+    Plan plan = search(from, goal, costFor(from, goal));
     if (plan.status == SearchStatus::kNoPath) plan.failure = explain(from, goal);
     return plan;
   }
@@ -55,7 +55,8 @@ class Travels {
                                              : GoalRegion::headOn(approaches[0][0], approaches[0][1]);
     for (const auto& a : approaches) {
       const GoalRegion goal = GoalRegion::headOn(a[0], a[1]);
-      Plan plan = search(from, goal);
+      const CostModel cost = costFor(from, goal);
+      Plan plan = search(from, goal, cost);
       stats.expanded += plan.stats.expanded;
       stats.generated += plan.stats.generated;
       if (plan.status == SearchStatus::kFound) {
@@ -68,9 +69,9 @@ class Travels {
         continue;
       }
       gave_up = gave_up || plan.status == SearchStatus::kGaveUp;
-      const PotentialField l = PotentialField::spread(scene_, graph_, a[0], scene_.planner.potential);
-      const PotentialField r = PotentialField::spread(scene_, graph_, a[1], scene_.planner.potential);
-      const double p = l.at(from[kHeadLeft]) + r.at(from[kHeadRight]);
+      // The head's fields the search ran on: the head poles' potential from `from`.
+      const double p =
+          cost.field(kHeadLeft).at(from[kHeadLeft]) + cost.field(kHeadRight).at(from[kHeadRight]);
       if (p < nearest) {
         nearest = p;
         measured = goal;
@@ -137,8 +138,7 @@ class Travels {
     return explainNoPath(moves_, costFor(from, goal), from, goal, scene_.planner.max_expansions);
   }
 
-  Plan search(const Configuration& from, const GoalRegion& goal) const {
-    const CostModel cost = costFor(from, goal);
+  Plan search(const Configuration& from, const GoalRegion& goal, const CostModel& cost) const {
     if (scene_.planner.search == SearchKind::kFewestMoves) {
       const MoveDistance distance(graph_, goal);
       return fewestMovesSearch(checker_, moves_, cost, distance, from, goal, scene_.planner.max_expansions,

@@ -30,6 +30,19 @@ namespace {
 
 using namespace liondance::test;
 
+/// The checks every plain travel's motion passes (motion_checks.h), here
+/// through gestures and the green.
+void expectEveryTravelCheck(const Scene& scene, const Motion& motion, const AnimationSettings& settings) {
+  EXPECT_LT(plantedFootDrift(motion), 1e-4);
+  EXPECT_LT(landingError(scene, motion, settings.ankle_height), 0.01);
+  EXPECT_LT(boneLengthChange(motion), 1e-3);
+  EXPECT_LE(fastestJoint(motion), 8.0);
+  EXPECT_LE(handsFromWaist(scene, motion), 0.05);
+  EXPECT_LE(armLengthError(scene, motion), 1e-3);
+  EXPECT_LE(footBelowPoleTop(scene, motion), 1e-9);
+  EXPECT_TRUE(allFinite(motion));
+}
+
 struct Routined : ::testing::Test {
   Scene scene = routineScene();
   Plan plan = routinePlan(scene);
@@ -333,15 +346,8 @@ TEST_F(Routined, NoFootNorTheLionsHeadThroughTheRod) {
 // ---- Every check of a plain travel, through gestures and the green ----
 
 TEST_F(Routined, BelievableInEveryFrame) {
-  EXPECT_LT(plantedFootDrift(motion), 1e-4);
-  EXPECT_LT(landingError(scene, motion, settings.ankle_height), 0.01);
-  EXPECT_LT(boneLengthChange(motion), 1e-3);
-  EXPECT_LE(fastestJoint(motion), 8.0);
-  EXPECT_LE(handsFromWaist(scene, motion), 0.05);
-  EXPECT_LE(armLengthError(scene, motion), 1e-3);
+  expectEveryTravelCheck(scene, motion, settings);
   EXPECT_LE(framesFacingDifferenceDeg(motion), scene.dancer.max_facing_difference_deg + 1e-6);
-  EXPECT_LE(footBelowPoleTop(scene, motion), 1e-9);
-  EXPECT_TRUE(allFinite(motion));
   // The legs are the plain travel's: a gesture never stretches them.
   const Scene plain = laneScene();
   const Rig plain_rig = buildRig(plain, lanePlan(plain), settings);
@@ -556,14 +562,7 @@ TEST_P(RoutineAt, StaysOnTheBeatAndBelievable) {
     }
   std::printf("%.0f bpm, %.0f fps: %zu frames, %.2f s, fastest joint %.2f m/s\n", GetParam().tempo_bpm,
               settings.fps, motion.frames.size(), motion.frames.back().time, fastestJoint(motion));
-  EXPECT_LT(plantedFootDrift(motion), 1e-4);
-  EXPECT_LT(landingError(scene, motion, settings.ankle_height), 0.01);
-  EXPECT_LT(boneLengthChange(motion), 1e-3);
-  EXPECT_LE(fastestJoint(motion), 8.0);
-  EXPECT_LE(handsFromWaist(scene, motion), 0.05);
-  EXPECT_LE(armLengthError(scene, motion), 1e-3);
-  EXPECT_LE(footBelowPoleTop(scene, motion), 1e-9);
-  EXPECT_TRUE(allFinite(motion));
+  expectEveryTravelCheck(scene, motion, settings);
   ASSERT_TRUE(timeline.green);
   for (const MotionFrame& f : motion.frames)
     if (f.time < timeline.green->bite - 1e-9) {

@@ -13,6 +13,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "gltf_reading.h"
 #include "liondance/animator/animator.h"
 #include "liondance/animator/lion_parts.h"
 #include "liondance/animator/lion_skin.h"
@@ -74,24 +75,10 @@ struct Exported : ::testing::Test {
   }
   void TearDown() override { std::filesystem::remove_all(dir); }
 
-  int node(const std::string& name) const {
-    for (std::size_t i = 0; i < model.nodes.size(); ++i)
-      if (model.nodes[i].name == name) return static_cast<int>(i);
-    return -1;
-  }
+  int node(const std::string& name) const { return test::nodeNamed(model, name); }
 
-  /// The values a channel's sampler holds for node `n` and `path_name`, as floats.
   std::vector<float> channel(int n, const std::string& path_name) const {
-    for (const auto& c : model.animations.at(0).channels) {
-      if (c.target_node != n || c.target_path != path_name) continue;
-      const tinygltf::Accessor& a = model.accessors.at(static_cast<std::size_t>(
-          model.animations[0].samplers.at(static_cast<std::size_t>(c.sampler)).output));
-      const tinygltf::BufferView& v = model.bufferViews.at(static_cast<std::size_t>(a.bufferView));
-      const auto* p =
-          reinterpret_cast<const float*>(model.buffers.at(0).data.data() + v.byteOffset + a.byteOffset);
-      return std::vector<float>(p, p + v.byteLength / sizeof(float));
-    }
-    return {};
+    return test::channelValues(model, n, path_name);
   }
 };
 

@@ -16,6 +16,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "../green_fixture.h"
+#include "gltf_reading.h"
 #include "liondance/animator/animator.h"
 #include "liondance/animator/gltf_export.h"
 #include "liondance/offscreen/model.h"
@@ -66,11 +67,7 @@ struct ExportedGreen : ::testing::Test {
   }
   void TearDown() override { std::filesystem::remove_all(dir); }
 
-  int node(const std::string& name) const {
-    for (std::size_t i = 0; i < model.nodes.size(); ++i)
-      if (model.nodes[i].name == name) return static_cast<int>(i);
-    return -1;
-  }
+  int node(const std::string& name) const { return test::nodeNamed(model, name); }
   std::size_t subtreeTriangles(int n) const {
     const tinygltf::Node& nd = model.nodes.at(static_cast<std::size_t>(n));
     std::size_t count = 0;
@@ -81,16 +78,7 @@ struct ExportedGreen : ::testing::Test {
     return count;
   }
   std::vector<float> channel(int n, const std::string& path_name) const {
-    for (const auto& c : model.animations.at(0).channels) {
-      if (c.target_node != n || c.target_path != path_name) continue;
-      const tinygltf::Accessor& a = model.accessors.at(static_cast<std::size_t>(
-          model.animations[0].samplers.at(static_cast<std::size_t>(c.sampler)).output));
-      const tinygltf::BufferView& v = model.bufferViews.at(static_cast<std::size_t>(a.bufferView));
-      const auto* p =
-          reinterpret_cast<const float*>(model.buffers.at(0).data.data() + v.byteOffset + a.byteOffset);
-      return std::vector<float>(p, p + a.count * (path_name == "rotation" ? 4 : 3));
-    }
-    return {};
+    return test::channelValues(model, n, path_name);
   }
   /// Node `n`'s transform at frame `i` from its channels.
   glm::dmat4 at(int n, std::size_t i) const {

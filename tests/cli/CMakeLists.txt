@@ -441,3 +441,20 @@ set_tests_properties(cli.sweep PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
 set_tests_properties(cli.sweep_cells PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 90)
 add_test(NAME cli.sweep_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh ${bin} ${out}/slurm)
 set_tests_properties(cli.sweep_slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+
+# Under the sanitizers, every command-line render test (cli.render_*) runs
+# without LeakSanitizer: its tracer crashes at the exit of a process whose
+# llvmpipe threads are winding down ("Tracer caught signal 11",
+# cli.render_resume twice and cli.render_body_material once, only with both
+# cores loaded, never alone). ASan and UBSan stay on. Tests that set their
+# own environment above keep it.
+if(LIONDANCE_SANITIZE)
+  get_property(cli_tests DIRECTORY PROPERTY TESTS)
+  foreach(test_name IN LISTS cli_tests)
+    get_test_property(${test_name} ENVIRONMENT environment)
+    if(NOT environment AND test_name MATCHES "^cli\\.render_")
+      set_tests_properties(${test_name} PROPERTIES ENVIRONMENT
+                           "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+    endif()
+  endforeach()
+endif()
